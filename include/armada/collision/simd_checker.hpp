@@ -1,0 +1,45 @@
+#pragma once
+// FK_CC_Multi: forward kinematics and collision checking for N arms over a batch of composite
+// configurations, one configuration per SIMD lane (simd::kLanes), struct-of-arrays.
+#include <memory>
+
+#include "armada/collision/checker.hpp"
+
+namespace armada {
+
+class SimdChecker final : public CollisionChecker {
+ public:
+  explicit SimdChecker(Scene scene);
+  ~SimdChecker() override;
+
+  bool valid(const double* q) override;
+  bool valid_batch(const double* qs, std::size_t count) override;
+  bool motion_valid(const double* a, const double* b) override;
+  bool robot_valid(int robot, const double* q) override;
+  bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
+  bool robot_motion_valid(int robot, const double* a, const double* b) override;
+  std::vector<char> colliding_pairs(const double* qs, std::size_t count,
+                                    const std::vector<RobotPair>& pairs) override;
+  bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
+                           bool with_self_and_env) override;
+  std::vector<Contact> contacts(const double* q, bool all) override;
+
+  // The kernel's sphere centres (x, y, z, radius) of one robot in the world frame, in model
+  // link order, for configuration q of that robot: lets tests hold the vectorized FK against an
+  // independent reference. Attachment spheres are not included.
+  std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q);
+
+  // Conservative sphere cover of an attached shape: its spheres (centre in the shape frame,
+  // radius) and the cover's excess, the largest distance from a cover point to the exact shape.
+  struct Cover {
+    std::vector<Eigen::Vector4d> spheres;
+    double excess = 0;
+  };
+  static Cover cover_shape(const Shape& shape);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace armada

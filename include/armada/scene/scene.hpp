@@ -1,0 +1,117 @@
+#pragma once
+// A workcell: robots with their base poses, obstacles, attached objects and the collision
+// filters (which pairs are checked). Every change goes through this class, which validates it
+// and bumps a version counter; checkers compare versions to refresh only their stale caches.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armada/common/pose.hpp"
+#include "armada/model/robot_model.hpp"
+
+namespace armada {
+
+enum class ShapeType { kSphere, kBox, kCylinder, kCapsule };
+const char* shape_name(ShapeType t);
+
+struct Shape {
+  ShapeType type = ShapeType::kSphere;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents
+  double radius = 0;                               // sphere, cylinder, capsule
+  double length = 0;                               // cylinder, capsule: along local z
+};
+
+struct Obstacle {
+  std::string name;
+  Shape shape;
+  Pose pose = Pose::Identity();  // world frame
+};
+
+struct Attachment {
+  std::string name;
+  int robot = 0;
+  std::string link;
+  Shape shape;
+  Pose pose = Pose::Identity();  // in the link's frame
+  // Links of its own robot it may touch. The link it hangs on is always allowed.
+  std::vector<std::string> allowed_contacts;
+};
+
+struct SceneRobot {
+  std::string name;
+  std::shared_ptr<const RobotModel> model;
+  Pose base = Pose::Identity();
+  int offset = 0;  // first index of this robot's joints in a composite configuration
+};
+
+struct SceneVersions {
+  std::uint64_t obstacles = 0, attachments = 0, filters = 0;
+  std::vector<std::uint64_t> bases;  // one per robot
+};
+
+class Scene {
+ public:
+  Scene() = default;
+  Scene(std::string name, std::vector<SceneRobot> robots, std::vector<Obstacle> obstacles,
+        std::vector<Attachment> attachments);  // validates
+
+  const std::string& name() const { return name_; }
+  const std::vector<SceneRobot>& robots() const { return robots_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const std::vector<Attachment>& attachments() const { return attachments_; }
+  const SceneVersions& versions() const { return versions_; }
+  int robot_count() const { return static_cast<int>(robots_.size()); }
+  int dof() const { return dof_; }  // composite
+  int robot_index(const std::string& name) const;        // -1 if unknown
+  int obstacle_index(const std::string& name) const;     // -1 if unknown
+  int attachment_index(const std::string& name) const;   // -1 if unknown
+
+  // Changes. Each throws armada::Error (source "scene") on bad input and leaves the scene as it was.
+  void set_base(int robot, const Pose& base);
+  void add_obstacle(const Obstacle& obstacle);
+  void move_obstacle(const std::string& name, const Pose& pose);
+  void remove_obstacle(const std::string& name);
+  void attach(const Attachment& attachment);
+  void detach(const std::string& name);
+  void set_allowed_contact(const std::string& attachment, const std::string& link, bool allowed);
+  // Any link pair: the same robot (self-collision) or two robots.
+  void set_link_pair_enabled(int robot_a, const std::string& link_a, int robot_b,
+                             const std::string& link_b, bool enabled);
+  void set_robot_pair_enabled(int robot_a, int robot_b, bool enabled);
+  void set_robot_obstacle_enabled(int robot, const std::string& obstacle, bool enabled);
+
+  // Filters as the checkers read them.
+  bool robot_pair_enabled(int a, int b) const;
+  bool link_pair_enabled(int robot_a, int link_a, int robot_b, int link_b) const;
+  bool robot_obstacle_enabled(int robot, int obstacle) const;
+  bool attachment_may_touch(int attachment, int link) const;  // own-robot link allowed?
+
+  // Validation helpers shared by loaders and services.
+  void check_config(const double* q, int size, const std::string& source) const;
+
+ private:
+  struct LinkPair {
+    int ra, la, rb, lb;
+    bool operator==(const LinkPair& o) const {
+      return ra == o.ra && la == o.la && rb == o.rb && lb == o.lb;
+    }
+  };
+  static LinkPair normalized(int ra, int la, int rb, int lb);
+  void validate_shape(const Shape& s, const std::string& field) const;
+  void validate_attachment(const Attachment& a) const;
+  int require_link(int robot, const std::string& link, const std::string& field) const;
+
+  std::string name_;
+  std::vector<SceneRobot> robots_;
+  std::vector<Obstacle> obstacles_;
+  std::vector<Attachment> attachments_;
+  int dof_ = 0;
+  // Overrides of the SRDF / default filters: pairs listed here are flipped from the default.
+  std::vector<LinkPair> link_pair_overrides_;
+  std::vector<char> robot_pair_disabled_;                       // robot_count^2
+  std::vector<std::pair<int, std::string>> robot_obstacle_disabled_;
+  SceneVersions versions_;
+};
+
+}  // namespace armada

@@ -1,0 +1,181 @@
+// URDF + SRDF -> RobotModel. Fixed joints are folded into constant transforms and every joint
+// axis is rotated onto z, so the FK kernel needs only two kinds of step (see robot_model.hpp).
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include "armada/common/error.hpp"
+#include "armada/model/robot_model.hpp"
+
+namespace armada {
+namespace {
+
+std::string read_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, what, "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Pose to_pose(const urdf::Pose& p) {
+  Pose out = Pose::Identity();
+  out.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return out;
+}
+
+bool finite_pose(const Pose& p) { return p.matrix().allFinite(); }
+
+struct Walker {
+  const std::string& path;
+  RobotModel& model;
+
+  void add_link(const urdf::Link& link, int frame, const Pose& frame_to_link) {
+    LinkInfo info;
+    info.name = link.name;
+    info.frame = frame;
+    info.frame_to_link = frame_to_link;
+    for (const auto& c : link.collision_array) {
+      if (!c || !c->geometry) continue;
+      if (c->geometry->type != urdf::Geometry::SPHERE)
+        throw Error(path, "link '" + link.name + "' <collision>",
+                    "only sphere collision geometry is supported");
+      const double r = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+      const Eigen::Vector3d centre = frame_to_link * to_pose(c->origin).translation();
+      if (!std::isfinite(r) || r <= 0 || !centre.allFinite())
+        throw Error(path, "link '" + link.name + "' <collision>",
+                    "sphere radius must be positive and finite");
+      info.spheres.push_back({centre, r});
+    }
+    if (link.visual && link.visual->geometry &&
+        link.visual->geometry->type == urdf::Geometry::MESH)
+      info.mesh = static_cast<const urdf::Mesh&>(*link.visual->geometry).filename;
+    model.links.push_back(std::move(info));
+
+    for (const auto& joint : link.child_joints) {
+      const auto child = std::find_if(link.child_links.begin(), link.child_links.end(),
+                                      [&](const auto& l) { return l->name == joint->child_link_name; });
+      if (child == link.child_links.end()) continue;
+      const Pose origin = to_pose(joint->parent_to_joint_origin_transform);
+      if (!finite_pose(origin)) throw Error(path, "joint '" + joint->name + "' <origin>", "not finite");
+      const Pose parent_to_joint = frame_to_link * origin;
+      if (joint->type == urdf::Joint::FIXED) {
+        add_link(**child, frame, parent_to_joint);
+        continue;
+      }
+      JointInfo j;
+      j.name = joint->name;
+      if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS)
+        j.type = JointType::kRevolute;
+      else if (joint->type == urdf::Joint::PRISMATIC)
+        j.type = JointType::kPrismatic;
+      else
+        throw Error(path, "joint '" + joint->name + "' type",
+                    "only revolute, continuous, prismatic and fixed joints are supported");
+      if (joint->type == urdf::Joint::CONTINUOUS) {
+        j.lower = -M_PI;
+        j.upper = M_PI;
+      } else {
+        if (!joint->limits) throw Error(path, "joint '" + joint->name + "' <limit>", "missing");
+        j.lower = joint->limits->lower;
+        j.upper = joint->limits->upper;
+      }
+      if (joint->limits) j.max_velocity = joint->limits->velocity;
+      if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper)
+        throw Error(path, "joint '" + joint->name + "' <limit>",
+                    "lower and upper must be finite with lower <= upper");
+      Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+      if (!axis.allFinite() || axis.norm() < 1e-9)
+        throw Error(path, "joint '" + joint->name + "' <axis>", "must be a finite non-zero vector");
+      // Rotate the axis onto z: R_axis(q) = A Rz(q) A^T, with A folded into the neighbours.
+      const Eigen::Matrix3d a =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+              .toRotationMatrix();
+      Pose to_z = Pose::Identity();
+      to_z.linear() = a;
+      FkStep step;
+      step.parent_frame = frame;
+      step.fixed = parent_to_joint * to_z;
+      step.type = j.type;
+      model.joints.push_back(j);
+      model.steps.push_back(step);
+      const int new_frame = static_cast<int>(model.steps.size());
+      add_link(**child, new_frame, to_z.inverse());
+    }
+  }
+};
+
+void apply_srdf(const std::string& path, RobotModel& model) {
+  const std::string text = read_file(path, "SRDF");
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "XML", std::string("malformed: ") + doc.ErrorStr());
+  const auto* robot = doc.FirstChildElement("robot");
+  if (!robot) throw Error(path, "<robot>", "missing root element");
+  const size_t n = model.links.size();
+  std::vector<char> disabled(n * n, 0);
+  for (const auto* e = robot->FirstChildElement("disable_collisions"); e;
+       e = e->NextSiblingElement("disable_collisions")) {
+    const char* l1 = e->Attribute("link1");
+    const char* l2 = e->Attribute("link2");
+    if (!l1 || !l2)
+      throw Error(path, "<disable_collisions>", "needs link1 and link2 attributes");
+    const int a = model.link_index(l1), b = model.link_index(l2);
+    if (a < 0) throw Error(path, "<disable_collisions> link1", std::string("unknown link '") + l1 + "'");
+    if (b < 0) throw Error(path, "<disable_collisions> link2", std::string("unknown link '") + l2 + "'");
+    disabled[a * n + b] = disabled[b * n + a] = 1;
+  }
+  model.self_pairs.clear();
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b)
+      if (!model.links[a].spheres.empty() && !model.links[b].spheres.empty() &&
+          !disabled[a * n + b])
+        model.self_pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+}
+
+}  // namespace
+
+std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
+                                                   const std::string& srdf_path) {
+  const std::string xml = read_file(urdf_path, "URDF");
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw Error(urdf_path, "XML", std::string("malformed: ") + doc.ErrorStr());
+  // urdfdom rejects geometry it cannot parse with a console message only; check first so the
+  // user learns which link is wrong.
+  if (const auto* robot = doc.FirstChildElement("robot")) {
+    for (const auto* link = robot->FirstChildElement("link"); link;
+         link = link->NextSiblingElement("link"))
+      for (const auto* c = link->FirstChildElement("collision"); c;
+           c = c->NextSiblingElement("collision")) {
+        const auto* g = c->FirstChildElement("geometry");
+        const auto* shape = g ? g->FirstChildElement() : nullptr;
+        if (!shape || std::string(shape->Name()) != "sphere")
+          throw Error(urdf_path,
+                      std::string("link '") + link->Attribute("name") + "' <collision>",
+                      "only sphere collision geometry is supported");
+      }
+  } else {
+    throw Error(urdf_path, "<robot>", "missing root element");
+  }
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  if (!urdf || !urdf->getRoot())
+    throw Error(urdf_path, "URDF", "not a valid URDF model (urdfdom rejected it)");
+
+  auto model = std::make_shared<RobotModel>();
+  model->name = urdf->getName();
+  model->source = urdf_path;
+  Walker{urdf_path, *model}.add_link(*urdf->getRoot(), 0, Pose::Identity());
+  if (model->joints.empty()) throw Error(urdf_path, "joints", "the robot has no movable joint");
+  if (model->sphere_count() == 0) throw Error(urdf_path, "<collision>", "the robot has no spheres");
+  apply_srdf(srdf_path, *model);
+  return model;
+}
+
+}  // namespace armada

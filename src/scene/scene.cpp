@@ -1,0 +1,244 @@
+#include "armada/scene/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "armada/common/error.hpp"
+
+namespace armada {
+namespace {
+const std::string kSource = "scene";
+}
+
+const char* shape_name(ShapeType t) {
+  switch (t) {
+    case ShapeType::kSphere: return "sphere";
+    case ShapeType::kBox: return "box";
+    case ShapeType::kCylinder: return "cylinder";
+    case ShapeType::kCapsule: return "capsule";
+  }
+  return "?";
+}
+
+Scene::Scene(std::string name, std::vector<SceneRobot> robots, std::vector<Obstacle> obstacles,
+             std::vector<Attachment> attachments)
+    : name_(std::move(name)), robots_(std::move(robots)) {
+  if (robots_.empty()) throw Error(kSource, "robots", "a scene needs at least one robot");
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    auto& r = robots_[i];
+    if (!r.model) throw Error(kSource, "robots[" + std::to_string(i) + "].model", "missing");
+    if (!r.base.matrix().allFinite())
+      throw Error(kSource, "robots[" + std::to_string(i) + "].base", "not finite");
+    for (size_t k = 0; k < i; ++k)
+      if (robots_[k].name == r.name)
+        throw Error(kSource, "robots[" + std::to_string(i) + "].name",
+                    "duplicate robot name '" + r.name + "'");
+    r.offset = dof_;
+    dof_ += r.model->dof();
+  }
+  robot_pair_disabled_.assign(robots_.size() * robots_.size(), 0);
+  versions_.bases.assign(robots_.size(), 0);
+  for (const auto& o : obstacles) add_obstacle(o);
+  for (const auto& a : attachments) attach(a);
+}
+
+int Scene::robot_index(const std::string& name) const {
+  for (size_t i = 0; i < robots_.size(); ++i)
+    if (robots_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+int Scene::obstacle_index(const std::string& name) const {
+  for (size_t i = 0; i < obstacles_.size(); ++i)
+    if (obstacles_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+int Scene::attachment_index(const std::string& name) const {
+  for (size_t i = 0; i < attachments_.size(); ++i)
+    if (attachments_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Scene::validate_shape(const Shape& s, const std::string& field) const {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  switch (s.type) {
+    case ShapeType::kBox:
+      if (!positive(s.size.x()) || !positive(s.size.y()) || !positive(s.size.z()))
+        throw Error(kSource, field + ".size", "box extents must be positive and finite");
+      break;
+    case ShapeType::kSphere:
+      if (!positive(s.radius)) throw Error(kSource, field + ".radius", "must be positive and finite");
+      break;
+    case ShapeType::kCylinder:
+    case ShapeType::kCapsule:
+      if (!positive(s.radius)) throw Error(kSource, field + ".radius", "must be positive and finite");
+      if (!positive(s.length)) throw Error(kSource, field + ".length", "must be positive and finite");
+      break;
+  }
+}
+
+int Scene::require_link(int robot, const std::string& link, const std::string& field) const {
+  if (robot < 0 || robot >= robot_count())
+    throw Error(kSource, field, "robot index " + std::to_string(robot) + " out of range");
+  const int l = robots_[robot].model->link_index(link);
+  if (l < 0)
+    throw Error(kSource, field, "robot '" + robots_[robot].name + "' has no link '" + link + "'");
+  return l;
+}
+
+void Scene::set_base(int robot, const Pose& base) {
+  if (robot < 0 || robot >= robot_count())
+    throw Error(kSource, "robot", "index " + std::to_string(robot) + " out of range");
+  if (!base.matrix().allFinite()) throw Error(kSource, "base", "not finite");
+  robots_[robot].base = base;
+  ++versions_.bases[robot];
+}
+
+void Scene::add_obstacle(const Obstacle& o) {
+  const std::string field = "obstacle '" + o.name + "'";
+  if (o.name.empty()) throw Error(kSource, "obstacle.name", "must not be empty");
+  if (obstacle_index(o.name) >= 0) throw Error(kSource, field, "an obstacle of that name exists");
+  validate_shape(o.shape, field);
+  if (!o.pose.matrix().allFinite()) throw Error(kSource, field + ".pose", "not finite");
+  obstacles_.push_back(o);
+  ++versions_.obstacles;
+}
+
+void Scene::move_obstacle(const std::string& name, const Pose& pose) {
+  const int i = obstacle_index(name);
+  if (i < 0) throw Error(kSource, "obstacle", "unknown obstacle '" + name + "'");
+  if (!pose.matrix().allFinite()) throw Error(kSource, "obstacle '" + name + "'.pose", "not finite");
+  obstacles_[i].pose = pose;
+  ++versions_.obstacles;
+}
+
+void Scene::remove_obstacle(const std::string& name) {
+  const int i = obstacle_index(name);
+  if (i < 0) throw Error(kSource, "obstacle", "unknown obstacle '" + name + "'");
+  obstacles_.erase(obstacles_.begin() + i);
+  ++versions_.obstacles;
+}
+
+void Scene::validate_attachment(const Attachment& a) const {
+  const std::string field = "attachment '" + a.name + "'";
+  if (a.name.empty()) throw Error(kSource, "attachment.name", "must not be empty");
+  if (attachment_index(a.name) >= 0) throw Error(kSource, field, "an attachment of that name exists");
+  require_link(a.robot, a.link, field + ".link");
+  validate_shape(a.shape, field);
+  if (!a.pose.matrix().allFinite()) throw Error(kSource, field + ".pose", "not finite");
+  for (const auto& l : a.allowed_contacts) require_link(a.robot, l, field + ".allowed_contacts");
+}
+
+void Scene::attach(const Attachment& a) {
+  validate_attachment(a);
+  attachments_.push_back(a);
+  ++versions_.attachments;
+}
+
+void Scene::detach(const std::string& name) {
+  const int i = attachment_index(name);
+  if (i < 0) throw Error(kSource, "attachment", "unknown attachment '" + name + "'");
+  attachments_.erase(attachments_.begin() + i);
+  ++versions_.attachments;
+}
+
+void Scene::set_allowed_contact(const std::string& attachment, const std::string& link,
+                                bool allowed) {
+  const int i = attachment_index(attachment);
+  if (i < 0) throw Error(kSource, "attachment", "unknown attachment '" + attachment + "'");
+  auto& a = attachments_[i];
+  require_link(a.robot, link, "attachment '" + attachment + "'.allowed_contacts");
+  auto it = std::find(a.allowed_contacts.begin(), a.allowed_contacts.end(), link);
+  if (allowed && it == a.allowed_contacts.end()) a.allowed_contacts.push_back(link);
+  if (!allowed && it != a.allowed_contacts.end()) a.allowed_contacts.erase(it);
+  ++versions_.attachments;
+}
+
+Scene::LinkPair Scene::normalized(int ra, int la, int rb, int lb) {
+  if (ra > rb || (ra == rb && la > lb)) return {rb, lb, ra, la};
+  return {ra, la, rb, lb};
+}
+
+void Scene::set_link_pair_enabled(int robot_a, const std::string& link_a, int robot_b,
+                                  const std::string& link_b, bool enabled) {
+  const int la = require_link(robot_a, link_a, "link_a");
+  const int lb = require_link(robot_b, link_b, "link_b");
+  if (robot_a == robot_b && la == lb) throw Error(kSource, "link_b", "a link cannot pair with itself");
+  if (link_pair_enabled(robot_a, la, robot_b, lb) == enabled) return;
+  const LinkPair p = normalized(robot_a, la, robot_b, lb);
+  auto it = std::find(link_pair_overrides_.begin(), link_pair_overrides_.end(), p);
+  if (it != link_pair_overrides_.end())
+    link_pair_overrides_.erase(it);
+  else
+    link_pair_overrides_.push_back(p);
+  ++versions_.filters;
+}
+
+void Scene::set_robot_pair_enabled(int a, int b, bool enabled) {
+  if (a < 0 || a >= robot_count() || b < 0 || b >= robot_count() || a == b)
+    throw Error(kSource, "robot pair", "needs two different robot indices in range");
+  robot_pair_disabled_[a * robot_count() + b] = robot_pair_disabled_[b * robot_count() + a] =
+      enabled ? 0 : 1;
+  ++versions_.filters;
+}
+
+void Scene::set_robot_obstacle_enabled(int robot, const std::string& obstacle, bool enabled) {
+  if (robot < 0 || robot >= robot_count())
+    throw Error(kSource, "robot", "index " + std::to_string(robot) + " out of range");
+  if (obstacle_index(obstacle) < 0)
+    throw Error(kSource, "obstacle", "unknown obstacle '" + obstacle + "'");
+  const std::pair<int, std::string> key{robot, obstacle};
+  auto it = std::find(robot_obstacle_disabled_.begin(), robot_obstacle_disabled_.end(), key);
+  if (!enabled && it == robot_obstacle_disabled_.end()) robot_obstacle_disabled_.push_back(key);
+  if (enabled && it != robot_obstacle_disabled_.end()) robot_obstacle_disabled_.erase(it);
+  ++versions_.filters;
+}
+
+bool Scene::robot_pair_enabled(int a, int b) const {
+  return a != b && !robot_pair_disabled_[a * robot_count() + b];
+}
+
+bool Scene::link_pair_enabled(int ra, int la, int rb, int lb) const {
+  bool default_on = true;
+  if (ra == rb) {
+    const auto& pairs = robots_[ra].model->self_pairs;
+    const int lo = std::min(la, lb), hi = std::max(la, lb);
+    default_on = std::find(pairs.begin(), pairs.end(), std::make_pair(lo, hi)) != pairs.end();
+  }
+  const bool flipped = std::find(link_pair_overrides_.begin(), link_pair_overrides_.end(),
+                                 normalized(ra, la, rb, lb)) != link_pair_overrides_.end();
+  return default_on != flipped;
+}
+
+bool Scene::robot_obstacle_enabled(int robot, int obstacle) const {
+  const std::pair<int, std::string> key{robot, obstacles_[obstacle].name};
+  return std::find(robot_obstacle_disabled_.begin(), robot_obstacle_disabled_.end(), key) ==
+         robot_obstacle_disabled_.end();
+}
+
+bool Scene::attachment_may_touch(int attachment, int link) const {
+  const auto& a = attachments_[attachment];
+  const auto& model = *robots_[a.robot].model;
+  const std::string& name = model.links[link].name;
+  return name == a.link ||
+         std::find(a.allowed_contacts.begin(), a.allowed_contacts.end(), name) !=
+             a.allowed_contacts.end();
+}
+
+void Scene::check_config(const double* q, int size, const std::string& source) const {
+  if (size != dof_)
+    throw Error(source, "configuration",
+                "expected " + std::to_string(dof_) + " joint values, got " + std::to_string(size));
+  for (const auto& r : robots_)
+    for (int j = 0; j < r.model->dof(); ++j) {
+      const double v = q[r.offset + j];
+      const auto& info = r.model->joints[j];
+      const std::string field = r.name + "/" + info.name;
+      if (!std::isfinite(v)) throw Error(source, field, "not a finite number");
+      if (v < info.lower - 1e-9 || v > info.upper + 1e-9)
+        throw Error(source, field,
+                    std::to_string(v) + " outside limits [" + std::to_string(info.lower) + ", " +
+                        std::to_string(info.upper) + "]");
+    }
+}
+
+}  // namespace armada
