@@ -25,6 +25,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
+add_message_files(FILES Contact.msg ErrorCodes.msg)
 add_service_files(FILES CheckState.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
@@ -48,6 +49,9 @@ target_compile_definitions(armada_core PUBLIC
 
 # Command-line tools wrapped by scripts/armada.
 foreach(tool check bench_collision)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/${tool}.cpp)
+    continue()
+  endif()
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)
@@ -56,24 +60,29 @@ endforeach()
 # ---------------------------------------------------------------------------------------------
 # ROS layer: thin adapters over the core.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/planner_node.cpp)
 add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp)
 target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
 target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
 add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # One gtest binary per core layer: test/<layer>/*.cpp.
-  foreach(layer model scene collision)
+  file(GLOB test_support CONFIGURE_DEPENDS test/support/*.cpp)
+  foreach(layer model scene collision baseline)
     file(GLOB layer_tests CONFIGURE_DEPENDS test/${layer}/*.cpp)
     if(layer_tests)
-      catkin_add_gtest(test_${layer} ${layer_tests} test/support/test_support.cpp
+      catkin_add_gtest(test_${layer} ${layer_tests} ${test_support}
         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
       target_include_directories(test_${layer} PRIVATE test)
       target_compile_options(test_${layer} PRIVATE ${ARMADA_WARNINGS})
       target_link_libraries(test_${layer} armada_core)
     endif()
   endforeach()
-  add_rostest(test/ros/check_state.test DEPENDENCIES armada_planner)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_state.test)
+    add_rostest(test/ros/check_state.test DEPENDENCIES armada_planner)
+  endif()
 endif()

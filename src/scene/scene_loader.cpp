@@ -93,7 +93,7 @@ YAML::Node load_yaml(const std::string& path) {
 
 std::string resolve(const std::string& name_or_path, const std::string& folder) {
   if (name_or_path.find('/') != std::string::npos || fs::exists(name_or_path) ||
-      name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml")
+      (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml"))
     return name_or_path;
   return (fs::path(config_dir()) / folder / (name_or_path + ".yaml")).string();
 }
@@ -121,7 +121,7 @@ Scene load_scene(const std::string& name_or_path) {
   std::map<std::string, std::shared_ptr<const RobotModel>> models;
   auto model_for = [&](const std::string& model, const std::string& field) {
     if (auto it = models.find(model); it != models.end()) return it->second;
-    for (const fs::path dir : {fs::path(path).parent_path() / ".." / "robots" / model,
+    for (const fs::path& dir : {fs::path(path).parent_path() / ".." / "robots" / model,
                                fs::path(config_dir()) / "robots" / model}) {
       const fs::path urdf = dir / (model + ".urdf");
       if (fs::is_regular_file(urdf))

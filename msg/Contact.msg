@@ -1,0 +1,5 @@
+# One colliding pair. kind: "self", "env" or "robot". Parts are named "robot/link",
+# "attachment:NAME" or the obstacle's name.
+string kind
+string first
+string second
