@@ -61,7 +61,8 @@ endforeach()
 # ROS layer: thin adapters over the core.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/planner_node.cpp)
-add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp)
+add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp
+  src/ros/checker_bridge.cpp)
 target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
 target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
 add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp)

@@ -33,6 +33,34 @@ struct AxisObstacle {
 
 inline Vf squared(Vf v) { return v * v; }
 
+// The same primitives with per-lane parameters: attached objects move with the arm, so their
+// pose differs from lane to lane.
+struct BoxLanes {
+  Vf c[3];
+  Vf axes[3][3];  // axes[i] = the box's local axis i
+  Vf half[3];
+};
+struct AxisLanes {
+  Vf c[3];
+  Vf a[3];
+  Vf half_length, r;
+};
+
+inline BoxLanes lanes(const BoxObstacle& b) {
+  BoxLanes l;
+  l.c[0] = Vf(b.cx);
+  l.c[1] = Vf(b.cy);
+  l.c[2] = Vf(b.cz);
+  for (int i = 0; i < 3; ++i) {
+    for (int d = 0; d < 3; ++d) l.axes[i][d] = Vf(b.axes[i][d]);
+    l.half[i] = Vf(b.half[i]);
+  }
+  return l;
+}
+inline AxisLanes lanes(const AxisObstacle& o) {
+  return {{Vf(o.cx), Vf(o.cy), Vf(o.cz)}, {Vf(o.ax), Vf(o.ay), Vf(o.az)}, Vf(o.half_length), Vf(o.r)};
+}
+
 inline Mask sphere_sphere(const SphereBatch& s, Vf x, Vf y, Vf z, Vf r) {
   const Vf d2 = fma(s.x - x, s.x - x, fma(s.y - y, s.y - y, squared(s.z - z)));
   return d2 <= squared(s.r + r);
@@ -43,35 +71,41 @@ inline Mask sphere_vs(const SphereBatch& s, const SphereObstacle& o) {
 }
 
 // Distance from the centre to the box (zero inside), compared with the radius.
-inline Mask sphere_vs(const SphereBatch& s, const BoxObstacle& b) {
-  const Vf dx = s.x - Vf(b.cx), dy = s.y - Vf(b.cy), dz = s.z - Vf(b.cz);
+inline Mask sphere_vs_box(const SphereBatch& s, const BoxLanes& b) {
+  const Vf dx = s.x - b.c[0], dy = s.y - b.c[1], dz = s.z - b.c[2];
   Vf d2(0.0f);
   for (int i = 0; i < 3; ++i) {
-    const Vf local = fma(dx, Vf(b.axes[i][0]), fma(dy, Vf(b.axes[i][1]), dz * Vf(b.axes[i][2])));
-    const Vf outside = max(abs(local) - Vf(b.half[i]), Vf(0.0f));
+    const Vf local = fma(dx, b.axes[i][0], fma(dy, b.axes[i][1], dz * b.axes[i][2]));
+    const Vf outside = max(abs(local) - b.half[i], Vf(0.0f));
     d2 = fma(outside, outside, d2);
   }
   return d2 <= squared(s.r);
 }
+inline Mask sphere_vs(const SphereBatch& s, const BoxObstacle& b) { return sphere_vs_box(s, lanes(b)); }
 
 // Solid cylinder: radial and axial excess combine as the distance to the nearest rim or face.
-inline Mask sphere_vs_cylinder(const SphereBatch& s, const AxisObstacle& c) {
-  const Vf dx = s.x - Vf(c.cx), dy = s.y - Vf(c.cy), dz = s.z - Vf(c.cz);
-  const Vf along = fma(dx, Vf(c.ax), fma(dy, Vf(c.ay), dz * Vf(c.az)));
-  const Vf ex = fnma(along, Vf(c.ax), dx), ey = fnma(along, Vf(c.ay), dy),
-           ez = fnma(along, Vf(c.az), dz);
-  const Vf radial_out = max(sqrt(fma(ex, ex, fma(ey, ey, ez * ez))) - Vf(c.r), Vf(0.0f));
-  const Vf axial_out = max(abs(along) - Vf(c.half_length), Vf(0.0f));
+inline Mask sphere_vs_cylinder(const SphereBatch& s, const AxisLanes& c) {
+  const Vf dx = s.x - c.c[0], dy = s.y - c.c[1], dz = s.z - c.c[2];
+  const Vf along = fma(dx, c.a[0], fma(dy, c.a[1], dz * c.a[2]));
+  const Vf ex = fnma(along, c.a[0], dx), ey = fnma(along, c.a[1], dy), ez = fnma(along, c.a[2], dz);
+  const Vf radial_out = max(sqrt(fma(ex, ex, fma(ey, ey, ez * ez))) - c.r, Vf(0.0f));
+  const Vf axial_out = max(abs(along) - c.half_length, Vf(0.0f));
   return fma(radial_out, radial_out, axial_out * axial_out) <= squared(s.r);
+}
+inline Mask sphere_vs_cylinder(const SphereBatch& s, const AxisObstacle& c) {
+  return sphere_vs_cylinder(s, lanes(c));
 }
 
 // Capsule: distance to the clamped closest point of its segment.
+inline Mask sphere_vs_capsule(const SphereBatch& s, const AxisLanes& c) {
+  const Vf dx = s.x - c.c[0], dy = s.y - c.c[1], dz = s.z - c.c[2];
+  const Vf along = fma(dx, c.a[0], fma(dy, c.a[1], dz * c.a[2]));
+  const Vf t = min(max(along, -c.half_length), c.half_length);
+  const Vf ex = fnma(t, c.a[0], dx), ey = fnma(t, c.a[1], dy), ez = fnma(t, c.a[2], dz);
+  return fma(ex, ex, fma(ey, ey, ez * ez)) <= squared(s.r + c.r);
+}
 inline Mask sphere_vs_capsule(const SphereBatch& s, const AxisObstacle& c) {
-  const Vf dx = s.x - Vf(c.cx), dy = s.y - Vf(c.cy), dz = s.z - Vf(c.cz);
-  const Vf along = fma(dx, Vf(c.ax), fma(dy, Vf(c.ay), dz * Vf(c.az)));
-  const Vf t = min(max(along, Vf(-c.half_length)), Vf(c.half_length));
-  const Vf ex = fnma(t, Vf(c.ax), dx), ey = fnma(t, Vf(c.ay), dy), ez = fnma(t, Vf(c.az), dz);
-  return fma(ex, ex, fma(ey, ey, ez * ez)) <= squared(s.r + Vf(c.r));
+  return sphere_vs_capsule(s, lanes(c));
 }
 
 }  // namespace armada::collision

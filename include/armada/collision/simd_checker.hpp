@@ -29,8 +29,12 @@ class SimdChecker final : public CollisionChecker {
   // independent reference. Attachment spheres are not included.
   std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q);
 
-  // Conservative sphere cover of an attached shape: its spheres (centre in the shape frame,
-  // radius) and the cover's excess, the largest distance from a cover point to the exact shape.
+  // Attached objects: robot spheres (own links and other robots') are tested against the
+  // attachment's exact shape. Against obstacles, and against another attachment's exact shape,
+  // an attachment stands in as this conservative sphere cover (for two attachments, the one
+  // of the lower robot index, or the lower attachment index on one robot, uses its cover).
+  // Returns the cover's spheres (centre in the shape frame, radius) and its excess, the largest
+  // distance from a cover point to the exact shape.
   struct Cover {
     std::vector<Eigen::Vector4d> spheres;
     double excess = 0;

@@ -1,0 +1,366 @@
+// FK_CC_Multi (the paper's Alg. 1) over the compiled scene: per robot FK, self, environment;
+// then robot-robot pairs in the world frame. Early exit at the first colliding lane.
+#include "armada/collision/simd_checker.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "armada/collision/motion.hpp"
+#include "simd_compile.hpp"
+#include "simd_kernels.hpp"
+
+namespace armada {
+
+using collision::CompiledRobot;
+using collision::Frame;
+using collision::SphereBuffer;
+using simd::kAllLanes;
+using simd::kLanes;
+using simd::LaneBits;
+using simd::Vf;
+
+namespace {
+
+// Collects contacts for contacts(); absent on the fast paths.
+struct Report {
+  std::vector<Contact>* out;
+  bool all;
+  // Returns whether the caller should stop looking.
+  bool add(ContactKind kind, const std::string& a, const std::string& b) const {
+    out->push_back({kind, a, b});
+    return !all;
+  }
+};
+
+}  // namespace
+
+struct SimdChecker::Impl {
+  explicit Impl(const Scene& s) : scene(s) {}
+
+  const Scene& scene;
+  SceneVersions seen;
+  bool compiled = false;
+  std::vector<CompiledRobot> robots;
+  std::vector<std::vector<char>> pair_tables;  // [a * N + b], a < b
+  std::vector<SphereBuffer> local, world;
+  std::vector<Frame> frames;
+  std::vector<Vf> q;  // composite configuration batch, one Vf per joint
+  // (d): the other robots' world spheres for the last frozen configuration seen.
+  std::vector<double> frozen_q;
+  std::vector<char> frozen_ready;
+  std::vector<SphereBuffer> frozen_world;
+
+  int n() const { return static_cast<int>(robots.size()); }
+
+  void sync() {
+    const SceneVersions& v = scene.versions();
+    if (!compiled || v.attachments != seen.attachments || v.filters != seen.filters) {
+      rebuild();
+    } else {
+      for (int r = 0; r < n(); ++r)
+        if (v.bases[r] != seen.bases[r] || v.obstacles != seen.obstacles) {
+          // Only this robot's base-frame data depends on its base.
+          const auto& base = scene.robots()[r].base;
+          for (int row = 0; row < 3; ++row) {
+            for (int c = 0; c < 3; ++c) robots[r].base[row * 4 + c] = static_cast<float>(base.linear()(row, c));
+            robots[r].base[row * 4 + 3] = static_cast<float>(base.translation()[row]);
+          }
+          collision::cache_obstacles(scene, r, robots[r]);
+        }
+    }
+    if (v.bases != seen.bases || v.attachments != seen.attachments || v.filters != seen.filters)
+      std::fill(frozen_ready.begin(), frozen_ready.end(), 0);
+    seen = v;
+  }
+
+  void rebuild() {
+    const int count = scene.robot_count();
+    robots.clear();
+    size_t max_dof = 0;
+    for (int r = 0; r < count; ++r) {
+      robots.push_back(collision::compile_robot(scene, r));
+      collision::cache_obstacles(scene, r, robots.back());
+      max_dof = std::max(max_dof, robots.back().steps.size());
+    }
+    pair_tables.assign(count * count, {});
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b)
+        pair_tables[a * count + b] = collision::part_pair_table(scene, a, robots[a], b, robots[b]);
+    local.assign(count, {});
+    world.assign(count, {});
+    frozen_world.assign(count, {});
+    for (int r = 0; r < count; ++r) {
+      const size_t size = robots[r].sx.size() + robots[r].parts.size();
+      const size_t exact = robots[r].exact.size();
+      local[r].resize(size, exact);
+      world[r].resize(size, exact);
+      frozen_world[r].resize(size, exact);
+    }
+    frames.resize(max_dof + 1);
+    q.resize(scene.dof());
+    frozen_ready.assign(count, 0);
+    compiled = true;
+  }
+
+  // Lanes take configurations 0..count-1; spare lanes repeat the last one.
+  void load(const double* qs, size_t count, int stride, int first, int size) {
+    alignas(64) float lanes[kLanes];
+    for (int j = 0; j < size; ++j) {
+      for (int l = 0; l < kLanes; ++l)
+        lanes[l] = static_cast<float>(qs[std::min<size_t>(l, count - 1) * stride + j]);
+      q[first + j] = Vf::load(lanes);
+    }
+  }
+  void load_composite(const double* qs, size_t count) { load(qs, count, scene.dof(), 0, scene.dof()); }
+  void load_robot(int r, const double* qs, size_t count) {
+    load(qs, count, robots[r].dof, robots[r].offset, robots[r].dof);
+  }
+
+  void fk(int r) { collision::forward_kinematics(robots[r], &q[robots[r].offset], frames.data(), local[r]); }
+
+  bool self_collides(int r, const Report* rep) {
+    const CompiledRobot& cr = robots[r];
+    bool found = false;
+    for (const auto& [a, b] : cr.self_pairs)
+      if (collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
+        found = true;
+        if (!rep || rep->add(ContactKind::kSelf, cr.parts[a].name, cr.parts[b].name)) return true;
+      }
+    return found;
+  }
+
+  template <class Obstacle, class Test>
+  bool obstacles_collide(int r, const std::vector<Obstacle>& obs, const std::vector<int>& ids,
+                         Test test, const Report* rep, bool& found) {
+    const CompiledRobot& cr = robots[r];
+    for (size_t p = 0; p < cr.parts.size(); ++p)
+      for (size_t o = 0; o < obs.size(); ++o)
+        if (collision::part_obstacle_hit(cr, local[r], static_cast<int>(p), obs[o], test, kAllLanes)) {
+          found = true;
+          if (!rep || rep->add(ContactKind::kEnvironment, cr.parts[p].name,
+                               scene.obstacles()[ids[o]].name))
+            return true;
+        }
+    return false;
+  }
+
+  bool env_collides(int r, const Report* rep) {
+    const auto& c = robots[r].obstacles;
+    bool found = false;
+    auto sphere = [](const collision::SphereBatch& s, const collision::SphereObstacle& o) { return collision::sphere_vs(s, o); };
+    auto box = [](const collision::SphereBatch& s, const collision::BoxObstacle& o) { return collision::sphere_vs(s, o); };
+    auto cylinder = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) { return collision::sphere_vs_cylinder(s, o); };
+    auto capsule = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) { return collision::sphere_vs_capsule(s, o); };
+    return obstacles_collide(r, c.boxes, c.box_ids, box, rep, found) ||
+           obstacles_collide(r, c.spheres, c.sphere_ids, sphere, rep, found) ||
+           obstacles_collide(r, c.cylinders, c.cylinder_ids, cylinder, rep, found) ||
+           obstacles_collide(r, c.capsules, c.capsule_ids, capsule, rep, found) || found;
+  }
+
+  // Lanes in which robots a and b touch (world spheres in wa, wb).
+  LaneBits pair_hit(int a, const SphereBuffer& wa, int b, const SphereBuffer& wb, bool all_lanes,
+                    LaneBits active, const Report* rep) {
+    if (a > b) return pair_hit(b, wb, a, wa, all_lanes, active, rep);
+    const CompiledRobot &ra = robots[a], &rb = robots[b];
+    const std::vector<char>& table = pair_tables[a * n() + b];
+    LaneBits hit = 0;
+    for (size_t i = 0; i < ra.parts.size(); ++i)
+      for (size_t j = 0; j < rb.parts.size(); ++j) {
+        if (!table[i * rb.parts.size() + j]) continue;
+        const LaneBits h = collision::parts_hit(ra, wa, static_cast<int>(i), rb, wb,
+                                                static_cast<int>(j), all_lanes, active);
+        if (!h) continue;
+        hit |= h;
+        if (rep) {
+          if (rep->add(ContactKind::kRobot, ra.parts[i].name, rb.parts[j].name)) return hit;
+        } else if (!all_lanes || hit == active) {
+          return hit;
+        }
+      }
+    return hit;
+  }
+
+  // The full check of the loaded batch.
+  bool batch_collides(const Report* rep) {
+    bool found = false;
+    for (int r = 0; r < n(); ++r) {
+      fk(r);
+      if (self_collides(r, rep)) {
+        found = true;
+        if (!rep || !rep->all) return true;
+      }
+      if (env_collides(r, rep)) {
+        found = true;
+        if (!rep || !rep->all) return true;
+      }
+    }
+    for (int r = 0; r < n(); ++r) collision::to_world(robots[r], local[r], world[r]);
+    for (int a = 0; a < n(); ++a)
+      for (int b = a + 1; b < n(); ++b) {
+        if (!scene.robot_pair_enabled(a, b)) continue;
+        if (pair_hit(a, world[a], b, world[b], false, kAllLanes, rep)) {
+          found = true;
+          if (!rep || !rep->all) return true;
+        }
+      }
+    return found;
+  }
+
+  bool robot_collides(int r) {
+    fk(r);
+    return self_collides(r, nullptr) || env_collides(r, nullptr);
+  }
+
+  // Interpolated states of a -> b for `first..first+size` joints, rake order, lane by lane.
+  template <class Check>
+  bool motion(const double* a, const double* b, int first, int size, int states, Check collides) {
+    alignas(64) float t[kLanes];
+    for (int pass = 0; pass < rake_passes(states, kLanes); ++pass) {
+      for (int l = 0; l < kLanes; ++l)
+        t[l] = static_cast<float>(rake_state(pass, l, states, kLanes)) / static_cast<float>(states);
+      const Vf tv = Vf::load(t);
+      for (int j = 0; j < size; ++j) {
+        const float aj = static_cast<float>(a[j]);
+        q[first + j] = fma(tv, Vf(static_cast<float>(b[j]) - aj), Vf(aj));
+      }
+      if (collides()) return false;
+    }
+    return true;
+  }
+
+  void freeze_others(int robot, const double* others) {
+    if (frozen_q.size() != static_cast<size_t>(scene.dof())) frozen_q.assign(scene.dof(), 0.0);
+    for (int r = 0; r < n(); ++r) {
+      if (r == robot || !scene.robot_pair_enabled(robot, r)) continue;
+      const CompiledRobot& cr = robots[r];
+      const bool same = frozen_ready[r] &&
+                        std::equal(others + cr.offset, others + cr.offset + cr.dof, frozen_q.begin() + cr.offset);
+      if (same) continue;
+      std::copy(others + cr.offset, others + cr.offset + cr.dof, frozen_q.begin() + cr.offset);
+      load(others + cr.offset, 1, cr.dof, cr.offset, cr.dof);
+      fk(r);
+      collision::to_world(cr, local[r], frozen_world[r]);
+      frozen_ready[r] = 1;
+    }
+  }
+};
+
+SimdChecker::SimdChecker(Scene scene)
+    : CollisionChecker(std::move(scene)), impl_(std::make_unique<Impl>(this->scene())) {
+  impl_->sync();
+}
+
+SimdChecker::~SimdChecker() = default;
+
+bool SimdChecker::valid(const double* q) { return valid_batch(q, 1); }
+
+bool SimdChecker::valid_batch(const double* qs, std::size_t count) {
+  impl_->sync();
+  for (size_t i = 0; i < count; i += kLanes) {
+    impl_->load_composite(qs + i * scene().dof(), std::min<size_t>(kLanes, count - i));
+    if (impl_->batch_collides(nullptr)) return false;
+  }
+  return true;
+}
+
+bool SimdChecker::motion_valid(const double* a, const double* b) {
+  impl_->sync();
+  const int states = motion_state_count(scene(), a, b, resolution());
+  return impl_->motion(a, b, 0, scene().dof(), states, [&] { return impl_->batch_collides(nullptr); });
+}
+
+bool SimdChecker::robot_valid(int robot, const double* q) { return robot_valid_batch(robot, q, 1); }
+
+bool SimdChecker::robot_valid_batch(int robot, const double* qs, std::size_t count) {
+  impl_->sync();
+  const int dof = impl_->robots[robot].dof;
+  for (size_t i = 0; i < count; i += kLanes) {
+    impl_->load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
+    if (impl_->robot_collides(robot)) return false;
+  }
+  return true;
+}
+
+bool SimdChecker::robot_motion_valid(int robot, const double* a, const double* b) {
+  impl_->sync();
+  const auto& cr = impl_->robots[robot];
+  const int states = robot_motion_state_count(*scene().robots()[robot].model, a, b, resolution());
+  return impl_->motion(a, b, cr.offset, cr.dof, states, [&] { return impl_->robot_collides(robot); });
+}
+
+std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t count,
+                                               const std::vector<RobotPair>& pairs) {
+  impl_->sync();
+  std::vector<char> out(count * pairs.size(), 0);
+  std::vector<char> needed(impl_->n(), 0);
+  for (const auto& p : pairs) needed[p.a] = needed[p.b] = 1;
+  for (size_t i = 0; i < count; i += kLanes) {
+    const size_t lanes = std::min<size_t>(kLanes, count - i);
+    const LaneBits active = lanes == static_cast<size_t>(kLanes) ? kAllLanes : static_cast<LaneBits>((1u << lanes) - 1);
+    impl_->load_composite(qs + i * scene().dof(), lanes);
+    for (int r = 0; r < impl_->n(); ++r)
+      if (needed[r]) {
+        impl_->fk(r);
+        collision::to_world(impl_->robots[r], impl_->local[r], impl_->world[r]);
+      }
+    for (size_t p = 0; p < pairs.size(); ++p) {
+      const auto [a, b] = pairs[p];
+      if (a == b || !scene().robot_pair_enabled(a, b)) continue;
+      const LaneBits hit = impl_->pair_hit(a, impl_->world[a], b, impl_->world[b], true, active, nullptr);
+      for (size_t l = 0; l < lanes; ++l)
+        if (hit & (1u << l)) out[(i + l) * pairs.size() + p] = 1;
+    }
+  }
+  return out;
+}
+
+bool SimdChecker::robot_valid_against(int robot, const double* qs, std::size_t count,
+                                      const double* others, bool with_self_and_env) {
+  impl_->sync();
+  impl_->freeze_others(robot, others);
+  const int dof = impl_->robots[robot].dof;
+  for (size_t i = 0; i < count; i += kLanes) {
+    impl_->load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
+    impl_->fk(robot);
+    if (with_self_and_env && (impl_->self_collides(robot, nullptr) || impl_->env_collides(robot, nullptr)))
+      return false;
+    collision::to_world(impl_->robots[robot], impl_->local[robot], impl_->world[robot]);
+    for (int r = 0; r < impl_->n(); ++r) {
+      if (r == robot || !scene().robot_pair_enabled(robot, r)) continue;
+      if (impl_->pair_hit(robot, impl_->world[robot], r, impl_->frozen_world[r], false, kAllLanes, nullptr))
+        return false;
+    }
+  }
+  return true;
+}
+
+std::vector<Contact> SimdChecker::contacts(const double* q, bool all) {
+  impl_->sync();
+  std::vector<Contact> out;
+  const Report rep{&out, all};
+  impl_->load_composite(q, 1);
+  impl_->batch_collides(&rep);
+  return out;
+}
+
+std::vector<Eigen::Vector4d> SimdChecker::robot_spheres(int robot, const double* q) {
+  impl_->sync();
+  impl_->load_robot(robot, q, 1);
+  impl_->fk(robot);
+  const auto& cr = impl_->robots[robot];
+  collision::to_world(cr, impl_->local[robot], impl_->world[robot]);
+  std::vector<Eigen::Vector4d> out;
+  alignas(64) float x[kLanes], y[kLanes], z[kLanes];
+  for (const auto& part : cr.parts) {
+    if (part.link < 0) continue;
+    for (int s = part.first; s < part.first + part.count; ++s) {
+      impl_->world[robot].x[s].store(x);
+      impl_->world[robot].y[s].store(y);
+      impl_->world[robot].z[s].store(z);
+      out.emplace_back(x[0], y[0], z[0], cr.sr[s]);
+    }
+  }
+  return out;
+}
+
+}  // namespace armada

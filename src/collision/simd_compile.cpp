@@ -1,0 +1,203 @@
+#include "simd_compile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "armada/collision/simd_checker.hpp"
+
+namespace armada::collision {
+namespace {
+
+void to_rows(const Pose& p, float* m) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m[r * 4 + c] = static_cast<float>(p.linear()(r, c));
+    m[r * 4 + 3] = static_cast<float>(p.translation()[r]);
+  }
+}
+
+// Adds a part from sphere centres given in its FK frame; computes the enclosing sphere.
+void add_part(CompiledRobot& cr, Part part, const std::vector<Eigen::Vector4d>& spheres) {
+  part.first = static_cast<int>(cr.sx.size());
+  part.count = static_cast<int>(spheres.size());
+  Eigen::Vector3d lo = spheres[0].head<3>(), hi = lo;
+  for (const auto& s : spheres) {
+    lo = lo.cwiseMin(s.head<3>());
+    hi = hi.cwiseMax(s.head<3>());
+  }
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  double radius = 0;
+  for (const auto& s : spheres) {
+    radius = std::max(radius, (s.head<3>() - centre).norm() + s[3]);
+    cr.sx.push_back(static_cast<float>(s[0]));
+    cr.sy.push_back(static_cast<float>(s[1]));
+    cr.sz.push_back(static_cast<float>(s[2]));
+    cr.sr.push_back(static_cast<float>(s[3]));
+  }
+  // Float rounding of the centres must not let a sphere poke out of its bound.
+  radius = radius * (1 + 1e-6) + 1e-6;
+  part.bound[0] = static_cast<float>(centre.x());
+  part.bound[1] = static_cast<float>(centre.y());
+  part.bound[2] = static_cast<float>(centre.z());
+  part.bound[3] = static_cast<float>(radius);
+  cr.parts.push_back(std::move(part));
+}
+
+}  // namespace
+
+CompiledRobot compile_robot(const Scene& scene, int r) {
+  const SceneRobot& robot = scene.robots()[r];
+  const RobotModel& model = *robot.model;
+  CompiledRobot cr;
+  cr.dof = model.dof();
+  cr.offset = robot.offset;
+  to_rows(robot.base, cr.base);
+  for (const auto& st : model.steps) {
+    FkStepF f;
+    f.parent = st.parent_frame;
+    f.prismatic = st.type == JointType::kPrismatic;
+    to_rows(st.fixed, f.m);
+    cr.steps.push_back(f);
+  }
+  for (size_t l = 0; l < model.links.size(); ++l) {
+    const LinkInfo& link = model.links[l];
+    if (link.spheres.empty()) continue;
+    std::vector<Eigen::Vector4d> spheres;
+    for (const auto& s : link.spheres) spheres.emplace_back(s.center.x(), s.center.y(), s.center.z(), s.radius);
+    Part p;
+    p.name = robot.name + "/" + link.name;
+    p.frame = link.frame;
+    p.link = static_cast<int>(l);
+    add_part(cr, std::move(p), spheres);
+  }
+  const int link_parts = static_cast<int>(cr.parts.size());
+  for (size_t a = 0; a < scene.attachments().size(); ++a) {
+    const Attachment& att = scene.attachments()[a];
+    if (att.robot != r) continue;
+    const LinkInfo& link = model.links[model.link_index(att.link)];
+    const Pose frame_to_shape = link.frame_to_link * att.pose;
+    std::vector<Eigen::Vector4d> spheres;
+    for (const auto& s : SimdChecker::cover_shape(att.shape).spheres) {
+      const Eigen::Vector3d c = frame_to_shape * Eigen::Vector3d(s.head<3>());
+      spheres.emplace_back(c.x(), c.y(), c.z(), s[3]);
+    }
+    ExactShape e;
+    e.type = att.shape.type;
+    to_rows(frame_to_shape, e.m);
+    for (int k = 0; k < 3; ++k) e.half[k] = static_cast<float>(0.5 * att.shape.size[k]);
+    if (e.type == ShapeType::kCylinder || e.type == ShapeType::kCapsule)
+      e.half[2] = static_cast<float>(0.5 * att.shape.length);
+    e.r = static_cast<float>(att.shape.radius);
+    Part p;
+    p.name = "attachment:" + att.name;
+    p.frame = link.frame;
+    p.attachment = static_cast<int>(a);
+    p.exact = static_cast<int>(cr.exact.size());
+    cr.exact.push_back(e);
+    add_part(cr, std::move(p), spheres);
+  }
+
+  // Self pairs: link pairs the scene enables; attachments against every own part they may not
+  // touch (other attachments included).
+  for (int i = 0; i < static_cast<int>(cr.parts.size()); ++i)
+    for (int j = i + 1; j < static_cast<int>(cr.parts.size()); ++j) {
+      const Part &pi = cr.parts[i], &pj = cr.parts[j];
+      bool checked;
+      if (i < link_parts && j < link_parts)
+        checked = scene.link_pair_enabled(r, pi.link, r, pj.link);
+      else if (i < link_parts)
+        checked = !scene.attachment_may_touch(pj.attachment, pi.link);
+      else
+        checked = true;
+      if (checked) cr.self_pairs.emplace_back(i, j);
+    }
+
+  // Reach: a frame origin is at most the summed joint offsets (plus prismatic travel) away
+  // from the base; a part reaches its frame origin's distance plus its bound.
+  std::vector<double> origin_bound(model.steps.size() + 1, 0.0);
+  for (size_t j = 0; j < model.steps.size(); ++j) {
+    const auto& st = model.steps[j];
+    double travel = 0;
+    if (st.type == JointType::kPrismatic)
+      travel = std::max(std::abs(model.joints[j].lower), std::abs(model.joints[j].upper));
+    origin_bound[j + 1] = origin_bound[st.parent_frame] + st.fixed.translation().norm() + travel;
+  }
+  double reach = 0;
+  for (const Part& p : cr.parts) {
+    const double c = Eigen::Vector3d(p.bound[0], p.bound[1], p.bound[2]).norm();
+    reach = std::max(reach, origin_bound[p.frame] + c + p.bound[3]);
+  }
+  cr.reach = static_cast<float>(reach + 1e-3);
+  return cr;
+}
+
+void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
+  ObstacleCache cache;
+  const Pose to_base = scene.robots()[r].base.inverse();
+  for (size_t i = 0; i < scene.obstacles().size(); ++i) {
+    if (!scene.robot_obstacle_enabled(r, static_cast<int>(i))) continue;
+    const Obstacle& o = scene.obstacles()[i];
+    const Pose p = to_base * o.pose;
+    const Eigen::Vector3d c = p.translation();
+    const Eigen::Vector3d axis = p.linear().col(2);
+    double extent = 0;  // enclosing radius of the obstacle about its centre
+    switch (o.shape.type) {
+      case ShapeType::kSphere: extent = o.shape.radius; break;
+      case ShapeType::kBox: extent = 0.5 * o.shape.size.norm(); break;
+      case ShapeType::kCylinder:
+        extent = std::hypot(o.shape.radius, 0.5 * o.shape.length);
+        break;
+      case ShapeType::kCapsule: extent = o.shape.radius + 0.5 * o.shape.length; break;
+    }
+    if (c.norm() - extent > cr.reach) continue;  // out of this arm's reach: never collides
+    const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y()),
+                cz = static_cast<float>(c.z());
+    switch (o.shape.type) {
+      case ShapeType::kSphere:
+        cache.spheres.push_back({cx, cy, cz, static_cast<float>(o.shape.radius)});
+        cache.sphere_ids.push_back(static_cast<int>(i));
+        break;
+      case ShapeType::kBox: {
+        BoxObstacle b{};
+        b.cx = cx;
+        b.cy = cy;
+        b.cz = cz;
+        for (int k = 0; k < 3; ++k) {
+          for (int d = 0; d < 3; ++d) b.axes[k][d] = static_cast<float>(p.linear()(d, k));
+          b.half[k] = static_cast<float>(0.5 * o.shape.size[k]);
+        }
+        cache.boxes.push_back(b);
+        cache.box_ids.push_back(static_cast<int>(i));
+        break;
+      }
+      case ShapeType::kCylinder:
+      case ShapeType::kCapsule: {
+        const AxisObstacle a{cx, cy, cz,
+                             static_cast<float>(axis.x()), static_cast<float>(axis.y()),
+                             static_cast<float>(axis.z()), static_cast<float>(0.5 * o.shape.length),
+                             static_cast<float>(o.shape.radius)};
+        if (o.shape.type == ShapeType::kCylinder) {
+          cache.cylinders.push_back(a);
+          cache.cylinder_ids.push_back(static_cast<int>(i));
+        } else {
+          cache.capsules.push_back(a);
+          cache.capsule_ids.push_back(static_cast<int>(i));
+        }
+        break;
+      }
+    }
+  }
+  cr.obstacles = std::move(cache);
+}
+
+std::vector<char> part_pair_table(const Scene& scene, int a, const CompiledRobot& ra, int b,
+                                  const CompiledRobot& rb) {
+  std::vector<char> table(ra.parts.size() * rb.parts.size(), 1);
+  for (size_t i = 0; i < ra.parts.size(); ++i)
+    for (size_t j = 0; j < rb.parts.size(); ++j)
+      if (ra.parts[i].link >= 0 && rb.parts[j].link >= 0)
+        table[i * rb.parts.size() + j] =
+            scene.link_pair_enabled(a, ra.parts[i].link, b, rb.parts[j].link) ? 1 : 0;
+  return table;
+}
+
+}  // namespace armada::collision

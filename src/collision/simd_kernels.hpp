@@ -1,0 +1,187 @@
+#pragma once
+// Internal: the FK_CC_Multi kernels. Every function works on whole batches (one configuration
+// per lane); a "hit" is the mask of lanes in collision.
+#include <vector>
+
+#include "armada/simd/trig.hpp"
+#include "simd_robot.hpp"
+
+namespace armada::collision {
+
+// A rigid transform per lane: rotation row-major r[0..8], translation t[0..2].
+struct Frame {
+  Vf r[9];
+  Vf t[3];
+};
+
+// Forward kinematics of one robot: sphere centres and part bounds in the base frame.
+// q holds the robot's joints, one Vf per joint. frames needs dof + 1 entries.
+inline void forward_kinematics(const CompiledRobot& cr, const Vf* q, Frame* frames,
+                               SphereBuffer& out) {
+  Frame& base = frames[0];
+  for (int i = 0; i < 9; ++i) base.r[i] = Vf(i % 4 == 0 ? 1.0f : 0.0f);
+  for (int i = 0; i < 3; ++i) base.t[i] = Vf(0.0f);
+  for (size_t j = 0; j < cr.steps.size(); ++j) {
+    const FkStepF& st = cr.steps[j];
+    const Frame& p = frames[st.parent];
+    Frame& f = frames[j + 1];
+    const float* m = st.m;
+    for (int row = 0; row < 3; ++row) {
+      const Vf a = p.r[row * 3], b = p.r[row * 3 + 1], c = p.r[row * 3 + 2];
+      for (int col = 0; col < 3; ++col)
+        f.r[row * 3 + col] = fma(a, Vf(m[col]), fma(b, Vf(m[4 + col]), c * Vf(m[8 + col])));
+      f.t[row] = fma(a, Vf(m[3]), fma(b, Vf(m[7]), fma(c, Vf(m[11]), p.t[row])));
+    }
+    if (st.prismatic) {
+      for (int row = 0; row < 3; ++row) f.t[row] = fma(q[j], f.r[row * 3 + 2], f.t[row]);
+    } else {
+      const simd::SinCos sc = simd::sincos(q[j]);
+      for (int row = 0; row < 3; ++row) {
+        const Vf x = f.r[row * 3], y = f.r[row * 3 + 1];
+        f.r[row * 3] = fma(sc.cos, x, sc.sin * y);
+        f.r[row * 3 + 1] = fnma(sc.sin, x, sc.cos * y);
+      }
+    }
+  }
+  const size_t n = cr.sx.size();
+  for (const Part& part : cr.parts) {
+    const Frame& f = frames[part.frame];
+    auto place = [&](size_t out_index, float lx, float ly, float lz) {
+      const Vf px(lx), py(ly), pz(lz);
+      out.x[out_index] = fma(f.r[0], px, fma(f.r[1], py, fma(f.r[2], pz, f.t[0])));
+      out.y[out_index] = fma(f.r[3], px, fma(f.r[4], py, fma(f.r[5], pz, f.t[1])));
+      out.z[out_index] = fma(f.r[6], px, fma(f.r[7], py, fma(f.r[8], pz, f.t[2])));
+    };
+    for (int s = part.first; s < part.first + part.count; ++s) place(s, cr.sx[s], cr.sy[s], cr.sz[s]);
+    place(n + (&part - cr.parts.data()), part.bound[0], part.bound[1], part.bound[2]);
+    if (part.exact < 0) continue;
+    const float* m = cr.exact[part.exact].m;
+    ShapePose& sp = out.shapes[part.exact];
+    for (int row = 0; row < 3; ++row) {
+      const Vf a = f.r[row * 3], b = f.r[row * 3 + 1], c = f.r[row * 3 + 2];
+      sp.c[row] = fma(a, Vf(m[3]), fma(b, Vf(m[7]), fma(c, Vf(m[11]), f.t[row])));
+      for (int k = 0; k < 3; ++k)
+        sp.axes[k][row] = fma(a, Vf(m[k]), fma(b, Vf(m[4 + k]), c * Vf(m[8 + k])));
+    }
+  }
+}
+
+// Base frame -> world frame for robot-robot checks.
+inline void to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuffer& out) {
+  const float* m = cr.base;
+  for (size_t i = 0; i < in.x.size(); ++i) {
+    const Vf x = in.x[i], y = in.y[i], z = in.z[i];
+    out.x[i] = fma(Vf(m[0]), x, fma(Vf(m[1]), y, fma(Vf(m[2]), z, Vf(m[3]))));
+    out.y[i] = fma(Vf(m[4]), x, fma(Vf(m[5]), y, fma(Vf(m[6]), z, Vf(m[7]))));
+    out.z[i] = fma(Vf(m[8]), x, fma(Vf(m[9]), y, fma(Vf(m[10]), z, Vf(m[11]))));
+  }
+  for (size_t e = 0; e < in.shapes.size(); ++e) {
+    const ShapePose& a = in.shapes[e];
+    ShapePose& b = out.shapes[e];
+    for (int row = 0; row < 3; ++row) {
+      const Vf r0(m[row * 4]), r1(m[row * 4 + 1]), r2(m[row * 4 + 2]);
+      b.c[row] = fma(r0, a.c[0], fma(r1, a.c[1], fma(r2, a.c[2], Vf(m[row * 4 + 3]))));
+      for (int k = 0; k < 3; ++k) b.axes[k][row] = fma(r0, a.axes[k][0], fma(r1, a.axes[k][1], r2 * a.axes[k][2]));
+    }
+  }
+}
+
+inline SphereBatch sphere_at(const CompiledRobot& cr, const SphereBuffer& b, int s) {
+  return {b.x[s], b.y[s], b.z[s], Vf(cr.sr[s])};
+}
+inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b, int part) {
+  const size_t i = cr.sx.size() + part;
+  return {b.x[i], b.y[i], b.z[i], Vf(cr.parts[part].bound[3])};
+}
+
+// The spheres of part `pa` against a per-lane test; see parts_hit for the stopping rule.
+template <class Test>
+inline simd::LaneBits spheres_hit(const CompiledRobot& ra, const SphereBuffer& a, int pa,
+                                  const SphereBatch& bound_b, Test test, bool all_lanes,
+                                  simd::LaneBits active) {
+  const Part& part_a = ra.parts[pa];
+  Mask hit = simd::none_mask();
+  for (int i = part_a.first; i < part_a.first + part_a.count; ++i) {
+    const SphereBatch s = sphere_at(ra, a, i);
+    if (!any(sphere_sphere(s, bound_b.x, bound_b.y, bound_b.z, bound_b.r))) continue;
+    hit = hit | test(s);
+    const simd::LaneBits h = simd::bits(hit) & active;
+    if (h != 0 && (!all_lanes || h == active)) return h;
+  }
+  return simd::bits(hit) & active;
+}
+
+// The spheres of part `pa` against the exact shape of attachment part `pb`.
+inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuffer& a, int pa,
+                                       const CompiledRobot& rb, const SphereBuffer& b, int pb,
+                                       const SphereBatch& bound_b, bool all_lanes,
+                                       simd::LaneBits active) {
+  const ExactShape& e = rb.exact[rb.parts[pb].exact];
+  const ShapePose& p = b.shapes[rb.parts[pb].exact];
+  switch (e.type) {
+    case ShapeType::kSphere:
+      return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) {
+        return sphere_sphere(s, p.c[0], p.c[1], p.c[2], Vf(e.r));
+      }, all_lanes, active);
+    case ShapeType::kBox: {
+      BoxLanes box;
+      for (int i = 0; i < 3; ++i) {
+        box.c[i] = p.c[i];
+        box.half[i] = Vf(e.half[i]);
+        for (int d = 0; d < 3; ++d) box.axes[i][d] = p.axes[i][d];
+      }
+      return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_box(s, box); },
+                         all_lanes, active);
+    }
+    case ShapeType::kCylinder:
+    case ShapeType::kCapsule: {
+      const AxisLanes ax{{p.c[0], p.c[1], p.c[2]}, {p.axes[2][0], p.axes[2][1], p.axes[2][2]},
+                         Vf(e.half[2]), Vf(e.r)};
+      if (e.type == ShapeType::kCylinder)
+        return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_cylinder(s, ax); },
+                           all_lanes, active);
+      return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_capsule(s, ax); },
+                         all_lanes, active);
+    }
+  }
+  return 0;
+}
+
+// Lanes in which two parts touch. Stops as soon as any lane hits, unless `all_lanes`, in which
+// case it stops only once every lane in `active` hits. Link spheres meet an attachment's exact
+// shape; two attachments meet as one's sphere cover against the other's exact shape.
+inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, int pa,
+                                const CompiledRobot& rb, const SphereBuffer& b, int pb,
+                                bool all_lanes, simd::LaneBits active) {
+  const SphereBatch bound_b = bound_at(rb, b, pb);
+  const SphereBatch bound_a = bound_at(ra, a, pa);
+  if (!any(sphere_sphere(bound_a, bound_b.x, bound_b.y, bound_b.z, bound_b.r))) return 0;
+  if (rb.parts[pb].exact >= 0)
+    return spheres_vs_exact(ra, a, pa, rb, b, pb, bound_b, all_lanes, active);
+  if (ra.parts[pa].exact >= 0)
+    return spheres_vs_exact(rb, b, pb, ra, a, pa, bound_a, all_lanes, active);
+  const Part& part_b = rb.parts[pb];
+  return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) {
+    Mask hit = simd::none_mask();
+    for (int j = part_b.first; j < part_b.first + part_b.count; ++j)
+      hit = hit | sphere_sphere(s, b.x[j], b.y[j], b.z[j], Vf(rb.sr[j]));
+    return hit;
+  }, all_lanes, active);
+}
+
+// Lanes in which a part touches one obstacle of the cache.
+template <class Obstacle, class Test>
+inline simd::LaneBits part_obstacle_hit(const CompiledRobot& cr, const SphereBuffer& buf,
+                                        int part, const Obstacle& o, Test test,
+                                        simd::LaneBits active) {
+  if (!any(test(bound_at(cr, buf, part), o))) return 0;
+  const Part& p = cr.parts[part];
+  Mask hit = simd::none_mask();
+  for (int s = p.first; s < p.first + p.count; ++s) {
+    hit = hit | test(sphere_at(cr, buf, s), o);
+    if (simd::bits(hit) & active) break;
+  }
+  return simd::bits(hit) & active;
+}
+
+}  // namespace armada::collision

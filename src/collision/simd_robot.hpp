@@ -1,0 +1,79 @@
+#pragma once
+// Internal: one scene robot compiled for the SIMD kernels, and the per-robot working buffers.
+#include <string>
+#include <vector>
+
+#include "armada/collision/primitives.hpp"
+#include "armada/scene/scene.hpp"
+
+namespace armada::collision {
+
+// frame[j+1] = frame[parent] * m * Rz(q_j) (or Tz(q_j)); m is row-major 3x4.
+struct FkStepF {
+  int parent = 0;
+  bool prismatic = false;
+  float m[12];
+};
+
+// A rigid collision body: a model link with spheres, or an attached object's sphere cover.
+struct Part {
+  std::string name;  // "robot/link" or "attachment:NAME"
+  int frame = 0;
+  int first = 0, count = 0;  // its spheres
+  float bound[4];            // enclosing sphere in the frame: x, y, z, r
+  int link = -1;             // model link index, or -1 for an attachment
+  int attachment = -1;       // scene attachment index, or -1
+  int exact = -1;            // attachments: index of its exact shape
+};
+
+// An attached object's exact shape, posed in its part's FK frame. Robot spheres are tested
+// against it exactly; its sphere cover stands in only against obstacles and other attachments.
+struct ExactShape {
+  ShapeType type = ShapeType::kSphere;
+  float m[12];  // shape frame in the FK frame, row-major 3x4
+  float half[3];  // box half extents; cylinder/capsule half length in half[2]
+  float r = 0;
+};
+
+// The per-lane pose of an exact shape: centre and its three axes.
+struct ShapePose {
+  Vf c[3];
+  Vf axes[3][3];
+};
+
+// Obstacles of the environment in this robot's base frame, grouped by kind so that each loop
+// runs one test without a switch.
+struct ObstacleCache {
+  std::vector<SphereObstacle> spheres;
+  std::vector<BoxObstacle> boxes;
+  std::vector<AxisObstacle> cylinders, capsules;
+  // Scene obstacle index of each entry, for contact reports.
+  std::vector<int> sphere_ids, box_ids, cylinder_ids, capsule_ids;
+};
+
+struct CompiledRobot {
+  int dof = 0;
+  int offset = 0;  // in the composite configuration
+  std::vector<FkStepF> steps;
+  std::vector<float> sx, sy, sz, sr;  // sphere centres in their part's frame, radii
+  std::vector<Part> parts;
+  std::vector<ExactShape> exact;
+  std::vector<std::pair<int, int>> self_pairs;  // part indices
+  float reach = 0;                              // bound on |sphere point| in the base frame
+  float base[12];                               // base pose, row-major 3x4
+  ObstacleCache obstacles;
+};
+
+// Sphere centres of one robot for one batch, in SoA: spheres first, then part bounds.
+struct SphereBuffer {
+  std::vector<Vf> x, y, z;
+  std::vector<ShapePose> shapes;  // one per exact shape
+  void resize(size_t n, size_t exact) {
+    x.resize(n);
+    y.resize(n);
+    z.resize(n);
+    shapes.resize(exact);
+  }
+};
+
+}  // namespace armada::collision

@@ -1,0 +1,63 @@
+// Conservative sphere covers for attached objects: the union of the spheres contains the shape,
+// so the kernel never reports "free" where the exact shape would touch something.
+#include <algorithm>
+#include <cmath>
+
+#include "armada/collision/simd_checker.hpp"
+
+namespace armada {
+
+SimdChecker::Cover SimdChecker::cover_shape(const Shape& shape) {
+  Cover c;
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      c.spheres.emplace_back(0, 0, 0, shape.radius);
+      break;
+    case ShapeType::kCylinder: {
+      // Slabs of thickness s <= 2r, one sphere through each slab's rim circles. The cover
+      // sticks out most past the end faces, by rho - s/2; s = 2r balances that against the
+      // radial excess rho - r, giving at most (sqrt(2) - 1) r.
+      const double r = shape.radius, len = shape.length;
+      const int n = std::max(1, static_cast<int>(std::ceil(len / (2 * r) - 1e-9)));
+      const double s = len / n;
+      const double rho = std::sqrt(r * r + 0.25 * s * s);
+      for (int k = 0; k < n; ++k) c.spheres.emplace_back(0, 0, -0.5 * len + (k + 0.5) * s, rho);
+      c.excess = std::max(rho - 0.5 * s, rho - r);
+      break;
+    }
+    case ShapeType::kCapsule: {
+      // Spheres on the segment no more than r apart: excess rho - r <= 0.118 r.
+      const double r = shape.radius, len = shape.length;
+      const int n = std::max(1, static_cast<int>(std::ceil(len / r - 1e-9)));
+      const double s = len / n;
+      const double rho = std::sqrt(r * r + 0.25 * s * s);
+      for (int k = 0; k <= n; ++k) c.spheres.emplace_back(0, 0, -0.5 * len + k * s, rho);
+      c.excess = rho - r;
+      break;
+    }
+    case ShapeType::kBox: {
+      // Cubic-ish cells no larger than the thinnest extent (at least 1 cm), one sphere around
+      // each cell; a cover point is within a cell's half-diagonal of the box.
+      const Eigen::Vector3d size = shape.size;
+      const double cell = std::max(size.minCoeff(), 0.01);
+      Eigen::Vector3i n;
+      Eigen::Vector3d d;
+      for (int i = 0; i < 3; ++i) {
+        n[i] = std::max(1, static_cast<int>(std::ceil(size[i] / cell - 1e-9)));
+        d[i] = size[i] / n[i];
+      }
+      const double rho = 0.5 * d.norm();
+      for (int i = 0; i < n[0]; ++i)
+        for (int j = 0; j < n[1]; ++j)
+          for (int k = 0; k < n[2]; ++k)
+            c.spheres.emplace_back(-0.5 * size[0] + (i + 0.5) * d[0],
+                                   -0.5 * size[1] + (j + 0.5) * d[1],
+                                   -0.5 * size[2] + (k + 0.5) * d[2], rho);
+      c.excess = rho;
+      break;
+    }
+  }
+  return c;
+}
+
+}  // namespace armada
