@@ -41,7 +41,8 @@ struct SimdChecker::Impl {
   SceneVersions seen;
   bool compiled = false;
   std::vector<CompiledRobot> robots;
-  std::vector<std::vector<char>> pair_tables;  // [a * N + b], a < b
+  // Checked part pairs of robots a < b, at [a * N + b].
+  std::vector<std::vector<std::pair<int, int>>> part_pairs;
   std::vector<SphereBuffer> local, world;
   std::vector<Frame> frames;
   std::vector<Vf> q;  // composite configuration batch, one Vf per joint
@@ -82,10 +83,10 @@ struct SimdChecker::Impl {
       collision::cache_obstacles(scene, r, robots.back());
       max_dof = std::max(max_dof, robots.back().steps.size());
     }
-    pair_tables.assign(count * count, {});
+    part_pairs.assign(count * count, {});
     for (int a = 0; a < count; ++a)
       for (int b = a + 1; b < count; ++b)
-        pair_tables[a * count + b] = collision::part_pair_table(scene, a, robots[a], b, robots[b]);
+        part_pairs[a * count + b] = collision::checked_part_pairs(scene, a, robots[a], b, robots[b]);
     local.assign(count, {});
     world.assign(count, {});
     frozen_world.assign(count, {});
@@ -122,7 +123,8 @@ struct SimdChecker::Impl {
     const CompiledRobot& cr = robots[r];
     bool found = false;
     for (const auto& [a, b] : cr.self_pairs)
-      if (collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
+      if (bounds_touch(cr, local[r], a, cr, local[r], b) &&
+          collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
         found = true;
         if (!rep || rep->add(ContactKind::kSelf, cr.parts[a].name, cr.parts[b].name)) return true;
       }
@@ -133,14 +135,18 @@ struct SimdChecker::Impl {
   bool obstacles_collide(int r, const std::vector<Obstacle>& obs, const std::vector<int>& ids,
                          Test test, const Report* rep, bool& found) {
     const CompiledRobot& cr = robots[r];
-    for (size_t p = 0; p < cr.parts.size(); ++p)
-      for (size_t o = 0; o < obs.size(); ++o)
-        if (collision::part_obstacle_hit(cr, local[r], static_cast<int>(p), obs[o], test, kAllLanes)) {
-          found = true;
-          if (!rep || rep->add(ContactKind::kEnvironment, cr.parts[p].name,
-                               scene.obstacles()[ids[o]].name))
-            return true;
-        }
+    for (size_t p = 0; p < cr.parts.size(); ++p) {
+      const collision::SphereBatch bound = collision::bound_at(cr, local[r], static_cast<int>(p));
+      for (size_t o = 0; o < obs.size(); ++o) {
+        if (!any(test(bound, obs[o]))) continue;
+        if (!collision::part_obstacle_hit(cr, local[r], static_cast<int>(p), obs[o], test, kAllLanes))
+          continue;
+        found = true;
+        if (!rep || rep->add(ContactKind::kEnvironment, cr.parts[p].name,
+                             scene.obstacles()[ids[o]].name))
+          return true;
+      }
+    }
     return false;
   }
 
@@ -162,22 +168,27 @@ struct SimdChecker::Impl {
                     LaneBits active, const Report* rep) {
     if (a > b) return pair_hit(b, wb, a, wa, all_lanes, active, rep);
     const CompiledRobot &ra = robots[a], &rb = robots[b];
-    const std::vector<char>& table = pair_tables[a * n() + b];
     LaneBits hit = 0;
-    for (size_t i = 0; i < ra.parts.size(); ++i)
-      for (size_t j = 0; j < rb.parts.size(); ++j) {
-        if (!table[i * rb.parts.size() + j]) continue;
-        const LaneBits h = collision::parts_hit(ra, wa, static_cast<int>(i), rb, wb,
-                                                static_cast<int>(j), all_lanes, active);
-        if (!h) continue;
-        hit |= h;
-        if (rep) {
-          if (rep->add(ContactKind::kRobot, ra.parts[i].name, rb.parts[j].name)) return hit;
-        } else if (!all_lanes || hit == active) {
-          return hit;
-        }
+    for (const auto& [i, j] : part_pairs[a * n() + b]) {
+      // The bound test inline: most part pairs are far apart.
+      if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
+      const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
+      if (!h) continue;
+      hit |= h;
+      if (rep) {
+        if (rep->add(ContactKind::kRobot, ra.parts[i].name, rb.parts[j].name)) return hit;
+      } else if (!all_lanes || hit == active) {
+        return hit;
       }
+    }
     return hit;
+  }
+
+  static bool bounds_touch(const CompiledRobot& ra, const SphereBuffer& a, int pa,
+                           const CompiledRobot& rb, const SphereBuffer& b, int pb) {
+    const collision::SphereBatch ba = collision::bound_at(ra, a, pa);
+    const collision::SphereBatch bb = collision::bound_at(rb, b, pb);
+    return any(collision::sphere_sphere(ba, bb.x, bb.y, bb.z, bb.r));
   }
 
   // The full check of the loaded batch.

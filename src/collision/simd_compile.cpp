@@ -189,15 +189,17 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
   cr.obstacles = std::move(cache);
 }
 
-std::vector<char> part_pair_table(const Scene& scene, int a, const CompiledRobot& ra, int b,
-                                  const CompiledRobot& rb) {
-  std::vector<char> table(ra.parts.size() * rb.parts.size(), 1);
+std::vector<std::pair<int, int>> checked_part_pairs(const Scene& scene, int a,
+                                                    const CompiledRobot& ra, int b,
+                                                    const CompiledRobot& rb) {
+  std::vector<std::pair<int, int>> pairs;
   for (size_t i = 0; i < ra.parts.size(); ++i)
-    for (size_t j = 0; j < rb.parts.size(); ++j)
-      if (ra.parts[i].link >= 0 && rb.parts[j].link >= 0)
-        table[i * rb.parts.size() + j] =
-            scene.link_pair_enabled(a, ra.parts[i].link, b, rb.parts[j].link) ? 1 : 0;
-  return table;
+    for (size_t j = 0; j < rb.parts.size(); ++j) {
+      const int li = ra.parts[i].link, lj = rb.parts[j].link;
+      if (li < 0 || lj < 0 || scene.link_pair_enabled(a, li, b, lj))
+        pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+    }
+  return pairs;
 }
 
 }  // namespace armada::collision

@@ -9,8 +9,9 @@ namespace armada::collision {
 CompiledRobot compile_robot(const Scene& scene, int r);
 // (Re)build robot r's obstacle cache: enabled obstacles within reach, in its base frame.
 void cache_obstacles(const Scene& scene, int r, CompiledRobot& robot);
-// For robots a < b: which part pairs are checked, row-major [part of a][part of b].
-std::vector<char> part_pair_table(const Scene& scene, int a, const CompiledRobot& ra, int b,
-                                  const CompiledRobot& rb);
+// For robots a < b: the part pairs (part of a, part of b) that are checked.
+std::vector<std::pair<int, int>> checked_part_pairs(const Scene& scene, int a,
+                                                    const CompiledRobot& ra, int b,
+                                                    const CompiledRobot& rb);
 
 }  // namespace armada::collision

@@ -1,0 +1,122 @@
+// armada bench collision: our Table I. The same random samples are checked by the FCL baseline
+// and by the SIMD checker in one run; prints microseconds per check and the speedup.
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+#include "armada/baseline/fcl_checker.hpp"
+#include "armada/collision/simd_checker.hpp"
+#include "armada/common/error.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "cli.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: armada bench collision [--samples N] [--env A,B,..] [--csv FILE]\n"
+    "  Checks N random composite configurations (default 10000) and N random motions at\n"
+    "  0.1 rad resolution with the FCL baseline and with armada's SIMD checker.\n"
+    "  Default scenes: panda_two_rod, panda_four, panda_four_bins, panda_single.\n";
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<double> random_configs(const armada::Scene& scene, int count, std::mt19937_64& rng) {
+  std::vector<double> out;
+  out.reserve(static_cast<size_t>(count) * scene.dof());
+  for (int i = 0; i < count; ++i)
+    for (const auto& r : scene.robots())
+      for (const auto& j : r.model->joints)
+        out.push_back(std::uniform_real_distribution<double>(j.lower, j.upper)(rng));
+  return out;
+}
+
+struct Timing {
+  double us = 0;
+  int valid = 0;
+};
+
+// Runs `check(i)` for every sample; microseconds per call, after a short warm-up.
+template <class Check>
+Timing time_checks(int count, Check check) {
+  for (int i = 0; i < std::min(count, 100); ++i) check(i);
+  Timing t;
+  const auto start = Clock::now();
+  for (int i = 0; i < count; ++i) t.valid += check(i) ? 1 : 0;
+  t.us = std::chrono::duration<double, std::micro>(Clock::now() - start).count() / count;
+  return t;
+}
+
+struct Row {
+  std::string scene, check;
+  Timing fcl, ours;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  armada::cli::Args args(argc, argv, "bench collision", {"--samples", "--env", "--csv"}, {});
+  if (args.help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const int samples = static_cast<int>(args.integer("--samples", 10000));
+  const auto scenes =
+      armada::cli::split(args.get("--env", "panda_two_rod,panda_four,panda_four_bins,panda_single"), ',');
+  std::vector<Row> rows;
+  try {
+    for (const auto& name : scenes) {
+      const armada::Scene scene = armada::load_scene(name);
+      armada::SimdChecker ours(scene);
+      armada::FclChecker fcl(scene);
+      std::mt19937_64 rng(7);
+      const int dof = scene.dof();
+      const auto configs = random_configs(scene, samples, rng);
+      const auto ends = random_configs(scene, samples, rng);
+      const double* q = configs.data();
+      const double* e = ends.data();
+      std::cerr << "bench collision: " << scene.name() << " (" << samples << " samples)...\n";
+
+      Row single{scene.name(), "single", {}, {}};
+      single.fcl = time_checks(samples, [&](int i) { return fcl.valid(q + i * dof); });
+      single.ours = time_checks(samples, [&](int i) { return ours.valid(q + i * dof); });
+      rows.push_back(single);
+
+      // Eight different configurations per call (one SIMD batch for us).
+      const int batches = samples / 8;
+      Row batch{scene.name(), "batch8", {}, {}};
+      batch.fcl = time_checks(batches, [&](int i) { return fcl.valid_batch(q + 8 * i * dof, 8); });
+      batch.ours = time_checks(batches, [&](int i) { return ours.valid_batch(q + 8 * i * dof, 8); });
+      rows.push_back(batch);
+
+      Row motion{scene.name(), "motion", {}, {}};
+      motion.fcl = time_checks(samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); });
+      motion.ours = time_checks(samples, [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
+      rows.push_back(motion);
+    }
+  } catch (const armada::Error& err) {
+    args.fail(err.what());
+  }
+
+  std::cout << "\nCollision checking, microseconds per call (" << samples
+            << " random samples, same samples for both; resolution 0.1 rad)\n";
+  std::cout << std::left << std::setw(18) << "scene" << std::setw(8) << "check" << std::right
+            << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
+            << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours" << "\n";
+  for (const auto& r : rows)
+    std::cout << std::left << std::setw(18) << r.scene << std::setw(8) << r.check << std::right
+              << std::fixed << std::setprecision(3) << std::setw(12) << r.fcl.us << std::setw(12)
+              << r.ours.us << std::setprecision(1) << std::setw(9) << r.fcl.us / r.ours.us << "x"
+              << std::setw(11) << r.fcl.valid << std::setw(12) << r.ours.valid << "\n";
+  if (args.has("--csv")) {
+    std::ofstream csv(args.get("--csv"));
+    if (!csv) args.fail(args.get("--csv") + ": cannot write");
+    csv << "scene,check,fcl_us,ours_us,speedup,valid_fcl,valid_ours,samples\n";
+    for (const auto& r : rows)
+      csv << r.scene << "," << r.check << "," << r.fcl.us << "," << r.ours.us << ","
+          << r.fcl.us / r.ours.us << "," << r.fcl.valid << "," << r.ours.valid << "," << samples
+          << "\n";
+  }
+  return 0;
+}
