@@ -8,6 +8,7 @@
 #include "armada/collision/motion.hpp"
 #include "simd_compile.hpp"
 #include "simd_kernels.hpp"
+#include "single_kernels.hpp"
 
 namespace armada {
 
@@ -46,6 +47,13 @@ struct SimdChecker::Impl {
   std::vector<SphereBuffer> local, world;
   std::vector<Frame> frames;
   std::vector<Vf> q;  // composite configuration batch, one Vf per joint
+  // Single configurations: spheres in lanes (single_kernels.hpp), when every robot has at
+  // most 64 parts (the partner bit masks).
+  bool single_ok = false;
+  std::vector<collision::SingleLayout> layouts;
+  std::vector<collision::SingleBuffer> single_base, single_world;
+  std::vector<std::vector<std::uint64_t>> single_partners;  // [a * N + b], a < b
+  std::vector<float> single_frames, single_q;
   // (d): the other robots' world spheres for the last frozen configuration seen.
   std::vector<double> frozen_q;
   std::vector<char> frozen_ready;
@@ -99,6 +107,23 @@ struct SimdChecker::Impl {
     }
     frames.resize(max_dof + 1);
     q.resize(scene.dof());
+    single_ok = std::all_of(robots.begin(), robots.end(),
+                            [](const CompiledRobot& r) { return r.parts.size() <= 64; });
+    layouts.assign(count, {});
+    single_base.assign(count, {});
+    single_world.assign(count, {});
+    for (int r = 0; r < count; ++r) {
+      layouts[r].build(robots[r]);
+      single_base[r].resize(robots[r].sx.size(), robots[r].parts.size(), robots[r].exact.size());
+      single_world[r] = single_base[r];
+    }
+    single_partners.assign(count * count, {});
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b) {
+        auto& bits = single_partners[a * count + b];
+        bits.assign(robots[a].parts.size(), 0);
+        for (const auto& [i, j] : part_pairs[a * count + b]) bits[i] |= std::uint64_t{1} << j;
+      }
     frozen_ready.assign(count, 0);
     compiled = true;
   }
@@ -217,6 +242,33 @@ struct SimdChecker::Impl {
     return found;
   }
 
+  void single_fk(int r, const double* q) {
+    const CompiledRobot& cr = robots[r];
+    single_q.assign(q, q + cr.dof);
+    collision::single_frames(cr, single_q.data(), single_frames);
+    collision::single_place(cr, layouts[r], single_frames, single_base[r]);
+  }
+
+  bool single_robot_collides(int r, const double* q) {
+    single_fk(r, q);
+    return collision::single_self_collides(robots[r], layouts[r], single_base[r]) ||
+           collision::single_env_collides(robots[r], layouts[r], single_base[r]);
+  }
+
+  // The full check of one composite configuration, same order as batch_collides.
+  bool single_collides(const double* q) {
+    for (int r = 0; r < n(); ++r)
+      if (single_robot_collides(r, q + robots[r].offset)) return true;
+    for (int r = 0; r < n(); ++r) collision::single_to_world(robots[r], single_base[r], single_world[r]);
+    for (int a = 0; a < n(); ++a)
+      for (int b = a + 1; b < n(); ++b)
+        if (scene.robot_pair_enabled(a, b) &&
+            collision::single_pair_collides(robots[a], layouts[a], single_world[a], robots[b],
+                                            layouts[b], single_world[b], single_partners[a * n() + b]))
+          return true;
+    return false;
+  }
+
   bool robot_collides(int r) {
     fk(r);
     return self_collides(r, nullptr) || env_collides(r, nullptr);
@@ -263,7 +315,11 @@ SimdChecker::SimdChecker(Scene scene)
 
 SimdChecker::~SimdChecker() = default;
 
-bool SimdChecker::valid(const double* q) { return valid_batch(q, 1); }
+bool SimdChecker::valid(const double* q) {
+  impl_->sync();
+  if (impl_->single_ok) return !impl_->single_collides(q);
+  return valid_batch(q, 1);
+}
 
 bool SimdChecker::valid_batch(const double* qs, std::size_t count) {
   impl_->sync();
@@ -280,7 +336,11 @@ bool SimdChecker::motion_valid(const double* a, const double* b) {
   return impl_->motion(a, b, 0, scene().dof(), states, [&] { return impl_->batch_collides(nullptr); });
 }
 
-bool SimdChecker::robot_valid(int robot, const double* q) { return robot_valid_batch(robot, q, 1); }
+bool SimdChecker::robot_valid(int robot, const double* q) {
+  impl_->sync();
+  if (impl_->single_ok) return !impl_->single_robot_collides(robot, q);
+  return robot_valid_batch(robot, q, 1);
+}
 
 bool SimdChecker::robot_valid_batch(int robot, const double* qs, std::size_t count) {
   impl_->sync();

@@ -61,6 +61,11 @@ inline AxisLanes lanes(const AxisObstacle& o) {
   return {{Vf(o.cx), Vf(o.cy), Vf(o.cz)}, {Vf(o.ax), Vf(o.ay), Vf(o.az)}, Vf(o.half_length), Vf(o.r)};
 }
 
+// Broadcast once, outside the loops that test many spheres against one obstacle.
+inline BoxLanes lanes_of(const BoxObstacle& b) { return lanes(b); }
+inline AxisLanes lanes_of(const AxisObstacle& o) { return lanes(o); }
+inline const SphereObstacle& lanes_of(const SphereObstacle& o) { return o; }
+
 inline Mask sphere_sphere(const SphereBatch& s, Vf x, Vf y, Vf z, Vf r) {
   const Vf d2 = fma(s.x - x, s.x - x, fma(s.y - y, s.y - y, squared(s.z - z)));
   return d2 <= squared(s.r + r);

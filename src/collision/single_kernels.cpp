@@ -1,0 +1,237 @@
+#include "single_kernels.hpp"
+
+#include <algorithm>
+
+namespace armada::collision {
+namespace {
+
+using simd::kLanes;
+
+constexpr float kFar = SingleBuffer::kFar;
+
+// Lanes 0..n-1 on, the rest off.
+inline Mask first_lanes(int n) {
+  alignas(64) static const float iota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  return Vf::load(iota) < Vf(static_cast<float>(n));
+}
+
+inline SphereBatch load_spheres(const SingleBuffer& b, const SingleLayout& l, int at) {
+  return {Vf::load(&b.x[at]), Vf::load(&b.y[at]), Vf::load(&b.z[at]), Vf::load(&l.r[at])};
+}
+
+// An exact attached shape, posed by 12 floats, tested against sphere lanes.
+Mask sphere_vs_exact(const SphereBatch& s, const ExactShape& e, const float* m) {
+  switch (e.type) {
+    case ShapeType::kSphere:
+      return sphere_sphere(s, Vf(m[3]), Vf(m[7]), Vf(m[11]), Vf(e.r));
+    case ShapeType::kBox: {
+      BoxLanes box;
+      for (int i = 0; i < 3; ++i) {
+        box.c[i] = Vf(m[i * 4 + 3]);
+        box.half[i] = Vf(e.half[i]);
+        for (int d = 0; d < 3; ++d) box.axes[i][d] = Vf(m[d * 4 + i]);
+      }
+      return sphere_vs_box(s, box);
+    }
+    case ShapeType::kCylinder:
+    case ShapeType::kCapsule: {
+      const AxisLanes ax{{Vf(m[3]), Vf(m[7]), Vf(m[11])}, {Vf(m[2]), Vf(m[6]), Vf(m[10])},
+                         Vf(e.half[2]), Vf(e.r)};
+      return e.type == ShapeType::kCylinder ? sphere_vs_cylinder(s, ax) : sphere_vs_capsule(s, ax);
+    }
+  }
+  return simd::none_mask();
+}
+
+// The spheres of part pa (in lanes) against the exact shape of attachment part pb.
+bool spheres_vs_exact(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
+                      int pa, const CompiledRobot& rb, const SingleBuffer& b, int pb) {
+  const Part& part = ra.parts[pa];
+  const int e = rb.parts[pb].exact;
+  for (int g = 0; g < part.count; g += kLanes) {
+    const Mask hit = sphere_vs_exact(load_spheres(a, la, part.first + g), rb.exact[e], &b.shapes[e * 12]);
+    if (any(hit & first_lanes(part.count - g))) return true;
+  }
+  return false;
+}
+
+bool parts_touch(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a, int pa,
+                 const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b, int pb) {
+  if (rb.parts[pb].exact >= 0) return spheres_vs_exact(ra, la, a, pa, rb, b, pb);
+  if (ra.parts[pa].exact >= 0) return spheres_vs_exact(rb, lb, b, pb, ra, a, pa);
+  // The part with fewer spheres is broadcast, the other in lanes.
+  const bool swap = ra.parts[pa].count > rb.parts[pb].count;
+  const Part& one = swap ? rb.parts[pb] : ra.parts[pa];
+  const Part& many = swap ? ra.parts[pa] : rb.parts[pb];
+  const SingleBuffer& ob = swap ? b : a;
+  const SingleBuffer& mb = swap ? a : b;
+  const SingleLayout& ol = swap ? lb : la;
+  const SingleLayout& ml = swap ? la : lb;
+  for (int s = one.first; s < one.first + one.count; ++s) {
+    const Vf x(ob.x[s]), y(ob.y[s]), z(ob.z[s]), r(ol.r[s]);
+    for (int g = 0; g < many.count; g += kLanes) {
+      const Mask hit = sphere_sphere(load_spheres(mb, ml, many.first + g), x, y, z, r);
+      if (any(hit & first_lanes(many.count - g))) return true;
+    }
+  }
+  return false;
+}
+
+// Part bounds of `b` touching part i's bound, as bits over b's parts, within `partners`.
+std::uint64_t touching_bounds(const SingleBuffer& a, const SingleLayout& la, int i,
+                              const CompiledRobot& rb, const SingleLayout& lb,
+                              const SingleBuffer& b, std::uint64_t partners) {
+  std::uint64_t bits = 0;
+  const Vf x(a.bx[i]), y(a.by[i]), z(a.bz[i]), r(la.br[i]);
+  const int parts = static_cast<int>(rb.parts.size());
+  for (int g = 0; g < parts; g += kLanes) {
+    if (!(partners >> g)) break;
+    const SphereBatch bounds{Vf::load(&b.bx[g]), Vf::load(&b.by[g]), Vf::load(&b.bz[g]),
+                             Vf::load(&lb.br[g])};
+    bits |= static_cast<std::uint64_t>(simd::bits(sphere_sphere(bounds, x, y, z, r))) << g;
+  }
+  return bits & partners;
+}
+
+bool parts_collide(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
+                   const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
+                   const std::vector<std::uint64_t>& partners) {
+  for (size_t i = 0; i < ra.parts.size(); ++i) {
+    if (!partners[i]) continue;
+    std::uint64_t bits = touching_bounds(a, la, static_cast<int>(i), rb, lb, b, partners[i]);
+    while (bits) {
+      const int j = __builtin_ctzll(bits);
+      bits &= bits - 1;
+      if (parts_touch(ra, la, a, static_cast<int>(i), rb, lb, b, j)) return true;
+    }
+  }
+  return false;
+}
+
+void compose(const float* p, const float* m, float* out) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c)
+      out[r * 4 + c] = p[r * 4] * m[c] + p[r * 4 + 1] * m[4 + c] + p[r * 4 + 2] * m[8 + c];
+    out[r * 4 + 3] += p[r * 4 + 3];
+  }
+}
+
+}  // namespace
+
+void SingleLayout::build(const CompiledRobot& cr) {
+  const size_t n = cr.sx.size();
+  lx.assign(n + kLanes, kFar);
+  ly.assign(n + kLanes, kFar);
+  lz.assign(n + kLanes, kFar);
+  r.assign(n + kLanes, 0.0f);
+  std::copy(cr.sx.begin(), cr.sx.end(), lx.begin());
+  std::copy(cr.sy.begin(), cr.sy.end(), ly.begin());
+  std::copy(cr.sz.begin(), cr.sz.end(), lz.begin());
+  std::copy(cr.sr.begin(), cr.sr.end(), r.begin());
+  br.assign(cr.parts.size() + kLanes, 0.0f);
+  for (size_t p = 0; p < cr.parts.size(); ++p) br[p] = cr.parts[p].bound[3];
+  self_partners.assign(cr.parts.size(), 0);
+  for (const auto& [i, j] : cr.self_pairs) self_partners[i] |= std::uint64_t{1} << j;
+}
+
+void single_frames(const CompiledRobot& cr, const float* q, std::vector<float>& frames) {
+  const int dof = cr.dof;
+  alignas(64) float s[kLanes], c[kLanes], lanes[kLanes];
+  frames.resize(12 * (dof + 1));
+  float* f = frames.data();
+  std::fill(f, f + 12, 0.0f);
+  f[0] = f[5] = f[10] = 1.0f;
+  for (int j0 = 0; j0 < dof; j0 += kLanes) {
+    // Sine and cosine of up to eight joints in one go.
+    for (int l = 0; l < kLanes; ++l) lanes[l] = j0 + l < dof ? q[j0 + l] : 0.0f;
+    const simd::SinCos sc = simd::sincos(Vf::load(lanes));
+    sc.sin.store(s);
+    sc.cos.store(c);
+    for (int j = j0; j < std::min(dof, j0 + kLanes); ++j) {
+      const FkStepF& st = cr.steps[j];
+      float* out = f + 12 * (j + 1);
+      compose(f + 12 * st.parent, st.m, out);
+      if (st.prismatic) {
+        for (int r = 0; r < 3; ++r) out[r * 4 + 3] += q[j] * out[r * 4 + 2];
+      } else {
+        const float sn = s[j - j0], cs = c[j - j0];
+        for (int r = 0; r < 3; ++r) {
+          const float x = out[r * 4], y = out[r * 4 + 1];
+          out[r * 4] = cs * x + sn * y;
+          out[r * 4 + 1] = cs * y - sn * x;
+        }
+      }
+    }
+  }
+}
+
+void single_place(const CompiledRobot& cr, const SingleLayout& layout,
+                  const std::vector<float>& frames, SingleBuffer& out) {
+  // Parts in ascending order: a group's overhang into the next part is rewritten by it, and
+  // the last one's lands in the far-away padding, computed from far-away local centres.
+  for (size_t p = 0; p < cr.parts.size(); ++p) {
+    const Part& part = cr.parts[p];
+    const float* m = &frames[12 * part.frame];
+    for (int g = 0; g < part.count; g += kLanes) {
+      const int at = part.first + g;
+      const Vf lx = Vf::load(&layout.lx[at]), ly = Vf::load(&layout.ly[at]), lz = Vf::load(&layout.lz[at]);
+      fma(Vf(m[0]), lx, fma(Vf(m[1]), ly, fma(Vf(m[2]), lz, Vf(m[3])))).store(&out.x[at]);
+      fma(Vf(m[4]), lx, fma(Vf(m[5]), ly, fma(Vf(m[6]), lz, Vf(m[7])))).store(&out.y[at]);
+      fma(Vf(m[8]), lx, fma(Vf(m[9]), ly, fma(Vf(m[10]), lz, Vf(m[11])))).store(&out.z[at]);
+    }
+    const float* c = part.bound;
+    out.bx[p] = m[0] * c[0] + m[1] * c[1] + m[2] * c[2] + m[3];
+    out.by[p] = m[4] * c[0] + m[5] * c[1] + m[6] * c[2] + m[7];
+    out.bz[p] = m[8] * c[0] + m[9] * c[1] + m[10] * c[2] + m[11];
+    if (part.exact >= 0) compose(m, cr.exact[part.exact].m, &out.shapes[12 * part.exact]);
+  }
+}
+
+void single_to_world(const CompiledRobot& cr, const SingleBuffer& in, SingleBuffer& out) {
+  const float* m = cr.base;
+  auto transform = [&](const std::vector<float>& x, const std::vector<float>& y,
+                       const std::vector<float>& z, std::vector<float>& ox, std::vector<float>& oy,
+                       std::vector<float>& oz) {
+    for (size_t g = 0; g + kLanes <= x.size(); g += kLanes) {
+      const Vf vx = Vf::load(&x[g]), vy = Vf::load(&y[g]), vz = Vf::load(&z[g]);
+      fma(Vf(m[0]), vx, fma(Vf(m[1]), vy, fma(Vf(m[2]), vz, Vf(m[3])))).store(&ox[g]);
+      fma(Vf(m[4]), vx, fma(Vf(m[5]), vy, fma(Vf(m[6]), vz, Vf(m[7])))).store(&oy[g]);
+      fma(Vf(m[8]), vx, fma(Vf(m[9]), vy, fma(Vf(m[10]), vz, Vf(m[11])))).store(&oz[g]);
+    }
+  };
+  transform(in.x, in.y, in.z, out.x, out.y, out.z);
+  transform(in.bx, in.by, in.bz, out.bx, out.by, out.bz);
+  for (size_t e = 0; e < cr.exact.size(); ++e) compose(m, &in.shapes[12 * e], &out.shapes[12 * e]);
+}
+
+bool single_self_collides(const CompiledRobot& cr, const SingleLayout& layout,
+                          const SingleBuffer& b) {
+  return parts_collide(cr, layout, b, cr, layout, b, layout.self_partners);
+}
+
+bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
+                         const SingleBuffer& b) {
+  const ObstacleCache& c = cr.obstacles;
+  const int n = static_cast<int>(cr.sx.size());
+  // Every sphere of the robot, eight at a time; the padding lies far away.
+  auto against = [&](const auto& list, auto test) {
+    for (const auto& o : list) {
+      const auto shape = lanes_of(o);
+      for (int g = 0; g < n; g += kLanes)
+        if (any(test(load_spheres(b, layout, g), shape))) return true;
+    }
+    return false;
+  };
+  return against(c.boxes, [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }) ||
+         against(c.spheres, [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); }) ||
+         against(c.cylinders, [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); }) ||
+         against(c.capsules, [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
+}
+
+bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
+                          const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
+                          const std::vector<std::uint64_t>& partners) {
+  return parts_collide(ra, la, a, rb, lb, b, partners);
+}
+
+}  // namespace armada::collision
