@@ -1,0 +1,558 @@
+// FCL baseline. Everything scene-dependent (collision objects, broadphase trees, filter tables)
+// is built once and refreshed only when the scene's version counters move; a query only sets
+// transforms, refits the robot trees and lets FCL's broadphase and narrowphase do the rest.
+#include "armada/baseline/fcl_checker.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <exception>
+#include <limits>
+#include <tuple>
+
+#include "armada/collision/motion.hpp"
+
+namespace armada {
+namespace {
+
+using Manager = fcl::DynamicAABBTreeCollisionManagerd;
+using Object = fcl::CollisionObjectd;
+
+constexpr int kRakeLanes = 8;  // same visiting order as the 8-lane SIMD checker
+// Distance traversal prunes node pairs whose AABB distance is not below the running minimum;
+// keeping that bound positive keeps overlapping AABBs (possible penetrations) in the search.
+constexpr double kPruneFloor = 1e-9;
+
+// Exact FCL shapes. Shape::length is FCL's lz for both: a cylinder's full height, a capsule's
+// segment between its cap centres (as the SIMD kernels read it too).
+std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s) {
+  switch (s.type) {
+    case ShapeType::kBox:
+      return std::make_shared<fcl::Boxd>(s.size);
+    case ShapeType::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+    case ShapeType::kCapsule:
+      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
+    case ShapeType::kSphere:
+      break;
+  }
+  return std::make_shared<fcl::Sphered>(s.radius);
+}
+
+// What a collision object stands for; FCL hands it back through the object's user data.
+struct Part {
+  enum Kind { kLink = 0, kAttachment = 1, kObstacle = 2 };
+  Kind kind = kLink;
+  int robot = -1;  // owner of a link or attachment
+  int index = 0;   // link index in its model, scene attachment index or scene obstacle index
+  int slot = -1;   // a link's index in the filter tables
+  std::string name;
+};
+
+const Part& part_of(const Object* o) {
+  return *static_cast<const Part*>(o->getUserData());
+}
+
+// Contacts name the robot side first, lower robot index first, links before attachments.
+auto report_rank(const Part& p) {
+  return std::make_tuple(p.kind == Part::kObstacle, p.robot, static_cast<int>(p.kind), p.index);
+}
+
+ContactKind contact_kind(const Part& a, const Part& b) {
+  if (a.kind == Part::kObstacle || b.kind == Part::kObstacle) return ContactKind::kEnvironment;
+  return a.robot == b.robot ? ContactKind::kSelf : ContactKind::kRobot;
+}
+
+// A sphere moves with an FK frame. Its object keeps the identity rotation: FCL bounds a
+// rotated object by the sphere around its local AABB, which would inflate every sphere's box.
+struct SphereBody {
+  std::unique_ptr<Object> object;
+  int frame = 0;
+  Eigen::Vector3d centre;
+};
+
+struct AttachedBody {
+  std::unique_ptr<Object> object;
+  int frame = 0;
+  Pose local;  // frame -> attached shape
+  Part part;
+};
+
+struct RobotBodies {
+  std::vector<Part> links;  // one per model link, pointed to by the sphere objects
+  std::vector<SphereBody> spheres;
+  std::vector<AttachedBody> attached;
+  Manager manager;  // spheres and attachments
+};
+
+// The scene's filters flattened into tables, so the broadphase callback never searches lists.
+struct Filters {
+  int slots = 0;                       // links over all robots
+  std::vector<char> link_pair;         // slot * slots + slot: pair checked
+  std::vector<char> robot_obstacle;    // robot * obstacle_count + obstacle: pair checked
+  std::vector<char> attachment_touch;  // attachment * slots + slot: own link it may touch
+  int obstacle_count = 0;
+};
+
+// One question asked of the broadphase; the callbacks' user data.
+struct Probe {
+  const Filters* filters = nullptr;
+  fcl::CollisionRequestd* request = nullptr;
+  fcl::CollisionResultd* result = nullptr;
+  std::vector<Contact>* out = nullptr;  // contacts wanted
+  bool all = false;                     // keep going after the first contact
+  bool hit = false;
+  double min_distance = std::numeric_limits<double>::infinity();
+  bool done() const { return hit && !all; }
+};
+
+// The project's filter semantics (shared with the SIMD and reference checkers).
+bool pair_checked(const Filters& f, const Part& a, const Part& b) {
+  if (a.kind == Part::kObstacle || b.kind == Part::kObstacle) {
+    const Part& body = a.kind == Part::kObstacle ? b : a;
+    const Part& obstacle = a.kind == Part::kObstacle ? a : b;
+    // A robot's attachments share its obstacle filter.
+    return f.robot_obstacle[body.robot * f.obstacle_count + obstacle.index];
+  }
+  if (a.kind == Part::kLink && b.kind == Part::kLink) return f.link_pair[a.slot * f.slots + b.slot];
+  // Attachments meet other robots' parts and each other without exemption.
+  if (a.robot != b.robot || a.kind == b.kind) return true;
+  const Part& held = a.kind == Part::kAttachment ? a : b;
+  const Part& link = a.kind == Part::kAttachment ? b : a;
+  return !f.attachment_touch[held.index * f.slots + link.slot];
+}
+
+bool in_contact(Probe& p, Object* o1, Object* o2) {
+  p.result->clear();
+  try {
+    return fcl::collide(o1, o2, *p.request, *p.result) > 0;
+  } catch (const std::exception&) {
+    return true;  // a reference checker must not wave through a pair it could not decide
+  }
+}
+
+void record(const Part& a, const Part& b, std::vector<Contact>& out) {
+  const bool swap = report_rank(b) < report_rank(a);
+  Contact c{contact_kind(a, b), swap ? b.name : a.name, swap ? a.name : b.name};
+  const auto same = [&](const Contact& o) {
+    return o.kind == c.kind && o.first == c.first && o.second == c.second;
+  };
+  if (std::none_of(out.begin(), out.end(), same)) out.push_back(std::move(c));
+}
+
+bool on_collision(Object* o1, Object* o2, void* data) {
+  Probe& p = *static_cast<Probe*>(data);
+  const Part& a = part_of(o1);
+  const Part& b = part_of(o2);
+  if (!pair_checked(*p.filters, a, b) || !in_contact(p, o1, o2)) return false;
+  p.hit = true;
+  if (p.out) record(a, b, *p.out);
+  return !p.all;
+}
+
+// Signed: minus the penetration depth when in contact.
+double signed_distance(Object* o1, Object* o2) {
+  try {
+    fcl::CollisionRequestd creq(1, true);
+    fcl::CollisionResultd cres;
+    if (fcl::collide(o1, o2, creq, cres) > 0)
+      return std::min(0.0, -cres.getContact(0).penetration_depth);
+    fcl::DistanceRequestd dreq;
+    fcl::DistanceResultd dres;
+    return fcl::distance(o1, o2, dreq, dres);
+  } catch (const std::exception&) {
+    return 0;  // undecided counts as contact, as in in_contact()
+  }
+}
+
+bool on_distance(Object* o1, Object* o2, void* data, double& dist) {
+  Probe& p = *static_cast<Probe*>(data);
+  if (!pair_checked(*p.filters, part_of(o1), part_of(o2))) return false;
+  p.min_distance = std::min(p.min_distance, signed_distance(o1, o2));
+  dist = std::max(p.min_distance, kPruneFloor);
+  return false;
+}
+
+void rebuild_manager(RobotBodies& rb) {
+  rb.manager.clear();
+  std::vector<Object*> objects;
+  for (auto& s : rb.spheres) objects.push_back(s.object.get());
+  for (auto& a : rb.attached) objects.push_back(a.object.get());
+  rb.manager.registerObjects(objects);
+  rb.manager.setup();
+}
+
+}  // namespace
+
+struct FclChecker::Impl {
+  explicit Impl(const Scene& s) : scene(s) {}
+
+  const Scene& scene;
+  std::vector<std::unique_ptr<RobotBodies>> robots;
+  std::vector<const RobotModel*> models;  // the layout the robot bodies were built for
+  std::vector<int> slot_offset;           // first filter slot of each robot
+  std::vector<Part> obstacle_parts;
+  std::vector<std::unique_ptr<Object>> obstacle_objects;
+  Manager env;
+  Filters filters;
+  SceneVersions seen;
+  bool built = false;
+  fcl::CollisionRequestd request;  // defaults: one contact, no contact points
+  fcl::CollisionResultd result;    // reused so its contact buffer keeps its capacity
+  std::vector<double> state;       // interpolated configuration
+  int rake_n = 0;
+  std::vector<int> rake;
+
+  void sync();
+  void build_robots();
+  void build_attachments();
+  void build_obstacles();
+  void build_filters();
+  bool layout_changed() const;
+
+  Probe probe(std::vector<Contact>* out = nullptr, bool all = false) {
+    Probe p;
+    p.filters = &filters;
+    p.request = &request;
+    p.result = &result;
+    p.out = out;
+    p.all = all;
+    return p;
+  }
+  void place(int robot, const double* q);
+  void check_robot(int robot, Probe& p);
+  void check_pair(int a, int b, Probe& p);
+  void check_composite(const double* q, Probe& p);
+  bool composite_free(const double* q) {
+    Probe p = probe();
+    check_composite(q, p);
+    return !p.hit;
+  }
+  bool robot_free(int robot, const double* q) {
+    place(robot, q);
+    Probe p = probe();
+    check_robot(robot, p);
+    return !p.hit;
+  }
+  const std::vector<int>& rake_for(int n) {
+    if (n != rake_n) {
+      rake = rake_order(n, kRakeLanes);
+      rake_n = n;
+    }
+    return rake;
+  }
+  const double* interpolate(const double* a, const double* b, int s, int n, int dof) {
+    const double t = static_cast<double>(s) / n;
+    for (int j = 0; j < dof; ++j) state[j] = s == n ? b[j] : a[j] + t * (b[j] - a[j]);
+    return state.data();
+  }
+};
+
+bool FclChecker::Impl::layout_changed() const {
+  if (!built || robots.size() != scene.robots().size()) return true;
+  for (size_t r = 0; r < robots.size(); ++r)
+    if (models[r] != scene.robots()[r].model.get()) return true;
+  return false;
+}
+
+// Bases are not cached: every query places the robots from the scene's current base poses.
+void FclChecker::Impl::sync() {
+  const SceneVersions& v = scene.versions();
+  const bool layout = layout_changed();
+  size_t held = 0;
+  for (const auto& rb : robots) held += rb->attached.size();
+  const bool attachments =
+      layout || v.attachments != seen.attachments || held != scene.attachments().size();
+  const bool obstacles = layout || v.obstacles != seen.obstacles ||
+                         obstacle_objects.size() != scene.obstacles().size();
+  if (layout) build_robots();
+  if (attachments) build_attachments();
+  if (obstacles) build_obstacles();
+  if (attachments || obstacles || v.filters != seen.filters) build_filters();
+  seen = v;
+  built = true;
+}
+
+void FclChecker::Impl::build_robots() {
+  robots.clear();
+  models.clear();
+  slot_offset.clear();
+  int slots = 0;
+  for (int r = 0; r < scene.robot_count(); ++r) {
+    const SceneRobot& sr = scene.robots()[r];
+    const RobotModel& model = *sr.model;
+    auto rb = std::make_unique<RobotBodies>();
+    rb->links.resize(model.links.size());
+    for (size_t l = 0; l < model.links.size(); ++l) {
+      Part& part = rb->links[l];
+      part.kind = Part::kLink;
+      part.robot = r;
+      part.index = static_cast<int>(l);
+      part.slot = slots + static_cast<int>(l);
+      part.name = sr.name + "/" + model.links[l].name;
+      for (const Sphere& s : model.links[l].spheres) {
+        SphereBody body;
+        body.object = std::make_unique<Object>(std::make_shared<fcl::Sphered>(s.radius));
+        body.object->setUserData(&part);
+        body.frame = model.links[l].frame;
+        body.centre = s.center;
+        rb->spheres.push_back(std::move(body));
+      }
+    }
+    models.push_back(sr.model.get());
+    slot_offset.push_back(slots);
+    slots += static_cast<int>(model.links.size());
+    robots.push_back(std::move(rb));
+  }
+  filters.slots = slots;
+  state.assign(scene.dof(), 0.0);
+}
+
+void FclChecker::Impl::build_attachments() {
+  for (auto& rb : robots) {
+    rb->manager.clear();  // it holds raw pointers to the objects about to go
+    rb->attached.clear();
+  }
+  const auto& attachments = scene.attachments();
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    const Attachment& a = attachments[i];
+    const RobotModel& model = *scene.robots()[a.robot].model;
+    const int link = model.link_index(a.link);
+    AttachedBody body;
+    body.object = std::make_unique<Object>(make_geometry(a.shape));
+    body.frame = model.links[link].frame;
+    body.local = model.links[link].frame_to_link * a.pose;
+    body.part.kind = Part::kAttachment;
+    body.part.robot = a.robot;
+    body.part.index = static_cast<int>(i);
+    body.part.name = "attachment:" + a.name;
+    robots[a.robot]->attached.push_back(std::move(body));
+  }
+  // User data last: the vectors above may have moved the parts while growing.
+  for (auto& rb : robots) {
+    for (auto& body : rb->attached) body.object->setUserData(&body.part);
+    rebuild_manager(*rb);
+  }
+}
+
+void FclChecker::Impl::build_obstacles() {
+  env.clear();
+  obstacle_objects.clear();
+  const auto& obstacles = scene.obstacles();
+  obstacle_parts.assign(obstacles.size(), Part());
+  std::vector<Object*> objects;
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    Part& part = obstacle_parts[i];
+    part.kind = Part::kObstacle;
+    part.index = static_cast<int>(i);
+    part.name = obstacles[i].name;
+    obstacle_objects.push_back(
+        std::make_unique<Object>(make_geometry(obstacles[i].shape), obstacles[i].pose));
+    obstacle_objects.back()->setUserData(&part);
+    objects.push_back(obstacle_objects.back().get());
+  }
+  env.registerObjects(objects);
+  env.setup();
+}
+
+void FclChecker::Impl::build_filters() {
+  const int n = filters.slots;
+  const int robot_count = scene.robot_count();
+  const auto link_count = [&](int r) {
+    return static_cast<int>(scene.robots()[r].model->links.size());
+  };
+  filters.link_pair.assign(static_cast<size_t>(n) * n, 0);
+  for (int ra = 0; ra < robot_count; ++ra)
+    for (int la = 0; la < link_count(ra); ++la)
+      for (int rb = 0; rb < robot_count; ++rb)
+        for (int lb = 0; lb < link_count(rb); ++lb)
+          if (ra != rb || la != lb)
+            filters.link_pair[(slot_offset[ra] + la) * n + slot_offset[rb] + lb] =
+                scene.link_pair_enabled(ra, la, rb, lb);
+
+  filters.obstacle_count = static_cast<int>(scene.obstacles().size());
+  filters.robot_obstacle.assign(static_cast<size_t>(robot_count) * filters.obstacle_count, 0);
+  for (int r = 0; r < robot_count; ++r)
+    for (int o = 0; o < filters.obstacle_count; ++o)
+      filters.robot_obstacle[r * filters.obstacle_count + o] = scene.robot_obstacle_enabled(r, o);
+
+  const auto& attachments = scene.attachments();
+  filters.attachment_touch.assign(attachments.size() * n, 0);
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    const int r = attachments[i].robot;
+    for (int l = 0; l < link_count(r); ++l)
+      filters.attachment_touch[i * n + slot_offset[r] + l] =
+          scene.attachment_may_touch(static_cast<int>(i), l);
+  }
+}
+
+void FclChecker::Impl::place(int robot, const double* q) {
+  const SceneRobot& sr = scene.robots()[robot];
+  RobotBodies& rb = *robots[robot];
+  std::vector<Pose> frames = sr.model->frame_poses(q);
+  for (Pose& f : frames) f = sr.base * f;
+  for (SphereBody& s : rb.spheres) {
+    s.object->setTranslation(frames[s.frame] * s.centre);
+    s.object->computeAABB();
+  }
+  for (AttachedBody& a : rb.attached) {
+    a.object->setTransform(frames[a.frame] * a.local);
+    a.object->computeAABB();
+  }
+  rb.manager.update();
+}
+
+void FclChecker::Impl::check_robot(int robot, Probe& p) {
+  Manager& m = robots[robot]->manager;
+  m.collide(&p, on_collision);
+  if (!p.done()) m.collide(&env, &p, on_collision);
+}
+
+void FclChecker::Impl::check_pair(int a, int b, Probe& p) {
+  if (!scene.robot_pair_enabled(a, b)) return;
+  robots[a]->manager.collide(&robots[b]->manager, &p, on_collision);
+}
+
+// Alg. 1's order: per robot FK, self, environment; then the robot pairs.
+void FclChecker::Impl::check_composite(const double* q, Probe& p) {
+  const int n = scene.robot_count();
+  for (int r = 0; r < n; ++r) {
+    place(r, q + scene.robots()[r].offset);
+    check_robot(r, p);
+    if (p.done()) return;
+  }
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      check_pair(a, b, p);
+      if (p.done()) return;
+    }
+}
+
+FclChecker::FclChecker(Scene scene)
+    : CollisionChecker(std::move(scene)), impl_(std::make_unique<Impl>(this->scene())) {
+  impl_->sync();
+}
+
+FclChecker::~FclChecker() = default;
+
+bool FclChecker::valid(const double* q) {
+  impl_->sync();
+  return impl_->composite_free(q);
+}
+
+bool FclChecker::valid_batch(const double* qs, std::size_t count) {
+  impl_->sync();
+  const int dof = scene().dof();
+  for (std::size_t c = 0; c < count; ++c)
+    if (!impl_->composite_free(qs + c * dof)) return false;
+  return true;
+}
+
+bool FclChecker::motion_valid(const double* a, const double* b) {
+  impl_->sync();
+  const int n = motion_state_count(scene(), a, b, resolution());
+  for (int s : impl_->rake_for(n))
+    if (!impl_->composite_free(impl_->interpolate(a, b, s, n, scene().dof()))) return false;
+  return true;
+}
+
+bool FclChecker::robot_valid(int robot, const double* q) {
+  if (robot < 0 || robot >= scene().robot_count()) return false;
+  impl_->sync();
+  return impl_->robot_free(robot, q);
+}
+
+bool FclChecker::robot_valid_batch(int robot, const double* qs, std::size_t count) {
+  if (robot < 0 || robot >= scene().robot_count()) return false;
+  impl_->sync();
+  const int dof = scene().robots()[robot].model->dof();
+  for (std::size_t c = 0; c < count; ++c)
+    if (!impl_->robot_free(robot, qs + c * dof)) return false;
+  return true;
+}
+
+bool FclChecker::robot_motion_valid(int robot, const double* a, const double* b) {
+  if (robot < 0 || robot >= scene().robot_count()) return false;
+  impl_->sync();
+  const RobotModel& model = *scene().robots()[robot].model;
+  const int n = robot_motion_state_count(model, a, b, resolution());
+  for (int s : impl_->rake_for(n))
+    if (!impl_->robot_free(robot, impl_->interpolate(a, b, s, n, model.dof()))) return false;
+  return true;
+}
+
+std::vector<char> FclChecker::colliding_pairs(const double* qs, std::size_t count,
+                                              const std::vector<RobotPair>& pairs) {
+  impl_->sync();
+  const int n = scene().robot_count();
+  const auto usable = [n](const RobotPair& p) {
+    return p.a >= 0 && p.a < n && p.b >= 0 && p.b < n && p.a != p.b;
+  };
+  std::vector<char> used(n, 0);
+  for (const RobotPair& p : pairs)
+    if (usable(p)) used[p.a] = used[p.b] = 1;
+  std::vector<char> out(count * pairs.size(), 0);
+  for (std::size_t c = 0; c < count; ++c) {
+    const double* q = qs + c * scene().dof();
+    for (int r = 0; r < n; ++r)
+      if (used[r]) impl_->place(r, q + scene().robots()[r].offset);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if (!usable(pairs[k])) continue;
+      Probe p = impl_->probe();
+      impl_->check_pair(pairs[k].a, pairs[k].b, p);
+      out[c * pairs.size() + k] = p.hit;
+    }
+  }
+  return out;
+}
+
+bool FclChecker::robot_valid_against(int robot, const double* qs, std::size_t count,
+                                     const double* others, bool with_self_and_env) {
+  const int n = scene().robot_count();
+  if (robot < 0 || robot >= n) return false;
+  impl_->sync();
+  for (int k = 0; k < n; ++k)
+    if (scene().robot_pair_enabled(robot, k)) impl_->place(k, others + scene().robots()[k].offset);
+  const int dof = scene().robots()[robot].model->dof();
+  for (std::size_t c = 0; c < count; ++c) {
+    impl_->place(robot, qs + c * dof);
+    Probe p = impl_->probe();
+    if (with_self_and_env) impl_->check_robot(robot, p);
+    for (int k = 0; k < n && !p.hit; ++k) impl_->check_pair(robot, k, p);
+    if (p.hit) return false;
+  }
+  return true;
+}
+
+std::vector<Contact> FclChecker::contacts(const double* q, bool all) {
+  impl_->sync();
+  std::vector<Contact> out;
+  Probe p = impl_->probe(&out, all);
+  impl_->check_composite(q, p);
+  return out;
+}
+
+double FclChecker::clearance(const double* q) {
+  impl_->sync();
+  Impl& im = *impl_;
+  Probe p = im.probe();
+  const int n = scene().robot_count();
+  for (int r = 0; r < n; ++r) {
+    im.place(r, q + scene().robots()[r].offset);
+    im.robots[r]->manager.distance(&p, on_distance);
+    im.robots[r]->manager.distance(&im.env, &p, on_distance);
+  }
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (scene().robot_pair_enabled(a, b))
+        im.robots[a]->manager.distance(&im.robots[b]->manager, &p, on_distance);
+  return p.min_distance;
+}
+
+}  // namespace armada
