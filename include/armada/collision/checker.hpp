@@ -45,6 +45,9 @@ class CollisionChecker {
   double resolution() const { return resolution_; }
   void set_resolution(double r) { resolution_ = r; }
 
+  // Batch queries are true only when every configuration is; they stop at the first failure.
+  // Filters: a disabled robot-obstacle pair also exempts that robot's attachments; attachments on
+  // one robot are always checked against each other.
   // (a) Full check (self, environment, robot-robot, attachments) of composite configurations.
   virtual bool valid(const double* q) = 0;
   virtual bool valid_batch(const double* qs, std::size_t count) = 0;

@@ -11,6 +11,8 @@ class SimdChecker final : public CollisionChecker {
  public:
   explicit SimdChecker(Scene scene);
   ~SimdChecker() override;
+  using CollisionChecker::motion_valid;
+  using CollisionChecker::valid;
 
   bool valid(const double* q) override;
   bool valid_batch(const double* qs, std::size_t count) override;

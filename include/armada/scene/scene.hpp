@@ -19,7 +19,7 @@ struct Shape {
   ShapeType type = ShapeType::kSphere;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents
   double radius = 0;                               // sphere, cylinder, capsule
-  double length = 0;                               // cylinder, capsule: along local z
+  double length = 0;  // cylinder: height; capsule: between the cap centres; along local z
 };
 
 struct Obstacle {
