@@ -149,20 +149,29 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
     throw Error(urdf_path, "XML", std::string("malformed: ") + doc.ErrorStr());
   // urdfdom rejects geometry it cannot parse with a console message only; check first so the
   // user learns which link is wrong.
-  if (const auto* robot = doc.FirstChildElement("robot")) {
-    for (const auto* link = robot->FirstChildElement("link"); link;
-         link = link->NextSiblingElement("link"))
-      for (const auto* c = link->FirstChildElement("collision"); c;
-           c = c->NextSiblingElement("collision")) {
-        const auto* g = c->FirstChildElement("geometry");
-        const auto* shape = g ? g->FirstChildElement() : nullptr;
-        if (!shape || std::string(shape->Name()) != "sphere")
-          throw Error(urdf_path,
-                      std::string("link '") + link->Attribute("name") + "' <collision>",
-                      "only sphere collision geometry is supported");
-      }
-  } else {
-    throw Error(urdf_path, "<robot>", "missing root element");
+  const auto* robot = doc.FirstChildElement("robot");
+  if (!robot) throw Error(urdf_path, "<robot>", "missing root element");
+  auto name_of = [](const tinyxml2::XMLElement* e) {
+    const char* n = e->Attribute("name");
+    return std::string(n ? n : "(unnamed)");
+  };
+  for (const auto* link = robot->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link"))
+    for (const auto* c = link->FirstChildElement("collision"); c;
+         c = c->NextSiblingElement("collision")) {
+      const auto* g = c->FirstChildElement("geometry");
+      const auto* shape = g ? g->FirstChildElement() : nullptr;
+      if (!shape || std::string(shape->Name()) != "sphere")
+        throw Error(urdf_path, "link '" + name_of(link) + "' <collision>",
+                    "only sphere collision geometry is supported");
+    }
+  for (const auto* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const char* type = joint->Attribute("type");
+    const std::string t = type ? type : "";
+    if ((t == "revolute" || t == "prismatic") && !joint->FirstChildElement("limit"))
+      throw Error(urdf_path, "joint '" + name_of(joint) + "' <limit>",
+                  "missing (required for " + t + " joints)");
   }
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
   if (!urdf || !urdf->getRoot())

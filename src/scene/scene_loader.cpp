@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -207,6 +208,8 @@ std::vector<NamedPose> load_poses(const std::string& name_or_path, const Scene& 
       const std::string n = rd.text(ro[i], "robot_order[" + std::to_string(i) + "]");
       const int idx = scene.robot_index(n);
       if (idx < 0) rd.fail("robot_order[" + std::to_string(i) + "]", "unknown robot '" + n + "'");
+      if (std::find(order.begin(), order.end(), idx) != order.end())
+        rd.fail("robot_order[" + std::to_string(i) + "]", "robot '" + n + "' named twice");
       order.push_back(idx);
     }
   } else {
