@@ -67,7 +67,13 @@ bool parts_touch(const CompiledRobot& ra, const SingleLayout& la, const SingleBu
   const SingleBuffer& mb = swap ? a : b;
   const SingleLayout& ol = swap ? lb : la;
   const SingleLayout& ml = swap ? la : lb;
+  const int many_part = static_cast<int>(&many - (swap ? ra.parts.data() : rb.parts.data()));
+  const float mx = mb.bx[many_part], my = mb.by[many_part], mz = mb.bz[many_part];
+  const float mr = ml.br[many_part];
   for (int s = one.first; s < one.first + one.count; ++s) {
+    // Skip spheres that miss the other part's bound altogether.
+    const float dx = ob.x[s] - mx, dy = ob.y[s] - my, dz = ob.z[s] - mz, reach = ol.r[s] + mr;
+    if (dx * dx + dy * dy + dz * dz > reach * reach) continue;
     const Vf x(ob.x[s]), y(ob.y[s]), z(ob.z[s]), r(ol.r[s]);
     for (int g = 0; g < many.count; g += kLanes) {
       const Mask hit = sphere_sphere(load_spheres(mb, ml, many.first + g), x, y, z, r);
@@ -108,11 +114,17 @@ bool parts_collide(const CompiledRobot& ra, const SingleLayout& la, const Single
   return false;
 }
 
+// out = p * m for row-major 3x4 rigid transforms; one 4-float row of m per SSE register.
 void compose(const float* p, const float* m, float* out) {
+  const __m128 m0 = _mm_loadu_ps(m), m1 = _mm_loadu_ps(m + 4), m2 = _mm_loadu_ps(m + 8);
+  const __m128 translation_only = _mm_castsi128_ps(_mm_set_epi32(-1, 0, 0, 0));
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c)
-      out[r * 4 + c] = p[r * 4] * m[c] + p[r * 4 + 1] * m[4 + c] + p[r * 4 + 2] * m[8 + c];
-    out[r * 4 + 3] += p[r * 4 + 3];
+    const float* row = p + 4 * r;
+    __m128 acc = _mm_and_ps(_mm_set1_ps(row[3]), translation_only);
+    acc = _mm_fmadd_ps(_mm_set1_ps(row[0]), m0, acc);
+    acc = _mm_fmadd_ps(_mm_set1_ps(row[1]), m1, acc);
+    acc = _mm_fmadd_ps(_mm_set1_ps(row[2]), m2, acc);
+    _mm_storeu_ps(out + 4 * r, acc);
   }
 }
 
@@ -212,13 +224,24 @@ bool single_self_collides(const CompiledRobot& cr, const SingleLayout& layout,
 bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
                          const SingleBuffer& b) {
   const ObstacleCache& c = cr.obstacles;
-  const int n = static_cast<int>(cr.sx.size());
-  // Every sphere of the robot, eight at a time; the padding lies far away.
+  const int parts = static_cast<int>(cr.parts.size());
+  // Per obstacle: all part bounds in lanes first, then the spheres of the parts that touch.
   auto against = [&](const auto& list, auto test) {
     for (const auto& o : list) {
       const auto shape = lanes_of(o);
-      for (int g = 0; g < n; g += kLanes)
-        if (any(test(load_spheres(b, layout, g), shape))) return true;
+      for (int g = 0; g < parts; g += kLanes) {
+        const SphereBatch bounds{Vf::load(&b.bx[g]), Vf::load(&b.by[g]), Vf::load(&b.bz[g]),
+                                 Vf::load(&layout.br[g])};
+        simd::LaneBits bits = simd::bits(test(bounds, shape));
+        while (bits) {
+          const Part& part = cr.parts[g + __builtin_ctz(bits)];
+          bits &= bits - 1;
+          for (int k = 0; k < part.count; k += kLanes)
+            if (any(test(load_spheres(b, layout, part.first + k), shape) &
+                    first_lanes(part.count - k)))
+              return true;
+        }
+      }
     }
     return false;
   };
