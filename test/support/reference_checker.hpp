@@ -1,0 +1,91 @@
+#pragma once
+// An independent, scalar, double-precision collision checker for tests: the yardstick the SIMD
+// checker (and the FCL baseline) are held against.
+//
+// Independent of the code under test where it matters: forward kinematics is done straight from
+// the URDF with urdfdom (joint origin * rotation about the joint axis, fixed joints included),
+// not through RobotModel's folded steps, and every sphere-versus-primitive test is an exact
+// signed distance in double. What it shares with the others is the specification: the Scene's
+// filters, motion_state_count / rake_order for edges, RobotModel's joint and link order (to
+// index configurations and to list spheres in the same order), and the attachments' sphere
+// cover (SimdChecker::cover_shape).
+//
+// Semantics (touching counts as collision, i.e. a pair collides when its signed distance <= 0):
+//   self      link-link pairs of one robot with Scene::link_pair_enabled; an attachment against
+//             its own robot's links unless Scene::attachment_may_touch; two attachments of the
+//             same robot.
+//   env       robot link spheres and attachments against every obstacle with
+//             Scene::robot_obstacle_enabled.
+//   robot     two robots with Scene::robot_pair_enabled: link-link pairs with
+//             Scene::link_pair_enabled, attachments against the other's links and attachments.
+// Attachments (as SimdChecker documents): link spheres are tested against an attachment's exact
+// shape; against obstacles an attachment is its sphere cover; of two attachments, the one of
+// the lower robot index (or the lower attachment index on one robot) is its cover, tested
+// against the other's exact shape. Only those last two kinds of pair can differ from an
+// exact-shape backend, by at most cover_excess().
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "armada/collision/checker.hpp"
+
+namespace armada::test {
+
+class ReferenceChecker final : public CollisionChecker {
+ public:
+  explicit ReferenceChecker(Scene scene);
+  ~ReferenceChecker() override;
+
+  bool valid(const double* q) override;
+  bool valid_batch(const double* qs, std::size_t count) override;
+  bool motion_valid(const double* a, const double* b) override;
+  bool robot_valid(int robot, const double* q) override;
+  bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
+  bool robot_motion_valid(int robot, const double* a, const double* b) override;
+  std::vector<char> colliding_pairs(const double* qs, std::size_t count,
+                                    const std::vector<RobotPair>& pairs) override;
+  bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
+                           bool with_self_and_env) override;
+  std::vector<Contact> contacts(const double* q, bool all) override;
+  using CollisionChecker::motion_valid;
+  using CollisionChecker::valid;
+
+  // Minimum signed distance over every pair the full check (a) tests: negative = penetration,
+  // <= 0 = collision. +infinity when there is no pair at all.
+  double signed_clearance(const double* q);
+  // The same over a chosen subset: self and environment of the robots in `self_env` (robot
+  // configurations taken from the composite q) and the robot-robot pairs in `pairs` (skipped
+  // when the scene disables them).
+  double query_clearance(const double* q, const std::vector<int>& self_env,
+                         const std::vector<RobotPair>& pairs);
+  // Every pair the full check tests whose signed distance is <= margin, with that distance
+  // (contacts(q, true) is near_contacts(q, 0) without the distances).
+  struct ContactDistance {
+    Contact contact;
+    double distance = 0;
+  };
+  std::vector<ContactDistance> near_contacts(const double* q, double margin);
+  // (b) in clearance form: one robot (robot configuration q) against itself and the environment.
+  double robot_signed_clearance(int robot, const double* q);
+
+  // World-frame sphere centres and radii of one robot (robot configuration q), in RobotModel
+  // link order and, within a link, URDF collision order. Attachments not included.
+  std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q);
+  // World poses of every link of one robot, indexed like RobotModel::links.
+  std::vector<Pose> link_poses(int robot, const double* q);
+
+  // Largest excess of the attachments' sphere covers over their exact shapes (0 without
+  // attachments).
+  double cover_excess();
+
+  // The interpolated states motion_valid checks, in checking order (start excluded).
+  std::vector<std::vector<double>> motion_states(const double* a, const double* b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace armada::test
