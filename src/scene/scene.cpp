@@ -12,10 +12,14 @@ const std::string kSource = "scene";
 
 const char* shape_name(ShapeType t) {
   switch (t) {
-    case ShapeType::kSphere: return "sphere";
-    case ShapeType::kBox: return "box";
-    case ShapeType::kCylinder: return "cylinder";
-    case ShapeType::kCapsule: return "capsule";
+    case ShapeType::kSphere:
+      return "sphere";
+    case ShapeType::kBox:
+      return "box";
+    case ShapeType::kCylinder:
+      return "cylinder";
+    case ShapeType::kCapsule:
+      return "capsule";
   }
   return "?";
 }
@@ -66,12 +70,15 @@ void Scene::validate_shape(const Shape& s, const std::string& field) const {
         throw Error(kSource, field + ".size", "box extents must be positive and finite");
       break;
     case ShapeType::kSphere:
-      if (!positive(s.radius)) throw Error(kSource, field + ".radius", "must be positive and finite");
+      if (!positive(s.radius))
+        throw Error(kSource, field + ".radius", "must be positive and finite");
       break;
     case ShapeType::kCylinder:
     case ShapeType::kCapsule:
-      if (!positive(s.radius)) throw Error(kSource, field + ".radius", "must be positive and finite");
-      if (!positive(s.length)) throw Error(kSource, field + ".length", "must be positive and finite");
+      if (!positive(s.radius))
+        throw Error(kSource, field + ".radius", "must be positive and finite");
+      if (!positive(s.length))
+        throw Error(kSource, field + ".length", "must be positive and finite");
       break;
   }
 }
@@ -106,7 +113,8 @@ void Scene::add_obstacle(const Obstacle& o) {
 void Scene::move_obstacle(const std::string& name, const Pose& pose) {
   const int i = obstacle_index(name);
   if (i < 0) throw Error(kSource, "obstacle", "unknown obstacle '" + name + "'");
-  if (!pose.matrix().allFinite()) throw Error(kSource, "obstacle '" + name + "'.pose", "not finite");
+  if (!pose.matrix().allFinite())
+    throw Error(kSource, "obstacle '" + name + "'.pose", "not finite");
   obstacles_[i].pose = pose;
   ++versions_.obstacles;
 }
@@ -114,14 +122,24 @@ void Scene::move_obstacle(const std::string& name, const Pose& pose) {
 void Scene::remove_obstacle(const std::string& name) {
   const int i = obstacle_index(name);
   if (i < 0) throw Error(kSource, "obstacle", "unknown obstacle '" + name + "'");
+  const std::string removed = obstacles_[i].name;  // `name` may alias the erased entry
   obstacles_.erase(obstacles_.begin() + i);
+  // A later obstacle of the same name starts with every robot checked against it.
+  const auto filtered =
+      std::remove_if(robot_obstacle_disabled_.begin(), robot_obstacle_disabled_.end(),
+                     [&](const auto& e) { return e.second == removed; });
+  if (filtered != robot_obstacle_disabled_.end()) {
+    robot_obstacle_disabled_.erase(filtered, robot_obstacle_disabled_.end());
+    ++versions_.filters;
+  }
   ++versions_.obstacles;
 }
 
 void Scene::validate_attachment(const Attachment& a) const {
   const std::string field = "attachment '" + a.name + "'";
   if (a.name.empty()) throw Error(kSource, "attachment.name", "must not be empty");
-  if (attachment_index(a.name) >= 0) throw Error(kSource, field, "an attachment of that name exists");
+  if (attachment_index(a.name) >= 0)
+    throw Error(kSource, field, "an attachment of that name exists");
   require_link(a.robot, a.link, field + ".link");
   validate_shape(a.shape, field);
   if (!a.pose.matrix().allFinite()) throw Error(kSource, field + ".pose", "not finite");
@@ -162,7 +180,8 @@ void Scene::set_link_pair_enabled(int robot_a, const std::string& link_a, int ro
                                   const std::string& link_b, bool enabled) {
   const int la = require_link(robot_a, link_a, "link_a");
   const int lb = require_link(robot_b, link_b, "link_b");
-  if (robot_a == robot_b && la == lb) throw Error(kSource, "link_b", "a link cannot pair with itself");
+  if (robot_a == robot_b && la == lb)
+    throw Error(kSource, "link_b", "a link cannot pair with itself");
   if (link_pair_enabled(robot_a, la, robot_b, lb) == enabled) return;
   const LinkPair p = normalized(robot_a, la, robot_b, lb);
   auto it = std::find(link_pair_overrides_.begin(), link_pair_overrides_.end(), p);
@@ -219,9 +238,8 @@ bool Scene::attachment_may_touch(int attachment, int link) const {
   const auto& a = attachments_[attachment];
   const auto& model = *robots_[a.robot].model;
   const std::string& name = model.links[link].name;
-  return name == a.link ||
-         std::find(a.allowed_contacts.begin(), a.allowed_contacts.end(), name) !=
-             a.allowed_contacts.end();
+  return name == a.link || std::find(a.allowed_contacts.begin(), a.allowed_contacts.end(), name) !=
+                               a.allowed_contacts.end();
 }
 
 void Scene::check_config(const double* q, int size, const std::string& source) const {

@@ -51,11 +51,3 @@ std::string replace_once(std::string text, const std::string& from, const std::s
 }
 
 }  // namespace armada_test
-
-// catkin_add_gtest links gtest without gtest_main, and test/support/*.cpp goes into every test
-// binary, so a default main lives here. It is weak: a test binary that defines its own main (or a
-// later support file that does) takes precedence without a duplicate-symbol error.
-__attribute__((weak)) int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}
