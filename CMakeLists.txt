@@ -25,7 +25,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
-add_message_files(FILES Contact.msg ErrorCodes.msg)
+add_message_files(FILES ContactPair.msg ErrorCodes.msg)
 add_service_files(FILES CheckState.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
@@ -62,7 +62,7 @@ endforeach()
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/planner_node.cpp)
 add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp
-  src/ros/checker_bridge.cpp)
+ )
 target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
 target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
 add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp)

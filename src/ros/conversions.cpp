@@ -89,16 +89,16 @@ std::vector<double> to_configuration(const sensor_msgs::JointState& state,
   return q;
 }
 
-armada::Contact to_msg(const ContactFields& contact) {
-  armada::Contact msg;
-  msg.kind = contact.kind;
+armada::ContactPair to_msg(const armada::Contact& contact) {
+  armada::ContactPair msg;
+  msg.kind = armada::contact_kind_name(contact.kind);
   msg.first = contact.first;
   msg.second = contact.second;
   return msg;
 }
 
-std::vector<armada::Contact> to_msg(const std::vector<ContactFields>& contacts) {
-  std::vector<armada::Contact> out;
+std::vector<armada::ContactPair> to_msg(const std::vector<armada::Contact>& contacts) {
+  std::vector<armada::ContactPair> out;
   out.reserve(contacts.size());
   for (const auto& c : contacts) out.push_back(to_msg(c));
   return out;

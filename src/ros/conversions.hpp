@@ -1,15 +1,15 @@
 #pragma once
 // Message <-> core conversions for the ROS layer. Conversion only: no checking beyond the shape
 // of the message (lengths, names, finite numbers); joint limits are Scene::check_config's job.
-#include <armada/Contact.h>
+#include <armada/ContactPair.h>
 #include <sensor_msgs/JointState.h>
 
 #include <string>
 #include <vector>
 
+#include "armada/collision/checker.hpp"
 #include "armada/common/error.hpp"
 #include "armada/scene/scene.hpp"
-#include "checker_bridge.hpp"
 
 namespace armada_ros {
 
@@ -42,8 +42,8 @@ std::vector<double> to_configuration(const sensor_msgs::JointState& state,
 // Joint names of a composite configuration in scene order ("robot/joint").
 std::vector<std::string> joint_names(const armada::Scene& scene);
 
-// Core contact (through the bridge's plain form) -> armada/Contact message.
-armada::Contact to_msg(const ContactFields& contact);
-std::vector<armada::Contact> to_msg(const std::vector<ContactFields>& contacts);
+// Core contact -> armada/ContactPair message.
+armada::ContactPair to_msg(const armada::Contact& contact);
+std::vector<armada::ContactPair> to_msg(const std::vector<armada::Contact>& contacts);
 
 }  // namespace armada_ros

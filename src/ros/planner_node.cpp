@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
-#include "checker_bridge.hpp"
 #include "conversions.hpp"
 
 namespace armada_ros {
@@ -77,8 +77,9 @@ class PlannerNode {
       const armada::Scene& scene = checker_.scene();
       const std::vector<double> q = to_configuration(req.state, scene, "check_state");
       scene.check_config(q.data(), static_cast<int>(q.size()), "check_state");
-      res.valid = checker_.valid(q);
-      if (!res.valid) res.contacts = to_msg(checker_.contacts(q, req.all_contacts));
+      // Validity from the contact search itself, so the answer and its contacts always agree.
+      res.contacts = to_msg(checker_.contacts(q.data(), req.all_contacts));
+      res.valid = res.contacts.empty();
       res.error_code.val = Codes::SUCCESS;
       res.message = res.valid ? "collision-free"
                               : "in collision (" + std::to_string(res.contacts.size()) +
@@ -108,7 +109,7 @@ class PlannerNode {
     return true;  // the answer is in error_code; a false return would hide the message
   }
 
-  CheckerBridge checker_;
+  armada::SimdChecker checker_;
   tf2_ros::StaticTransformBroadcaster tf_;
   ros::ServiceServer check_state_;
 };

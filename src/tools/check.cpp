@@ -70,12 +70,13 @@ int main(int argc, char** argv) {
         ++bad;
         continue;
       }
-      if (checker.valid(q.data())) {
+      // Validity from the contact search itself, so a 0 always names what collides.
+      const auto contacts = checker.contacts(q.data(), all);
+      if (contacts.empty()) {
         std::cout << "1\n";
         continue;
       }
       std::cout << "0";
-      const auto contacts = checker.contacts(q.data(), all);
       for (size_t i = 0; i < contacts.size(); ++i)
         std::cout << (i ? ";" : "") << " " << armada::contact_kind_name(contacts[i].kind) << " "
                   << contacts[i].first << " " << contacts[i].second;
