@@ -71,7 +71,8 @@ struct SimdChecker::Impl {
           // Only this robot's base-frame data depends on its base.
           const auto& base = scene.robots()[r].base;
           for (int row = 0; row < 3; ++row) {
-            for (int c = 0; c < 3; ++c) robots[r].base[row * 4 + c] = static_cast<float>(base.linear()(row, c));
+            for (int c = 0; c < 3; ++c)
+              robots[r].base[row * 4 + c] = static_cast<float>(base.linear()(row, c));
             robots[r].base[row * 4 + 3] = static_cast<float>(base.translation()[row]);
           }
           collision::cache_obstacles(scene, r, robots[r]);
@@ -94,7 +95,8 @@ struct SimdChecker::Impl {
     part_pairs.assign(count * count, {});
     for (int a = 0; a < count; ++a)
       for (int b = a + 1; b < count; ++b)
-        part_pairs[a * count + b] = collision::checked_part_pairs(scene, a, robots[a], b, robots[b]);
+        part_pairs[a * count + b] =
+            collision::checked_part_pairs(scene, a, robots[a], b, robots[b]);
     local.assign(count, {});
     world.assign(count, {});
     frozen_world.assign(count, {});
@@ -137,12 +139,16 @@ struct SimdChecker::Impl {
       q[first + j] = Vf::load(lanes);
     }
   }
-  void load_composite(const double* qs, size_t count) { load(qs, count, scene.dof(), 0, scene.dof()); }
+  void load_composite(const double* qs, size_t count) {
+    load(qs, count, scene.dof(), 0, scene.dof());
+  }
   void load_robot(int r, const double* qs, size_t count) {
     load(qs, count, robots[r].dof, robots[r].offset, robots[r].dof);
   }
 
-  void fk(int r) { collision::forward_kinematics(robots[r], &q[robots[r].offset], frames.data(), local[r]); }
+  void fk(int r) {
+    collision::forward_kinematics(robots[r], &q[robots[r].offset], frames.data(), local[r]);
+  }
 
   bool self_collides(int r, const Report* rep) {
     const CompiledRobot& cr = robots[r];
@@ -164,11 +170,12 @@ struct SimdChecker::Impl {
       const collision::SphereBatch bound = collision::bound_at(cr, local[r], static_cast<int>(p));
       for (size_t o = 0; o < obs.size(); ++o) {
         if (!any(test(bound, obs[o]))) continue;
-        if (!collision::part_obstacle_hit(cr, local[r], static_cast<int>(p), obs[o], test, kAllLanes))
+        if (!collision::part_obstacle_hit(cr, local[r], static_cast<int>(p), obs[o], test,
+                                          kAllLanes))
           continue;
         found = true;
-        if (!rep || rep->add(ContactKind::kEnvironment, cr.parts[p].name,
-                             scene.obstacles()[ids[o]].name))
+        if (!rep ||
+            rep->add(ContactKind::kEnvironment, cr.parts[p].name, scene.obstacles()[ids[o]].name))
           return true;
       }
     }
@@ -178,10 +185,18 @@ struct SimdChecker::Impl {
   bool env_collides(int r, const Report* rep) {
     const auto& c = robots[r].obstacles;
     bool found = false;
-    auto sphere = [](const collision::SphereBatch& s, const collision::SphereObstacle& o) { return collision::sphere_vs(s, o); };
-    auto box = [](const collision::SphereBatch& s, const collision::BoxObstacle& o) { return collision::sphere_vs(s, o); };
-    auto cylinder = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) { return collision::sphere_vs_cylinder(s, o); };
-    auto capsule = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) { return collision::sphere_vs_capsule(s, o); };
+    auto sphere = [](const collision::SphereBatch& s, const collision::SphereObstacle& o) {
+      return collision::sphere_vs(s, o);
+    };
+    auto box = [](const collision::SphereBatch& s, const collision::BoxObstacle& o) {
+      return collision::sphere_vs(s, o);
+    };
+    auto cylinder = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) {
+      return collision::sphere_vs_cylinder(s, o);
+    };
+    auto capsule = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) {
+      return collision::sphere_vs_capsule(s, o);
+    };
     return obstacles_collide(r, c.boxes, c.box_ids, box, rep, found) ||
            obstacles_collide(r, c.spheres, c.sphere_ids, sphere, rep, found) ||
            obstacles_collide(r, c.cylinders, c.cylinder_ids, cylinder, rep, found) ||
@@ -259,12 +274,14 @@ struct SimdChecker::Impl {
   bool single_collides(const double* q) {
     for (int r = 0; r < n(); ++r)
       if (single_robot_collides(r, q + robots[r].offset)) return true;
-    for (int r = 0; r < n(); ++r) collision::single_to_world(robots[r], single_base[r], single_world[r]);
+    for (int r = 0; r < n(); ++r)
+      collision::single_to_world(robots[r], single_base[r], single_world[r]);
     for (int a = 0; a < n(); ++a)
       for (int b = a + 1; b < n(); ++b)
         if (scene.robot_pair_enabled(a, b) &&
             collision::single_pair_collides(robots[a], layouts[a], single_world[a], robots[b],
-                                            layouts[b], single_world[b], single_partners[a * n() + b]))
+                                            layouts[b], single_world[b],
+                                            single_partners[a * n() + b]))
           return true;
     return false;
   }
@@ -296,8 +313,9 @@ struct SimdChecker::Impl {
     for (int r = 0; r < n(); ++r) {
       if (r == robot || !scene.robot_pair_enabled(robot, r)) continue;
       const CompiledRobot& cr = robots[r];
-      const bool same = frozen_ready[r] &&
-                        std::equal(others + cr.offset, others + cr.offset + cr.dof, frozen_q.begin() + cr.offset);
+      const bool same =
+          frozen_ready[r] &&
+          std::equal(others + cr.offset, others + cr.offset + cr.dof, frozen_q.begin() + cr.offset);
       if (same) continue;
       std::copy(others + cr.offset, others + cr.offset + cr.dof, frozen_q.begin() + cr.offset);
       load(others + cr.offset, 1, cr.dof, cr.offset, cr.dof);
@@ -333,7 +351,8 @@ bool SimdChecker::valid_batch(const double* qs, std::size_t count) {
 bool SimdChecker::motion_valid(const double* a, const double* b) {
   impl_->sync();
   const int states = motion_state_count(scene(), a, b, resolution());
-  return impl_->motion(a, b, 0, scene().dof(), states, [&] { return impl_->batch_collides(nullptr); });
+  return impl_->motion(a, b, 0, scene().dof(), states,
+                       [&] { return impl_->batch_collides(nullptr); });
 }
 
 bool SimdChecker::robot_valid(int robot, const double* q) {
@@ -356,7 +375,8 @@ bool SimdChecker::robot_motion_valid(int robot, const double* a, const double* b
   impl_->sync();
   const auto& cr = impl_->robots[robot];
   const int states = robot_motion_state_count(*scene().robots()[robot].model, a, b, resolution());
-  return impl_->motion(a, b, cr.offset, cr.dof, states, [&] { return impl_->robot_collides(robot); });
+  return impl_->motion(a, b, cr.offset, cr.dof, states,
+                       [&] { return impl_->robot_collides(robot); });
 }
 
 std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t count,
@@ -367,7 +387,8 @@ std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t cou
   for (const auto& p : pairs) needed[p.a] = needed[p.b] = 1;
   for (size_t i = 0; i < count; i += kLanes) {
     const size_t lanes = std::min<size_t>(kLanes, count - i);
-    const LaneBits active = lanes == static_cast<size_t>(kLanes) ? kAllLanes : static_cast<LaneBits>((1u << lanes) - 1);
+    const LaneBits active =
+        lanes == static_cast<size_t>(kLanes) ? kAllLanes : static_cast<LaneBits>((1u << lanes) - 1);
     impl_->load_composite(qs + i * scene().dof(), lanes);
     for (int r = 0; r < impl_->n(); ++r)
       if (needed[r]) {
@@ -377,7 +398,8 @@ std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t cou
     for (size_t p = 0; p < pairs.size(); ++p) {
       const auto [a, b] = pairs[p];
       if (a == b || !scene().robot_pair_enabled(a, b)) continue;
-      const LaneBits hit = impl_->pair_hit(a, impl_->world[a], b, impl_->world[b], true, active, nullptr);
+      const LaneBits hit =
+          impl_->pair_hit(a, impl_->world[a], b, impl_->world[b], true, active, nullptr);
       for (size_t l = 0; l < lanes; ++l)
         if (hit & (1u << l)) out[(i + l) * pairs.size() + p] = 1;
     }
@@ -393,12 +415,14 @@ bool SimdChecker::robot_valid_against(int robot, const double* qs, std::size_t c
   for (size_t i = 0; i < count; i += kLanes) {
     impl_->load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
     impl_->fk(robot);
-    if (with_self_and_env && (impl_->self_collides(robot, nullptr) || impl_->env_collides(robot, nullptr)))
+    if (with_self_and_env &&
+        (impl_->self_collides(robot, nullptr) || impl_->env_collides(robot, nullptr)))
       return false;
     collision::to_world(impl_->robots[robot], impl_->local[robot], impl_->world[robot]);
     for (int r = 0; r < impl_->n(); ++r) {
       if (r == robot || !scene().robot_pair_enabled(robot, r)) continue;
-      if (impl_->pair_hit(robot, impl_->world[robot], r, impl_->frozen_world[r], false, kAllLanes, nullptr))
+      if (impl_->pair_hit(robot, impl_->world[robot], r, impl_->frozen_world[r], false, kAllLanes,
+                          nullptr))
         return false;
     }
   }

@@ -62,7 +62,8 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
     const LinkInfo& link = model.links[l];
     if (link.spheres.empty()) continue;
     std::vector<Eigen::Vector4d> spheres;
-    for (const auto& s : link.spheres) spheres.emplace_back(s.center.x(), s.center.y(), s.center.z(), s.radius);
+    for (const auto& s : link.spheres)
+      spheres.emplace_back(s.center.x(), s.center.y(), s.center.z(), s.radius);
     Part p;
     p.name = robot.name + "/" + link.name;
     p.frame = link.frame;
@@ -141,12 +142,18 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
     const Eigen::Vector3d axis = p.linear().col(2);
     double extent = 0;  // enclosing radius of the obstacle about its centre
     switch (o.shape.type) {
-      case ShapeType::kSphere: extent = o.shape.radius; break;
-      case ShapeType::kBox: extent = 0.5 * o.shape.size.norm(); break;
+      case ShapeType::kSphere:
+        extent = o.shape.radius;
+        break;
+      case ShapeType::kBox:
+        extent = 0.5 * o.shape.size.norm();
+        break;
       case ShapeType::kCylinder:
         extent = std::hypot(o.shape.radius, 0.5 * o.shape.length);
         break;
-      case ShapeType::kCapsule: extent = o.shape.radius + 0.5 * o.shape.length; break;
+      case ShapeType::kCapsule:
+        extent = o.shape.radius + 0.5 * o.shape.length;
+        break;
     }
     if (c.norm() - extent > cr.reach) continue;  // out of this arm's reach: never collides
     const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y()),
@@ -171,9 +178,13 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
       }
       case ShapeType::kCylinder:
       case ShapeType::kCapsule: {
-        const AxisObstacle a{cx, cy, cz,
-                             static_cast<float>(axis.x()), static_cast<float>(axis.y()),
-                             static_cast<float>(axis.z()), static_cast<float>(0.5 * o.shape.length),
+        const AxisObstacle a{cx,
+                             cy,
+                             cz,
+                             static_cast<float>(axis.x()),
+                             static_cast<float>(axis.y()),
+                             static_cast<float>(axis.z()),
+                             static_cast<float>(0.5 * o.shape.length),
                              static_cast<float>(o.shape.radius)};
         if (o.shape.type == ShapeType::kCylinder) {
           cache.cylinders.push_back(a);

@@ -52,7 +52,8 @@ inline void forward_kinematics(const CompiledRobot& cr, const Vf* q, Frame* fram
       out.y[out_index] = fma(f.r[3], px, fma(f.r[4], py, fma(f.r[5], pz, f.t[1])));
       out.z[out_index] = fma(f.r[6], px, fma(f.r[7], py, fma(f.r[8], pz, f.t[2])));
     };
-    for (int s = part.first; s < part.first + part.count; ++s) place(s, cr.sx[s], cr.sy[s], cr.sz[s]);
+    for (int s = part.first; s < part.first + part.count; ++s)
+      place(s, cr.sx[s], cr.sy[s], cr.sz[s]);
     place(n + (&part - cr.parts.data()), part.bound[0], part.bound[1], part.bound[2]);
     if (part.exact < 0) continue;
     const float* m = cr.exact[part.exact].m;
@@ -81,7 +82,8 @@ inline void to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuff
     for (int row = 0; row < 3; ++row) {
       const Vf r0(m[row * 4]), r1(m[row * 4 + 1]), r2(m[row * 4 + 2]);
       b.c[row] = fma(r0, a.c[0], fma(r1, a.c[1], fma(r2, a.c[2], Vf(m[row * 4 + 3]))));
-      for (int k = 0; k < 3; ++k) b.axes[k][row] = fma(r0, a.axes[k][0], fma(r1, a.axes[k][1], r2 * a.axes[k][2]));
+      for (int k = 0; k < 3; ++k)
+        b.axes[k][row] = fma(r0, a.axes[k][0], fma(r1, a.axes[k][1], r2 * a.axes[k][2]));
     }
   }
 }
@@ -120,9 +122,10 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
   const ShapePose& p = b.shapes[rb.parts[pb].exact];
   switch (e.type) {
     case ShapeType::kSphere:
-      return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) {
-        return sphere_sphere(s, p.c[0], p.c[1], p.c[2], Vf(e.r));
-      }, all_lanes, active);
+      return spheres_hit(
+          ra, a, pa, bound_b,
+          [&](const SphereBatch& s) { return sphere_sphere(s, p.c[0], p.c[1], p.c[2], Vf(e.r)); },
+          all_lanes, active);
     case ShapeType::kBox: {
       BoxLanes box;
       for (int i = 0; i < 3; ++i) {
@@ -130,18 +133,23 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
         box.half[i] = Vf(e.half[i]);
         for (int d = 0; d < 3; ++d) box.axes[i][d] = p.axes[i][d];
       }
-      return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_box(s, box); },
-                         all_lanes, active);
+      return spheres_hit(
+          ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_box(s, box); },
+          all_lanes, active);
     }
     case ShapeType::kCylinder:
     case ShapeType::kCapsule: {
-      const AxisLanes ax{{p.c[0], p.c[1], p.c[2]}, {p.axes[2][0], p.axes[2][1], p.axes[2][2]},
-                         Vf(e.half[2]), Vf(e.r)};
+      const AxisLanes ax{{p.c[0], p.c[1], p.c[2]},
+                         {p.axes[2][0], p.axes[2][1], p.axes[2][2]},
+                         Vf(e.half[2]),
+                         Vf(e.r)};
       if (e.type == ShapeType::kCylinder)
-        return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_cylinder(s, ax); },
-                           all_lanes, active);
-      return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_capsule(s, ax); },
-                         all_lanes, active);
+        return spheres_hit(
+            ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_cylinder(s, ax); },
+            all_lanes, active);
+      return spheres_hit(
+          ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_capsule(s, ax); },
+          all_lanes, active);
     }
   }
   return 0;
@@ -161,19 +169,21 @@ inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, 
   if (ra.parts[pa].exact >= 0)
     return spheres_vs_exact(rb, b, pb, ra, a, pa, bound_a, all_lanes, active);
   const Part& part_b = rb.parts[pb];
-  return spheres_hit(ra, a, pa, bound_b, [&](const SphereBatch& s) {
-    Mask hit = simd::none_mask();
-    for (int j = part_b.first; j < part_b.first + part_b.count; ++j)
-      hit = hit | sphere_sphere(s, b.x[j], b.y[j], b.z[j], Vf(rb.sr[j]));
-    return hit;
-  }, all_lanes, active);
+  return spheres_hit(
+      ra, a, pa, bound_b,
+      [&](const SphereBatch& s) {
+        Mask hit = simd::none_mask();
+        for (int j = part_b.first; j < part_b.first + part_b.count; ++j)
+          hit = hit | sphere_sphere(s, b.x[j], b.y[j], b.z[j], Vf(rb.sr[j]));
+        return hit;
+      },
+      all_lanes, active);
 }
 
 // Lanes in which a part touches one obstacle of the cache.
 template <class Obstacle, class Test>
-inline simd::LaneBits part_obstacle_hit(const CompiledRobot& cr, const SphereBuffer& buf,
-                                        int part, const Obstacle& o, Test test,
-                                        simd::LaneBits active) {
+inline simd::LaneBits part_obstacle_hit(const CompiledRobot& cr, const SphereBuffer& buf, int part,
+                                        const Obstacle& o, Test test, simd::LaneBits active) {
   if (!any(test(bound_at(cr, buf, part), o))) return 0;
   const Part& p = cr.parts[part];
   Mask hit = simd::none_mask();

@@ -30,7 +30,7 @@ struct Part {
 // against it exactly; its sphere cover stands in only against obstacles and other attachments.
 struct ExactShape {
   ShapeType type = ShapeType::kSphere;
-  float m[12];  // shape frame in the FK frame, row-major 3x4
+  float m[12];    // shape frame in the FK frame, row-major 3x4
   float half[3];  // box half extents; cylinder/capsule half length in half[2]
   float r = 0;
 };

@@ -35,8 +35,8 @@ Mask sphere_vs_exact(const SphereBatch& s, const ExactShape& e, const float* m) 
     }
     case ShapeType::kCylinder:
     case ShapeType::kCapsule: {
-      const AxisLanes ax{{Vf(m[3]), Vf(m[7]), Vf(m[11])}, {Vf(m[2]), Vf(m[6]), Vf(m[10])},
-                         Vf(e.half[2]), Vf(e.r)};
+      const AxisLanes ax{
+          {Vf(m[3]), Vf(m[7]), Vf(m[11])}, {Vf(m[2]), Vf(m[6]), Vf(m[10])}, Vf(e.half[2]), Vf(e.r)};
       return e.type == ShapeType::kCylinder ? sphere_vs_cylinder(s, ax) : sphere_vs_capsule(s, ax);
     }
   }
@@ -49,7 +49,8 @@ bool spheres_vs_exact(const CompiledRobot& ra, const SingleLayout& la, const Sin
   const Part& part = ra.parts[pa];
   const int e = rb.parts[pb].exact;
   for (int g = 0; g < part.count; g += kLanes) {
-    const Mask hit = sphere_vs_exact(load_spheres(a, la, part.first + g), rb.exact[e], &b.shapes[e * 12]);
+    const Mask hit =
+        sphere_vs_exact(load_spheres(a, la, part.first + g), rb.exact[e], &b.shapes[e * 12]);
     if (any(hit & first_lanes(part.count - g))) return true;
   }
   return false;
@@ -186,7 +187,8 @@ void single_place(const CompiledRobot& cr, const SingleLayout& layout,
     const float* m = &frames[12 * part.frame];
     for (int g = 0; g < part.count; g += kLanes) {
       const int at = part.first + g;
-      const Vf lx = Vf::load(&layout.lx[at]), ly = Vf::load(&layout.ly[at]), lz = Vf::load(&layout.lz[at]);
+      const Vf lx = Vf::load(&layout.lx[at]), ly = Vf::load(&layout.ly[at]),
+               lz = Vf::load(&layout.lz[at]);
       fma(Vf(m[0]), lx, fma(Vf(m[1]), ly, fma(Vf(m[2]), lz, Vf(m[3])))).store(&out.x[at]);
       fma(Vf(m[4]), lx, fma(Vf(m[5]), ly, fma(Vf(m[6]), lz, Vf(m[7])))).store(&out.y[at]);
       fma(Vf(m[8]), lx, fma(Vf(m[9]), ly, fma(Vf(m[10]), lz, Vf(m[11])))).store(&out.z[at]);
@@ -245,10 +247,14 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
     }
     return false;
   };
-  return against(c.boxes, [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }) ||
-         against(c.spheres, [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); }) ||
-         against(c.cylinders, [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); }) ||
-         against(c.capsules, [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
+  return against(c.boxes,
+                 [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }) ||
+         against(c.spheres,
+                 [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); }) ||
+         against(c.cylinders, [](const SphereBatch& s,
+                                 const AxisLanes& o) { return sphere_vs_cylinder(s, o); }) ||
+         against(c.capsules,
+                 [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
 }
 
 bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,

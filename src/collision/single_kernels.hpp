@@ -26,8 +26,8 @@ struct SingleBuffer {
 
 // Padded copies of the robot's constant sphere data for lane-wise loads.
 struct SingleLayout {
-  std::vector<float> lx, ly, lz, r;  // spheres in their part's frame, radii
-  std::vector<float> br;             // part bound radii
+  std::vector<float> lx, ly, lz, r;          // spheres in their part's frame, radii
+  std::vector<float> br;                     // part bound radii
   std::vector<std::uint64_t> self_partners;  // per part i: parts j > i checked against it
   void build(const CompiledRobot& cr);
 };

@@ -2,11 +2,11 @@
 // axis is rotated onto z, so the FK kernel needs only two kinds of step (see robot_model.hpp).
 #include <tinyxml2.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 #include "armada/common/error.hpp"
 #include "armada/model/robot_model.hpp"
@@ -30,7 +30,9 @@ Pose to_pose(const urdf::Pose& p) {
   return out;
 }
 
-bool finite_pose(const Pose& p) { return p.matrix().allFinite(); }
+bool finite_pose(const Pose& p) {
+  return p.matrix().allFinite();
+}
 
 struct Walker {
   const std::string& path;
@@ -53,17 +55,18 @@ struct Walker {
                     "sphere radius must be positive and finite");
       info.spheres.push_back({centre, r});
     }
-    if (link.visual && link.visual->geometry &&
-        link.visual->geometry->type == urdf::Geometry::MESH)
+    if (link.visual && link.visual->geometry && link.visual->geometry->type == urdf::Geometry::MESH)
       info.mesh = static_cast<const urdf::Mesh&>(*link.visual->geometry).filename;
     model.links.push_back(std::move(info));
 
     for (const auto& joint : link.child_joints) {
-      const auto child = std::find_if(link.child_links.begin(), link.child_links.end(),
-                                      [&](const auto& l) { return l->name == joint->child_link_name; });
+      const auto child =
+          std::find_if(link.child_links.begin(), link.child_links.end(),
+                       [&](const auto& l) { return l->name == joint->child_link_name; });
       if (child == link.child_links.end()) continue;
       const Pose origin = to_pose(joint->parent_to_joint_origin_transform);
-      if (!finite_pose(origin)) throw Error(path, "joint '" + joint->name + "' <origin>", "not finite");
+      if (!finite_pose(origin))
+        throw Error(path, "joint '" + joint->name + "' <origin>", "not finite");
       const Pose parent_to_joint = frame_to_link * origin;
       if (joint->type == urdf::Joint::FIXED) {
         add_link(**child, frame, parent_to_joint);
@@ -124,11 +127,12 @@ void apply_srdf(const std::string& path, RobotModel& model) {
        e = e->NextSiblingElement("disable_collisions")) {
     const char* l1 = e->Attribute("link1");
     const char* l2 = e->Attribute("link2");
-    if (!l1 || !l2)
-      throw Error(path, "<disable_collisions>", "needs link1 and link2 attributes");
+    if (!l1 || !l2) throw Error(path, "<disable_collisions>", "needs link1 and link2 attributes");
     const int a = model.link_index(l1), b = model.link_index(l2);
-    if (a < 0) throw Error(path, "<disable_collisions> link1", std::string("unknown link '") + l1 + "'");
-    if (b < 0) throw Error(path, "<disable_collisions> link2", std::string("unknown link '") + l2 + "'");
+    if (a < 0)
+      throw Error(path, "<disable_collisions> link1", std::string("unknown link '") + l1 + "'");
+    if (b < 0)
+      throw Error(path, "<disable_collisions> link2", std::string("unknown link '") + l2 + "'");
     disabled[a * n + b] = disabled[b * n + a] = 1;
   }
   model.self_pairs.clear();

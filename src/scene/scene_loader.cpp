@@ -88,7 +88,8 @@ YAML::Node load_yaml(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw Error(path, "YAML", "malformed at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    throw Error(path, "YAML",
+                "malformed at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
 }
 
@@ -123,13 +124,13 @@ Scene load_scene(const std::string& name_or_path) {
   auto model_for = [&](const std::string& model, const std::string& field) {
     if (auto it = models.find(model); it != models.end()) return it->second;
     for (const fs::path& dir : {fs::path(path).parent_path() / ".." / "robots" / model,
-                               fs::path(config_dir()) / "robots" / model}) {
+                                fs::path(config_dir()) / "robots" / model}) {
       const fs::path urdf = dir / (model + ".urdf");
       if (fs::is_regular_file(urdf))
         return models[model] = load_robot_model(urdf.string(), (dir / (model + ".srdf")).string());
     }
-    rd.fail(field, "unknown robot model '" + model + "' (no robots/" + model + "/" + model +
-                       ".urdf)");
+    rd.fail(field,
+            "unknown robot model '" + model + "' (no robots/" + model + "/" + model + ".urdf)");
   };
 
   std::vector<SceneRobot> robots;
@@ -223,7 +224,8 @@ std::vector<NamedPose> load_poses(const std::string& name_or_path, const Scene& 
     p.name = rd.text(kv.first, "poses");
     const std::string f = "poses." + p.name;
     if (!kv.second.IsSequence() || static_cast<int>(kv.second.size()) != scene.robot_count())
-      rd.fail(f, "expected one joint vector per robot (" + std::to_string(scene.robot_count()) + ")");
+      rd.fail(f,
+              "expected one joint vector per robot (" + std::to_string(scene.robot_count()) + ")");
     p.config.assign(scene.dof(), 0.0);
     for (size_t i = 0; i < order.size(); ++i) {
       const auto& robot = scene.robots()[order[i]];

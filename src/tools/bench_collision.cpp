@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int samples = static_cast<int>(args.integer("--samples", 10000));
-  const auto scenes =
-      armada::cli::split(args.get("--env", "panda_two_rod,panda_four,panda_four_bins,panda_single"), ',');
+  const auto scenes = armada::cli::split(
+      args.get("--env", "panda_two_rod,panda_four,panda_four_bins,panda_single"), ',');
   std::vector<Row> rows;
   try {
     for (const auto& name : scenes) {
@@ -87,12 +87,15 @@ int main(int argc, char** argv) {
       const int batches = samples / 8;
       Row batch{scene.name(), "batch8", {}, {}};
       batch.fcl = time_checks(batches, [&](int i) { return fcl.valid_batch(q + 8 * i * dof, 8); });
-      batch.ours = time_checks(batches, [&](int i) { return ours.valid_batch(q + 8 * i * dof, 8); });
+      batch.ours =
+          time_checks(batches, [&](int i) { return ours.valid_batch(q + 8 * i * dof, 8); });
       rows.push_back(batch);
 
       Row motion{scene.name(), "motion", {}, {}};
-      motion.fcl = time_checks(samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); });
-      motion.ours = time_checks(samples, [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
+      motion.fcl =
+          time_checks(samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); });
+      motion.ours =
+          time_checks(samples, [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
       rows.push_back(motion);
     }
   } catch (const armada::Error& err) {
@@ -103,7 +106,8 @@ int main(int argc, char** argv) {
             << " random samples, same samples for both; resolution 0.1 rad)\n";
   std::cout << std::left << std::setw(18) << "scene" << std::setw(8) << "check" << std::right
             << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
-            << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours" << "\n";
+            << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours"
+            << "\n";
   for (const auto& r : rows)
     std::cout << std::left << std::setw(18) << r.scene << std::setw(8) << r.check << std::right
               << std::fixed << std::setprecision(3) << std::setw(12) << r.fcl.us << std::setw(12)

@@ -16,7 +16,9 @@ int robot_motion_state_count(const RobotModel& model, const double* a, const dou
 // The rake: states 1..n are split into `lanes` contiguous runs of m = ceil(n / lanes); pass p
 // checks, in every lane k, state k*m + m - p (clamped to n). The first pass thus samples the
 // whole edge evenly, and each later pass steps all lanes back by one state.
-inline int rake_passes(int n, int lanes) { return (n + lanes - 1) / lanes; }
+inline int rake_passes(int n, int lanes) {
+  return (n + lanes - 1) / lanes;
+}
 inline int rake_state(int pass, int lane, int n, int lanes) {
   const int m = rake_passes(n, lanes);
   const int s = lane * m + m - pass;

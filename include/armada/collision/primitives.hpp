@@ -31,7 +31,9 @@ struct AxisObstacle {
   float half_length, r;
 };
 
-inline Vf squared(Vf v) { return v * v; }
+inline Vf squared(Vf v) {
+  return v * v;
+}
 
 // The same primitives with per-lane parameters: attached objects move with the arm, so their
 // pose differs from lane to lane.
@@ -58,13 +60,20 @@ inline BoxLanes lanes(const BoxObstacle& b) {
   return l;
 }
 inline AxisLanes lanes(const AxisObstacle& o) {
-  return {{Vf(o.cx), Vf(o.cy), Vf(o.cz)}, {Vf(o.ax), Vf(o.ay), Vf(o.az)}, Vf(o.half_length), Vf(o.r)};
+  return {
+      {Vf(o.cx), Vf(o.cy), Vf(o.cz)}, {Vf(o.ax), Vf(o.ay), Vf(o.az)}, Vf(o.half_length), Vf(o.r)};
 }
 
 // Broadcast once, outside the loops that test many spheres against one obstacle.
-inline BoxLanes lanes_of(const BoxObstacle& b) { return lanes(b); }
-inline AxisLanes lanes_of(const AxisObstacle& o) { return lanes(o); }
-inline const SphereObstacle& lanes_of(const SphereObstacle& o) { return o; }
+inline BoxLanes lanes_of(const BoxObstacle& b) {
+  return lanes(b);
+}
+inline AxisLanes lanes_of(const AxisObstacle& o) {
+  return lanes(o);
+}
+inline const SphereObstacle& lanes_of(const SphereObstacle& o) {
+  return o;
+}
 
 inline Mask sphere_sphere(const SphereBatch& s, Vf x, Vf y, Vf z, Vf r) {
   const Vf d2 = fma(s.x - x, s.x - x, fma(s.y - y, s.y - y, squared(s.z - z)));
@@ -86,7 +95,9 @@ inline Mask sphere_vs_box(const SphereBatch& s, const BoxLanes& b) {
   }
   return d2 <= squared(s.r);
 }
-inline Mask sphere_vs(const SphereBatch& s, const BoxObstacle& b) { return sphere_vs_box(s, lanes(b)); }
+inline Mask sphere_vs(const SphereBatch& s, const BoxObstacle& b) {
+  return sphere_vs_box(s, lanes(b));
+}
 
 // Solid cylinder: radial and axial excess combine as the distance to the nearest rim or face.
 inline Mask sphere_vs_cylinder(const SphereBatch& s, const AxisLanes& c) {

@@ -37,10 +37,10 @@ struct Sphere {
 
 struct LinkInfo {
   std::string name;
-  int frame = 0;                       // FK frame the link moves with
+  int frame = 0;                          // FK frame the link moves with
   Pose frame_to_link = Pose::Identity();  // the link's URDF origin in that frame
-  std::vector<Sphere> spheres;         // collision spheres, centres in the FK frame
-  std::string mesh;                    // display mesh (URDF visual or collision mesh), may be empty
+  std::vector<Sphere> spheres;            // collision spheres, centres in the FK frame
+  std::string mesh;  // display mesh (URDF visual or collision mesh), may be empty
 };
 
 class RobotModel {

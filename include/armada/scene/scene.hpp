@@ -62,12 +62,13 @@ class Scene {
   const std::vector<Attachment>& attachments() const { return attachments_; }
   const SceneVersions& versions() const { return versions_; }
   int robot_count() const { return static_cast<int>(robots_.size()); }
-  int dof() const { return dof_; }  // composite
-  int robot_index(const std::string& name) const;        // -1 if unknown
-  int obstacle_index(const std::string& name) const;     // -1 if unknown
-  int attachment_index(const std::string& name) const;   // -1 if unknown
+  int dof() const { return dof_; }                      // composite
+  int robot_index(const std::string& name) const;       // -1 if unknown
+  int obstacle_index(const std::string& name) const;    // -1 if unknown
+  int attachment_index(const std::string& name) const;  // -1 if unknown
 
-  // Changes. Each throws armada::Error (source "scene") on bad input and leaves the scene as it was.
+  // Changes. Each throws armada::Error (source "scene") on bad input and leaves the scene as it
+  // was.
   void set_base(int robot, const Pose& base);
   void add_obstacle(const Obstacle& obstacle);
   void move_obstacle(const std::string& name, const Pose& pose);
@@ -109,7 +110,7 @@ class Scene {
   int dof_ = 0;
   // Overrides of the SRDF / default filters: pairs listed here are flipped from the default.
   std::vector<LinkPair> link_pair_overrides_;
-  std::vector<char> robot_pair_disabled_;                       // robot_count^2
+  std::vector<char> robot_pair_disabled_;  // robot_count^2
   std::vector<std::pair<int, std::string>> robot_obstacle_disabled_;
   SceneVersions versions_;
 };
