@@ -47,6 +47,7 @@ struct SimdChecker::Impl {
   std::vector<SphereBuffer> local, world;
   std::vector<Frame> frames;
   std::vector<Vf> q;  // composite configuration batch, one Vf per joint
+  std::vector<char> near_scratch;
   // Single configurations: spheres in lanes (single_kernels.hpp), when every robot has at
   // most 64 parts (the partner bit masks).
   bool single_ok = false;
@@ -162,17 +163,17 @@ struct SimdChecker::Impl {
     return found;
   }
 
+  // Obstacles outer, so that one no lane's arm box reaches costs a single test.
   template <class Obstacle, class Test>
   bool obstacles_collide(int r, const std::vector<Obstacle>& obs, const std::vector<int>& ids,
+                         const std::vector<collision::Aabb>& boxes, const collision::LaneBox& arm,
                          Test test, const Report* rep, bool& found) {
     const CompiledRobot& cr = robots[r];
-    for (size_t p = 0; p < cr.parts.size(); ++p) {
-      const collision::SphereBatch bound = collision::bound_at(cr, local[r], static_cast<int>(p));
-      for (size_t o = 0; o < obs.size(); ++o) {
-        if (!any(test(bound, obs[o]))) continue;
-        if (!collision::part_obstacle_hit(cr, local[r], static_cast<int>(p), obs[o], test,
-                                          kAllLanes))
-          continue;
+    for (size_t o = 0; o < obs.size(); ++o) {
+      if (!collision::overlaps(arm, boxes[o])) continue;
+      for (const int p : cr.moving_parts) {
+        if (!any(test(collision::bound_at(cr, local[r], p), obs[o]))) continue;
+        if (!collision::part_obstacle_hit(cr, local[r], p, obs[o], test, kAllLanes)) continue;
         found = true;
         if (!rep ||
             rep->add(ContactKind::kEnvironment, cr.parts[p].name, scene.obstacles()[ids[o]].name))
@@ -183,8 +184,15 @@ struct SimdChecker::Impl {
   }
 
   bool env_collides(int r, const Report* rep) {
-    const auto& c = robots[r].obstacles;
+    const CompiledRobot& cr = robots[r];
+    const auto& c = cr.obstacles;
     bool found = false;
+    for (const auto& [p, o] : c.static_hits) {
+      found = true;
+      if (!rep || rep->add(ContactKind::kEnvironment, cr.parts[p].name, scene.obstacles()[o].name))
+        return true;
+    }
+    const collision::LaneBox arm = collision::moving_parts_box(cr, local[r]);
     auto sphere = [](const collision::SphereBatch& s, const collision::SphereObstacle& o) {
       return collision::sphere_vs(s, o);
     };
@@ -197,10 +205,13 @@ struct SimdChecker::Impl {
     auto capsule = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) {
       return collision::sphere_vs_capsule(s, o);
     };
-    return obstacles_collide(r, c.boxes, c.box_ids, box, rep, found) ||
-           obstacles_collide(r, c.spheres, c.sphere_ids, sphere, rep, found) ||
-           obstacles_collide(r, c.cylinders, c.cylinder_ids, cylinder, rep, found) ||
-           obstacles_collide(r, c.capsules, c.capsule_ids, capsule, rep, found) || found;
+    return obstacles_collide(r, c.boxes, c.box_ids, c.box_aabbs, arm, box, rep, found) ||
+           obstacles_collide(r, c.spheres, c.sphere_ids, c.sphere_aabbs, arm, sphere, rep, found) ||
+           obstacles_collide(r, c.cylinders, c.cylinder_ids, c.cylinder_aabbs, arm, cylinder, rep,
+                             found) ||
+           obstacles_collide(r, c.capsules, c.capsule_ids, c.capsule_aabbs, arm, capsule, rep,
+                             found) ||
+           found;
   }
 
   // Lanes in which robots a and b touch (world spheres in wa, wb).
@@ -208,8 +219,23 @@ struct SimdChecker::Impl {
                     LaneBits active, const Report* rep) {
     if (a > b) return pair_hit(b, wb, a, wa, all_lanes, active, rep);
     const CompiledRobot &ra = robots[a], &rb = robots[b];
+    // Parts of one robot outside the other's box (over its part bounds, per lane) meet
+    // nothing of it; pairs come grouped by the part of a.
+    const collision::LaneBox box_a = collision::parts_box(ra, wa),
+                             box_b = collision::parts_box(rb, wb);
+    std::vector<char>& near_b = near_scratch;
+    near_b.resize(rb.parts.size());
+    for (size_t j = 0; j < rb.parts.size(); ++j)
+      near_b[j] = collision::touches(collision::bound_at(rb, wb, static_cast<int>(j)), box_a);
     LaneBits hit = 0;
+    int current = -1;
+    bool near_i = false;
     for (const auto& [i, j] : part_pairs[a * n() + b]) {
+      if (i != current) {
+        current = i;
+        near_i = collision::touches(collision::bound_at(ra, wa, i), box_b);
+      }
+      if (!near_i || !near_b[j]) continue;
       // The bound test inline: most part pairs are far apart.
       if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
       const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);

@@ -42,6 +42,54 @@ void add_part(CompiledRobot& cr, Part part, const std::vector<Eigen::Vector4d>& 
   cr.parts.push_back(std::move(part));
 }
 
+// Bounding box in the base frame of a shape posed at p, widened a little for float rounding.
+Aabb obstacle_aabb(const Shape& shape, const Pose& p) {
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  const Eigen::Matrix3d& r = p.linear();
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      half.setConstant(shape.radius);
+      break;
+    case ShapeType::kBox:
+      half = r.cwiseAbs() * (0.5 * shape.size);
+      break;
+    case ShapeType::kCylinder:
+    case ShapeType::kCapsule:
+      for (int i = 0; i < 3; ++i) {
+        const double a = r(i, 2);
+        const double disc = shape.type == ShapeType::kCylinder
+                                ? shape.radius * std::sqrt(std::max(0.0, 1 - a * a))
+                                : shape.radius;
+        half[i] = std::abs(a) * 0.5 * shape.length + disc;
+      }
+      break;
+  }
+  half.array() += 1e-5;
+  Aabb box;
+  for (int i = 0; i < 3; ++i) {
+    box.lo[i] = static_cast<float>(p.translation()[i] - half[i]);
+    box.hi[i] = static_cast<float>(p.translation()[i] + half[i]);
+  }
+  return box;
+}
+
+// Base-fixed parts against one obstacle, once, with the kernels' own primitive.
+template <class Obstacle, class Test>
+void add_static_hits(const CompiledRobot& cr, const Obstacle& o, int id, ObstacleCache& cache,
+                     Test test) {
+  for (size_t p = 0; p < cr.parts.size(); ++p) {
+    const Part& part = cr.parts[p];
+    if (part.frame != 0) continue;
+    for (int s = part.first; s < part.first + part.count; ++s) {
+      const SphereBatch sphere{Vf(cr.sx[s]), Vf(cr.sy[s]), Vf(cr.sz[s]), Vf(cr.sr[s])};
+      if (any(test(sphere, o))) {
+        cache.static_hits.emplace_back(static_cast<int>(p), id);
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 CompiledRobot compile_robot(const Scene& scene, int r) {
@@ -112,6 +160,9 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
       if (checked) cr.self_pairs.emplace_back(i, j);
     }
 
+  for (size_t p = 0; p < cr.parts.size(); ++p)
+    if (cr.parts[p].frame != 0) cr.moving_parts.push_back(static_cast<int>(p));
+
   // Reach: a frame origin is at most the summed joint offsets (plus prismatic travel) away
   // from the base; a part reaches its frame origin's distance plus its bound.
   std::vector<double> origin_bound(model.steps.size() + 1, 0.0);
@@ -158,10 +209,15 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
     if (c.norm() - extent > cr.reach) continue;  // out of this arm's reach: never collides
     const float cx = static_cast<float>(c.x()), cy = static_cast<float>(c.y()),
                 cz = static_cast<float>(c.z());
+    const Aabb box = obstacle_aabb(o.shape, p);
     switch (o.shape.type) {
       case ShapeType::kSphere:
         cache.spheres.push_back({cx, cy, cz, static_cast<float>(o.shape.radius)});
         cache.sphere_ids.push_back(static_cast<int>(i));
+        cache.sphere_aabbs.push_back(box);
+        add_static_hits(
+            cr, cache.spheres.back(), static_cast<int>(i), cache,
+            [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); });
         break;
       case ShapeType::kBox: {
         BoxObstacle b{};
@@ -174,6 +230,9 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
         }
         cache.boxes.push_back(b);
         cache.box_ids.push_back(static_cast<int>(i));
+        cache.box_aabbs.push_back(box);
+        add_static_hits(cr, b, static_cast<int>(i), cache,
+                        [](const SphereBatch& s, const BoxObstacle& o) { return sphere_vs(s, o); });
         break;
       }
       case ShapeType::kCylinder:
@@ -189,9 +248,17 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
         if (o.shape.type == ShapeType::kCylinder) {
           cache.cylinders.push_back(a);
           cache.cylinder_ids.push_back(static_cast<int>(i));
+          cache.cylinder_aabbs.push_back(box);
+          add_static_hits(
+              cr, a, static_cast<int>(i), cache,
+              [](const SphereBatch& s, const AxisObstacle& o) { return sphere_vs_cylinder(s, o); });
         } else {
           cache.capsules.push_back(a);
           cache.capsule_ids.push_back(static_cast<int>(i));
+          cache.capsule_aabbs.push_back(box);
+          add_static_hits(
+              cr, a, static_cast<int>(i), cache,
+              [](const SphereBatch& s, const AxisObstacle& o) { return sphere_vs_capsule(s, o); });
         }
         break;
       }

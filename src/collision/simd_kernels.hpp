@@ -8,6 +8,8 @@
 
 namespace armada::collision {
 
+inline constexpr float SingleFar = 1e30f;
+
 // A rigid transform per lane: rotation row-major r[0..8], translation t[0..2].
 struct Frame {
   Vf r[9];
@@ -178,6 +180,59 @@ inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, 
         return hit;
       },
       all_lanes, active);
+}
+
+// Per lane, the box around a robot's moving parts (their bounds), in the buffer's frame.
+struct LaneBox {
+  Vf lo[3], hi[3];
+};
+inline LaneBox moving_parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
+  LaneBox box;
+  for (int i = 0; i < 3; ++i) {
+    box.lo[i] = Vf(SingleFar);
+    box.hi[i] = Vf(-SingleFar);
+  }
+  for (const int p : cr.moving_parts) {
+    const SphereBatch s = bound_at(cr, b, p);
+    box.lo[0] = min(box.lo[0], s.x - s.r);
+    box.lo[1] = min(box.lo[1], s.y - s.r);
+    box.lo[2] = min(box.lo[2], s.z - s.r);
+    box.hi[0] = max(box.hi[0], s.x + s.r);
+    box.hi[1] = max(box.hi[1], s.y + s.r);
+    box.hi[2] = max(box.hi[2], s.z + s.r);
+  }
+  return box;
+}
+// The same over every part (robot-robot checks, world frame).
+inline LaneBox parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
+  LaneBox box;
+  for (int i = 0; i < 3; ++i) {
+    box.lo[i] = Vf(SingleFar);
+    box.hi[i] = Vf(-SingleFar);
+  }
+  for (size_t p = 0; p < cr.parts.size(); ++p) {
+    const SphereBatch s = bound_at(cr, b, static_cast<int>(p));
+    box.lo[0] = min(box.lo[0], s.x - s.r);
+    box.lo[1] = min(box.lo[1], s.y - s.r);
+    box.lo[2] = min(box.lo[2], s.z - s.r);
+    box.hi[0] = max(box.hi[0], s.x + s.r);
+    box.hi[1] = max(box.hi[1], s.y + s.r);
+    box.hi[2] = max(box.hi[2], s.z + s.r);
+  }
+  return box;
+}
+// Does the sphere reach the box, in any lane?
+inline bool touches(const SphereBatch& s, const LaneBox& box) {
+  const Vf dx = max(max(box.lo[0] - s.x, s.x - box.hi[0]), Vf(0.0f));
+  const Vf dy = max(max(box.lo[1] - s.y, s.y - box.hi[1]), Vf(0.0f));
+  const Vf dz = max(max(box.lo[2] - s.z, s.z - box.hi[2]), Vf(0.0f));
+  return any(fma(dx, dx, fma(dy, dy, dz * dz)) <= squared(s.r));
+}
+inline bool overlaps(const LaneBox& a, const Aabb& b) {
+  Mask m = (Vf(b.lo[0]) <= a.hi[0]) & (a.lo[0] <= Vf(b.hi[0]));
+  m = m & (Vf(b.lo[1]) <= a.hi[1]) & (a.lo[1] <= Vf(b.hi[1]));
+  m = m & (Vf(b.lo[2]) <= a.hi[2]) & (a.lo[2] <= Vf(b.hi[2]));
+  return any(m);
 }
 
 // Lanes in which a part touches one obstacle of the cache.

@@ -43,12 +43,22 @@ struct ShapePose {
 
 // Obstacles of the environment in this robot's base frame, grouped by kind so that each loop
 // runs one test without a switch.
+struct Aabb {
+  float lo[3], hi[3];
+};
+
 struct ObstacleCache {
   std::vector<SphereObstacle> spheres;
   std::vector<BoxObstacle> boxes;
   std::vector<AxisObstacle> cylinders, capsules;
   // Scene obstacle index of each entry, for contact reports.
   std::vector<int> sphere_ids, box_ids, cylinder_ids, capsule_ids;
+  // Each entry's bounding box in the base frame: an obstacle no lane's arm box reaches is
+  // skipped whole.
+  std::vector<Aabb> sphere_aabbs, box_aabbs, cylinder_aabbs, capsule_aabbs;
+  // Parts fixed to the base never move, so their contacts with obstacles are decided once
+  // here, (part, scene obstacle) pairs in contact; the kernels then skip those parts.
+  std::vector<std::pair<int, int>> static_hits;
 };
 
 struct CompiledRobot {
@@ -59,6 +69,7 @@ struct CompiledRobot {
   std::vector<Part> parts;
   std::vector<ExactShape> exact;
   std::vector<std::pair<int, int>> self_pairs;  // part indices
+  std::vector<int> moving_parts;                // parts not fixed to the base (frame > 0)
   float reach = 0;                              // bound on |sphere point| in the base frame
   float base[12];                               // base pose, row-major 3x4
   ObstacleCache obstacles;

@@ -143,6 +143,8 @@ void SingleLayout::build(const CompiledRobot& cr) {
   std::copy(cr.sr.begin(), cr.sr.end(), r.begin());
   br.assign(cr.parts.size() + kLanes, 0.0f);
   for (size_t p = 0; p < cr.parts.size(); ++p) br[p] = cr.parts[p].bound[3];
+  moving = 0;
+  for (const int p : cr.moving_parts) moving |= std::uint64_t{1} << p;
   self_partners.assign(cr.parts.size(), 0);
   for (const auto& [i, j] : cr.self_pairs) self_partners[i] |= std::uint64_t{1} << j;
 }
@@ -226,17 +228,32 @@ bool single_self_collides(const CompiledRobot& cr, const SingleLayout& layout,
 bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
                          const SingleBuffer& b) {
   const ObstacleCache& c = cr.obstacles;
+  if (!c.static_hits.empty()) return true;
+  // The box around the moving parts' bounds: obstacles outside it are skipped whole.
+  Aabb arm{{kFar, kFar, kFar}, {-kFar, -kFar, -kFar}};
+  for (const int p : cr.moving_parts) {
+    const float centre[3] = {b.bx[p], b.by[p], b.bz[p]};
+    for (int i = 0; i < 3; ++i) {
+      arm.lo[i] = std::min(arm.lo[i], centre[i] - layout.br[p]);
+      arm.hi[i] = std::max(arm.hi[i], centre[i] + layout.br[p]);
+    }
+  }
+  auto outside = [&](const Aabb& o) {
+    return o.lo[0] > arm.hi[0] || o.hi[0] < arm.lo[0] || o.lo[1] > arm.hi[1] ||
+           o.hi[1] < arm.lo[1] || o.lo[2] > arm.hi[2] || o.hi[2] < arm.lo[2];
+  };
   const int parts = static_cast<int>(cr.parts.size());
-  // Per obstacle: all part bounds in lanes first, then the spheres of the parts that touch.
-  auto against = [&](const auto& list, auto test) {
-    for (const auto& o : list) {
-      const auto shape = lanes_of(o);
+  // Per obstacle: the moving parts' bounds in lanes first, then the spheres of those that touch.
+  auto against = [&](const auto& list, const std::vector<Aabb>& boxes, auto test) {
+    for (size_t o = 0; o < list.size(); ++o) {
+      if (outside(boxes[o])) continue;
+      const auto shape = lanes_of(list[o]);
       for (int g = 0; g < parts; g += kLanes) {
         const SphereBatch bounds{Vf::load(&b.bx[g]), Vf::load(&b.by[g]), Vf::load(&b.bz[g]),
                                  Vf::load(&layout.br[g])};
-        simd::LaneBits bits = simd::bits(test(bounds, shape));
+        std::uint64_t bits = simd::bits(test(bounds, shape)) & (layout.moving >> g);
         while (bits) {
-          const Part& part = cr.parts[g + __builtin_ctz(bits)];
+          const Part& part = cr.parts[g + __builtin_ctzll(bits)];
           bits &= bits - 1;
           for (int k = 0; k < part.count; k += kLanes)
             if (any(test(load_spheres(b, layout, part.first + k), shape) &
@@ -247,13 +264,14 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
     }
     return false;
   };
-  return against(c.boxes,
+  return against(c.boxes, c.box_aabbs,
                  [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }) ||
-         against(c.spheres,
+         against(c.spheres, c.sphere_aabbs,
                  [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); }) ||
-         against(c.cylinders, [](const SphereBatch& s,
-                                 const AxisLanes& o) { return sphere_vs_cylinder(s, o); }) ||
-         against(c.capsules,
+         against(
+             c.cylinders, c.cylinder_aabbs,
+             [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); }) ||
+         against(c.capsules, c.capsule_aabbs,
                  [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
 }
 

@@ -29,6 +29,7 @@ struct SingleLayout {
   std::vector<float> lx, ly, lz, r;          // spheres in their part's frame, radii
   std::vector<float> br;                     // part bound radii
   std::vector<std::uint64_t> self_partners;  // per part i: parts j > i checked against it
+  std::uint64_t moving = 0;                  // parts not fixed to the base
   void build(const CompiledRobot& cr);
 };
 
