@@ -47,7 +47,7 @@ struct SimdChecker::Impl {
   std::vector<SphereBuffer> local, world;
   std::vector<Frame> frames;
   std::vector<Vf> q;  // composite configuration batch, one Vf per joint
-  std::vector<char> near_scratch;
+  std::vector<char> near_scratch[2];
   // Single configurations: spheres in lanes (single_kernels.hpp), when every robot has at
   // most 64 parts (the partner bit masks).
   bool single_ok = false;
@@ -223,19 +223,17 @@ struct SimdChecker::Impl {
     // nothing of it; pairs come grouped by the part of a.
     const collision::LaneBox box_a = collision::parts_box(ra, wa),
                              box_b = collision::parts_box(rb, wb);
-    std::vector<char>& near_b = near_scratch;
+    std::vector<char>& near_a = near_scratch[0];
+    std::vector<char>& near_b = near_scratch[1];
+    near_a.resize(ra.parts.size());
     near_b.resize(rb.parts.size());
+    for (size_t i = 0; i < ra.parts.size(); ++i)
+      near_a[i] = collision::touches(collision::bound_at(ra, wa, static_cast<int>(i)), box_b);
     for (size_t j = 0; j < rb.parts.size(); ++j)
       near_b[j] = collision::touches(collision::bound_at(rb, wb, static_cast<int>(j)), box_a);
     LaneBits hit = 0;
-    int current = -1;
-    bool near_i = false;
     for (const auto& [i, j] : part_pairs[a * n() + b]) {
-      if (i != current) {
-        current = i;
-        near_i = collision::touches(collision::bound_at(ra, wa, i), box_b);
-      }
-      if (!near_i || !near_b[j]) continue;
+      if (!near_a[i] || !near_b[j]) continue;
       // The bound test inline: most part pairs are far apart.
       if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
       const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);

@@ -277,6 +277,11 @@ std::vector<std::pair<int, int>> checked_part_pairs(const Scene& scene, int a,
       if (li < 0 || lj < 0 || scene.link_pair_enabled(a, li, b, lj))
         pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
     }
+  // Distal parts (late frames) meet first: a colliding batch then exits early.
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& x, const auto& y) {
+    return ra.parts[x.first].frame + rb.parts[x.second].frame >
+           ra.parts[y.first].frame + rb.parts[y.second].frame;
+  });
   return pairs;
 }
 
