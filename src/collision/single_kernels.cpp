@@ -100,12 +100,15 @@ std::uint64_t touching_bounds(const SingleBuffer& a, const SingleLayout& la, int
   return bits & partners;
 }
 
+// `near_b`: parts of b worth testing at all (the robot-robot cull below; all for self).
 bool parts_collide(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
                    const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
-                   const std::vector<std::uint64_t>& partners) {
+                   const std::vector<std::uint64_t>& partners, std::uint64_t near_a,
+                   std::uint64_t near_b) {
   for (size_t i = 0; i < ra.parts.size(); ++i) {
-    if (!partners[i]) continue;
-    std::uint64_t bits = touching_bounds(a, la, static_cast<int>(i), rb, lb, b, partners[i]);
+    if (!(partners[i] & near_b) || !((near_a >> i) & 1)) continue;
+    std::uint64_t bits =
+        touching_bounds(a, la, static_cast<int>(i), rb, lb, b, partners[i] & near_b);
     while (bits) {
       const int j = __builtin_ctzll(bits);
       bits &= bits - 1;
@@ -222,7 +225,8 @@ void single_to_world(const CompiledRobot& cr, const SingleBuffer& in, SingleBuff
 
 bool single_self_collides(const CompiledRobot& cr, const SingleLayout& layout,
                           const SingleBuffer& b) {
-  return parts_collide(cr, layout, b, cr, layout, b, layout.self_partners);
+  return parts_collide(cr, layout, b, cr, layout, b, layout.self_partners, ~std::uint64_t{0},
+                       ~std::uint64_t{0});
 }
 
 bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
@@ -278,7 +282,36 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
 bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
                           const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
                           const std::vector<std::uint64_t>& partners) {
-  return parts_collide(ra, la, a, rb, lb, b, partners);
+  // Each robot's box over its part bounds; parts outside the other's box meet nothing of it.
+  auto box_of = [](const CompiledRobot& cr, const SingleLayout& l, const SingleBuffer& buf) {
+    Aabb box{{kFar, kFar, kFar}, {-kFar, -kFar, -kFar}};
+    for (size_t p = 0; p < cr.parts.size(); ++p) {
+      const float c[3] = {buf.bx[p], buf.by[p], buf.bz[p]};
+      for (int i = 0; i < 3; ++i) {
+        box.lo[i] = std::min(box.lo[i], c[i] - l.br[p]);
+        box.hi[i] = std::max(box.hi[i], c[i] + l.br[p]);
+      }
+    }
+    return box;
+  };
+  auto near_mask = [](const CompiledRobot& cr, const SingleLayout& l, const SingleBuffer& buf,
+                      const Aabb& box) {
+    std::uint64_t bits = 0;
+    for (size_t p = 0; p < cr.parts.size(); ++p) {
+      const float c[3] = {buf.bx[p], buf.by[p], buf.bz[p]};
+      float d2 = 0;
+      for (int i = 0; i < 3; ++i) {
+        const float out = std::max({box.lo[i] - c[i], c[i] - box.hi[i], 0.0f});
+        d2 += out * out;
+      }
+      if (d2 <= l.br[p] * l.br[p]) bits |= std::uint64_t{1} << p;
+    }
+    return bits;
+  };
+  const std::uint64_t near_a = near_mask(ra, la, a, box_of(rb, lb, b));
+  if (!near_a) return false;
+  const std::uint64_t near_b = near_mask(rb, lb, b, box_of(ra, la, a));
+  return parts_collide(ra, la, a, rb, lb, b, partners, near_a, near_b);
 }
 
 }  // namespace armada::collision
