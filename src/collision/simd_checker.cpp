@@ -64,7 +64,8 @@ struct SimdChecker::Impl {
 
   void sync() {
     const SceneVersions& v = scene.versions();
-    if (!compiled || v.attachments != seen.attachments || v.filters != seen.filters) {
+    if (!compiled || v.lineage != seen.lineage || v.attachments != seen.attachments ||
+        v.filters != seen.filters) {
       rebuild();
     } else {
       for (int r = 0; r < n(); ++r)

@@ -1,6 +1,7 @@
 #include "armada/scene/scene.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "armada/common/error.hpp"
@@ -8,7 +9,14 @@
 namespace armada {
 namespace {
 const std::string kSource = "scene";
+
+std::atomic<std::uint64_t> g_sequence{0};
+
+// Moves a counter forward to a value no other scene's change has used.
+void bump(std::uint64_t& counter) {
+  counter = std::max(counter + 1, ++g_sequence);
 }
+}  // namespace
 
 const char* shape_name(ShapeType t) {
   switch (t) {
@@ -41,9 +49,13 @@ Scene::Scene(std::string name, std::vector<SceneRobot> robots, std::vector<Obsta
     dof_ += r.model->dof();
   }
   robot_pair_disabled_.assign(robots_.size() * robots_.size(), 0);
+  versions_.lineage = ++g_sequence;
   versions_.bases.assign(robots_.size(), 0);
   for (const auto& o : obstacles) add_obstacle(o);
   for (const auto& a : attachments) attach(a);
+  // A new construction starts its counters afresh; `lineage` tells it apart.
+  versions_.obstacles = obstacles_.size();
+  versions_.attachments = attachments_.size();
 }
 
 int Scene::robot_index(const std::string& name) const {
@@ -97,7 +109,7 @@ void Scene::set_base(int robot, const Pose& base) {
     throw Error(kSource, "robot", "index " + std::to_string(robot) + " out of range");
   if (!base.matrix().allFinite()) throw Error(kSource, "base", "not finite");
   robots_[robot].base = base;
-  ++versions_.bases[robot];
+  bump(versions_.bases[robot]);
 }
 
 void Scene::add_obstacle(const Obstacle& o) {
@@ -107,7 +119,7 @@ void Scene::add_obstacle(const Obstacle& o) {
   validate_shape(o.shape, field);
   if (!o.pose.matrix().allFinite()) throw Error(kSource, field + ".pose", "not finite");
   obstacles_.push_back(o);
-  ++versions_.obstacles;
+  bump(versions_.obstacles);
 }
 
 void Scene::move_obstacle(const std::string& name, const Pose& pose) {
@@ -116,7 +128,7 @@ void Scene::move_obstacle(const std::string& name, const Pose& pose) {
   if (!pose.matrix().allFinite())
     throw Error(kSource, "obstacle '" + name + "'.pose", "not finite");
   obstacles_[i].pose = pose;
-  ++versions_.obstacles;
+  bump(versions_.obstacles);
 }
 
 void Scene::remove_obstacle(const std::string& name) {
@@ -130,9 +142,9 @@ void Scene::remove_obstacle(const std::string& name) {
                      [&](const auto& e) { return e.second == removed; });
   if (filtered != robot_obstacle_disabled_.end()) {
     robot_obstacle_disabled_.erase(filtered, robot_obstacle_disabled_.end());
-    ++versions_.filters;
+    bump(versions_.filters);
   }
-  ++versions_.obstacles;
+  bump(versions_.obstacles);
 }
 
 void Scene::validate_attachment(const Attachment& a) const {
@@ -149,14 +161,14 @@ void Scene::validate_attachment(const Attachment& a) const {
 void Scene::attach(const Attachment& a) {
   validate_attachment(a);
   attachments_.push_back(a);
-  ++versions_.attachments;
+  bump(versions_.attachments);
 }
 
 void Scene::detach(const std::string& name) {
   const int i = attachment_index(name);
   if (i < 0) throw Error(kSource, "attachment", "unknown attachment '" + name + "'");
   attachments_.erase(attachments_.begin() + i);
-  ++versions_.attachments;
+  bump(versions_.attachments);
 }
 
 void Scene::set_allowed_contact(const std::string& attachment, const std::string& link,
@@ -168,7 +180,7 @@ void Scene::set_allowed_contact(const std::string& attachment, const std::string
   auto it = std::find(a.allowed_contacts.begin(), a.allowed_contacts.end(), link);
   if (allowed && it == a.allowed_contacts.end()) a.allowed_contacts.push_back(link);
   if (!allowed && it != a.allowed_contacts.end()) a.allowed_contacts.erase(it);
-  ++versions_.attachments;
+  bump(versions_.attachments);
 }
 
 Scene::LinkPair Scene::normalized(int ra, int la, int rb, int lb) {
@@ -189,7 +201,7 @@ void Scene::set_link_pair_enabled(int robot_a, const std::string& link_a, int ro
     link_pair_overrides_.erase(it);
   else
     link_pair_overrides_.push_back(p);
-  ++versions_.filters;
+  bump(versions_.filters);
 }
 
 void Scene::set_robot_pair_enabled(int a, int b, bool enabled) {
@@ -197,7 +209,7 @@ void Scene::set_robot_pair_enabled(int a, int b, bool enabled) {
     throw Error(kSource, "robot pair", "needs two different robot indices in range");
   robot_pair_disabled_[a * robot_count() + b] = robot_pair_disabled_[b * robot_count() + a] =
       enabled ? 0 : 1;
-  ++versions_.filters;
+  bump(versions_.filters);
 }
 
 void Scene::set_robot_obstacle_enabled(int robot, const std::string& obstacle, bool enabled) {
@@ -209,7 +221,7 @@ void Scene::set_robot_obstacle_enabled(int robot, const std::string& obstacle, b
   auto it = std::find(robot_obstacle_disabled_.begin(), robot_obstacle_disabled_.end(), key);
   if (!enabled && it == robot_obstacle_disabled_.end()) robot_obstacle_disabled_.push_back(key);
   if (enabled && it != robot_obstacle_disabled_.end()) robot_obstacle_disabled_.erase(it);
-  ++versions_.filters;
+  bump(versions_.filters);
 }
 
 bool Scene::robot_pair_enabled(int a, int b) const {

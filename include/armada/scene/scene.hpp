@@ -45,7 +45,12 @@ struct SceneRobot {
   int offset = 0;  // first index of this robot's joints in a composite configuration
 };
 
+// Counters only grow, and changes draw them from one process-wide sequence, so two scenes that
+// diverged from a common copy never show the same counter for different contents. `lineage`
+// names the construction a scene (or its copy) comes from: a checker whose scene is replaced by
+// another construction rebuilds everything.
 struct SceneVersions {
+  std::uint64_t lineage = 0;
   std::uint64_t obstacles = 0, attachments = 0, filters = 0;
   std::vector<std::uint64_t> bases;  // one per robot
 };
