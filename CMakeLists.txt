@@ -15,6 +15,10 @@ else()
   set(ARMADA_SIMD_FLAGS -mavx2 -mfma)
 endif()
 set(ARMADA_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(ARMADA_AVX512)
+  # GCC 12 flags the undefined pass-through operand inside its own AVX-512 intrinsics.
+  list(APPEND ARMADA_WARNINGS -Wno-maybe-uninitialized)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs shape_msgs trajectory_msgs visualization_msgs
