@@ -45,8 +45,8 @@ struct SimdChecker::Impl {
   // Checked part pairs of robots a < b, at [a * N + b].
   std::vector<std::vector<std::pair<int, int>>> part_pairs;
   std::vector<SphereBuffer> local, world;
-  std::vector<Frame> frames;
-  std::vector<Vf> q;  // composite configuration batch, one Vf per joint
+  std::vector<std::vector<Frame>> frames;  // per robot, kept while its spheres may be needed
+  std::vector<Vf> q;                       // composite configuration batch, one Vf per joint
   std::vector<char> near_scratch[2];
   // Single configurations: spheres in lanes (single_kernels.hpp), when every robot has at
   // most 64 parts (the partner bit masks).
@@ -105,11 +105,12 @@ struct SimdChecker::Impl {
     for (int r = 0; r < count; ++r) {
       const size_t size = robots[r].sx.size() + robots[r].parts.size();
       const size_t exact = robots[r].exact.size();
-      local[r].resize(size, exact);
-      world[r].resize(size, exact);
-      frozen_world[r].resize(size, exact);
+      const size_t parts = robots[r].parts.size();
+      local[r].resize(size, exact, parts);
+      world[r].resize(size, exact, parts);
+      frozen_world[r].resize(size, exact, parts);
     }
-    frames.resize(max_dof + 1);
+    frames.assign(count, std::vector<Frame>(max_dof + 1));
     q.resize(scene.dof());
     single_ok = std::all_of(robots.begin(), robots.end(),
                             [](const CompiledRobot& r) { return r.parts.size() <= 64; });
@@ -148,19 +149,43 @@ struct SimdChecker::Impl {
     load(qs, count, robots[r].dof, robots[r].offset, robots[r].dof);
   }
 
+  // Frames and bounds now; a part's spheres when a test first needs them.
   void fk(int r) {
-    collision::forward_kinematics(robots[r], &q[robots[r].offset], frames.data(), local[r]);
+    collision::compute_frames(robots[r], &q[robots[r].offset], frames[r].data());
+    collision::place_bounds(robots[r], frames[r].data(), local[r]);
+    local[r].forget_spheres();
+    world[r].forget_spheres();
+  }
+  void need_local(int r, int p) {
+    if (local[r].ready[p]) return;
+    collision::place_part(robots[r], frames[r].data(), p, local[r]);
+    local[r].ready[p] = 1;
+  }
+  void need_world(int r, int p, SphereBuffer& w) {
+    if (w.ready[p]) return;
+    need_local(r, p);
+    collision::part_to_world(robots[r], local[r], w, p);
+    w.ready[p] = 1;
+  }
+  // Robot r complete in `w`, world frame (frozen robots, robot_spheres).
+  void complete_world(int r, SphereBuffer& w) {
+    collision::bounds_to_world(robots[r], local[r], w);
+    w.forget_spheres();
+    for (size_t p = 0; p < robots[r].parts.size(); ++p) need_world(r, static_cast<int>(p), w);
   }
 
   bool self_collides(int r, const Report* rep) {
     const CompiledRobot& cr = robots[r];
     bool found = false;
-    for (const auto& [a, b] : cr.self_pairs)
-      if (bounds_touch(cr, local[r], a, cr, local[r], b) &&
-          collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
+    for (const auto& [a, b] : cr.self_pairs) {
+      if (!bounds_touch(cr, local[r], a, cr, local[r], b)) continue;
+      need_local(r, a);
+      need_local(r, b);
+      if (collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
         found = true;
         if (!rep || rep->add(ContactKind::kSelf, cr.parts[a].name, cr.parts[b].name)) return true;
       }
+    }
     return found;
   }
 
@@ -174,6 +199,7 @@ struct SimdChecker::Impl {
       if (!collision::overlaps(arm, boxes[o])) continue;
       for (const int p : cr.moving_parts) {
         if (!any(test(collision::bound_at(cr, local[r], p), obs[o]))) continue;
+        need_local(r, p);
         if (!collision::part_obstacle_hit(cr, local[r], p, obs[o], test, kAllLanes)) continue;
         found = true;
         if (!rep ||
@@ -216,7 +242,7 @@ struct SimdChecker::Impl {
   }
 
   // Lanes in which robots a and b touch (world spheres in wa, wb).
-  LaneBits pair_hit(int a, const SphereBuffer& wa, int b, const SphereBuffer& wb, bool all_lanes,
+  LaneBits pair_hit(int a, SphereBuffer& wa, int b, SphereBuffer& wb, bool all_lanes,
                     LaneBits active, const Report* rep) {
     if (a > b) return pair_hit(b, wb, a, wa, all_lanes, active, rep);
     const CompiledRobot &ra = robots[a], &rb = robots[b];
@@ -237,6 +263,8 @@ struct SimdChecker::Impl {
       if (!near_a[i] || !near_b[j]) continue;
       // The bound test inline: most part pairs are far apart.
       if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
+      need_world(a, i, wa);
+      need_world(b, j, wb);
       const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
       if (!h) continue;
       hit |= h;
@@ -270,7 +298,7 @@ struct SimdChecker::Impl {
         if (!rep || !rep->all) return true;
       }
     }
-    for (int r = 0; r < n(); ++r) collision::to_world(robots[r], local[r], world[r]);
+    for (int r = 0; r < n(); ++r) collision::bounds_to_world(robots[r], local[r], world[r]);
     for (int a = 0; a < n(); ++a)
       for (int b = a + 1; b < n(); ++b) {
         if (!scene.robot_pair_enabled(a, b)) continue;
@@ -345,7 +373,7 @@ struct SimdChecker::Impl {
       std::copy(others + cr.offset, others + cr.offset + cr.dof, frozen_q.begin() + cr.offset);
       load(others + cr.offset, 1, cr.dof, cr.offset, cr.dof);
       fk(r);
-      collision::to_world(cr, local[r], frozen_world[r]);
+      complete_world(r, frozen_world[r]);
       frozen_ready[r] = 1;
     }
   }
@@ -418,7 +446,7 @@ std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t cou
     for (int r = 0; r < impl_->n(); ++r)
       if (needed[r]) {
         impl_->fk(r);
-        collision::to_world(impl_->robots[r], impl_->local[r], impl_->world[r]);
+        collision::bounds_to_world(impl_->robots[r], impl_->local[r], impl_->world[r]);
       }
     for (size_t p = 0; p < pairs.size(); ++p) {
       const auto [a, b] = pairs[p];
@@ -443,7 +471,7 @@ bool SimdChecker::robot_valid_against(int robot, const double* qs, std::size_t c
     if (with_self_and_env &&
         (impl_->self_collides(robot, nullptr) || impl_->env_collides(robot, nullptr)))
       return false;
-    collision::to_world(impl_->robots[robot], impl_->local[robot], impl_->world[robot]);
+    collision::bounds_to_world(impl_->robots[robot], impl_->local[robot], impl_->world[robot]);
     for (int r = 0; r < impl_->n(); ++r) {
       if (r == robot || !scene().robot_pair_enabled(robot, r)) continue;
       if (impl_->pair_hit(robot, impl_->world[robot], r, impl_->frozen_world[r], false, kAllLanes,
@@ -468,7 +496,7 @@ std::vector<Eigen::Vector4d> SimdChecker::robot_spheres(int robot, const double*
   impl_->load_robot(robot, q, 1);
   impl_->fk(robot);
   const auto& cr = impl_->robots[robot];
-  collision::to_world(cr, impl_->local[robot], impl_->world[robot]);
+  impl_->complete_world(robot, impl_->world[robot]);
   std::vector<Eigen::Vector4d> out;
   alignas(64) float x[kLanes], y[kLanes], z[kLanes];
   for (const auto& part : cr.parts) {

@@ -16,10 +16,9 @@ struct Frame {
   Vf t[3];
 };
 
-// Forward kinematics of one robot: sphere centres and part bounds in the base frame.
-// q holds the robot's joints, one Vf per joint. frames needs dof + 1 entries.
-inline void forward_kinematics(const CompiledRobot& cr, const Vf* q, Frame* frames,
-                               SphereBuffer& out) {
+// Forward kinematics of one robot: the pose of every frame. q holds the robot's joints, one Vf
+// per joint; frames needs dof + 1 entries.
+inline void compute_frames(const CompiledRobot& cr, const Vf* q, Frame* frames) {
   Frame& base = frames[0];
   for (int i = 0; i < 9; ++i) base.r[i] = Vf(i % 4 == 0 ? 1.0f : 0.0f);
   for (int i = 0; i < 3; ++i) base.t[i] = Vf(0.0f);
@@ -45,18 +44,23 @@ inline void forward_kinematics(const CompiledRobot& cr, const Vf* q, Frame* fram
       }
     }
   }
+}
+
+inline void place_point(const Frame& f, SphereBuffer& out, size_t i, float lx, float ly, float lz) {
+  const Vf px(lx), py(ly), pz(lz);
+  out.x[i] = fma(f.r[0], px, fma(f.r[1], py, fma(f.r[2], pz, f.t[0])));
+  out.y[i] = fma(f.r[3], px, fma(f.r[4], py, fma(f.r[5], pz, f.t[1])));
+  out.z[i] = fma(f.r[6], px, fma(f.r[7], py, fma(f.r[8], pz, f.t[2])));
+}
+
+// Part bounds and exact shapes in the base frame: everything but the spheres themselves,
+// which place_part adds when a test needs them.
+inline void place_bounds(const CompiledRobot& cr, const Frame* frames, SphereBuffer& out) {
   const size_t n = cr.sx.size();
-  for (const Part& part : cr.parts) {
+  for (size_t p = 0; p < cr.parts.size(); ++p) {
+    const Part& part = cr.parts[p];
     const Frame& f = frames[part.frame];
-    auto place = [&](size_t out_index, float lx, float ly, float lz) {
-      const Vf px(lx), py(ly), pz(lz);
-      out.x[out_index] = fma(f.r[0], px, fma(f.r[1], py, fma(f.r[2], pz, f.t[0])));
-      out.y[out_index] = fma(f.r[3], px, fma(f.r[4], py, fma(f.r[5], pz, f.t[1])));
-      out.z[out_index] = fma(f.r[6], px, fma(f.r[7], py, fma(f.r[8], pz, f.t[2])));
-    };
-    for (int s = part.first; s < part.first + part.count; ++s)
-      place(s, cr.sx[s], cr.sy[s], cr.sz[s]);
-    place(n + (&part - cr.parts.data()), part.bound[0], part.bound[1], part.bound[2]);
+    place_point(f, out, n + p, part.bound[0], part.bound[1], part.bound[2]);
     if (part.exact < 0) continue;
     const float* m = cr.exact[part.exact].m;
     ShapePose& sp = out.shapes[part.exact];
@@ -69,15 +73,24 @@ inline void forward_kinematics(const CompiledRobot& cr, const Vf* q, Frame* fram
   }
 }
 
-// Base frame -> world frame for robot-robot checks.
-inline void to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuffer& out) {
+inline void place_part(const CompiledRobot& cr, const Frame* frames, int p, SphereBuffer& out) {
+  const Part& part = cr.parts[p];
+  const Frame& f = frames[part.frame];
+  for (int s = part.first; s < part.first + part.count; ++s)
+    place_point(f, out, s, cr.sx[s], cr.sy[s], cr.sz[s]);
+}
+
+// Base frame -> world frame for robot-robot checks: one point, bounds and shapes, one part.
+inline void point_to_world(const float* m, const SphereBuffer& in, SphereBuffer& out, size_t i) {
+  const Vf x = in.x[i], y = in.y[i], z = in.z[i];
+  out.x[i] = fma(Vf(m[0]), x, fma(Vf(m[1]), y, fma(Vf(m[2]), z, Vf(m[3]))));
+  out.y[i] = fma(Vf(m[4]), x, fma(Vf(m[5]), y, fma(Vf(m[6]), z, Vf(m[7]))));
+  out.z[i] = fma(Vf(m[8]), x, fma(Vf(m[9]), y, fma(Vf(m[10]), z, Vf(m[11]))));
+}
+
+inline void bounds_to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuffer& out) {
   const float* m = cr.base;
-  for (size_t i = 0; i < in.x.size(); ++i) {
-    const Vf x = in.x[i], y = in.y[i], z = in.z[i];
-    out.x[i] = fma(Vf(m[0]), x, fma(Vf(m[1]), y, fma(Vf(m[2]), z, Vf(m[3]))));
-    out.y[i] = fma(Vf(m[4]), x, fma(Vf(m[5]), y, fma(Vf(m[6]), z, Vf(m[7]))));
-    out.z[i] = fma(Vf(m[8]), x, fma(Vf(m[9]), y, fma(Vf(m[10]), z, Vf(m[11]))));
-  }
+  for (size_t p = 0; p < cr.parts.size(); ++p) point_to_world(m, in, out, cr.sx.size() + p);
   for (size_t e = 0; e < in.shapes.size(); ++e) {
     const ShapePose& a = in.shapes[e];
     ShapePose& b = out.shapes[e];
@@ -90,10 +103,18 @@ inline void to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuff
   }
 }
 
-inline SphereBatch sphere_at(const CompiledRobot& cr, const SphereBuffer& b, int s) {
+inline void part_to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuffer& out,
+                          int p) {
+  const Part& part = cr.parts[p];
+  for (int s = part.first; s < part.first + part.count; ++s) point_to_world(cr.base, in, out, s);
+}
+
+[[gnu::always_inline]] inline SphereBatch sphere_at(const CompiledRobot& cr, const SphereBuffer& b,
+                                                    int s) {
   return {b.x[s], b.y[s], b.z[s], Vf(cr.sr[s])};
 }
-inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b, int part) {
+[[gnu::always_inline]] inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b,
+                                                   int part) {
   const size_t i = cr.sx.size() + part;
   return {b.x[i], b.y[i], b.z[i], Vf(cr.parts[part].bound[3])};
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Internal: one scene robot compiled for the SIMD kernels, and the per-robot working buffers.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -76,15 +77,20 @@ struct CompiledRobot {
 };
 
 // Sphere centres of one robot for one batch, in SoA: spheres first, then part bounds.
+// Bounds and shapes are filled for every batch; a part's spheres only once a test needs them
+// (`ready` per part), since most part pairs are settled by their bounds.
 struct SphereBuffer {
   std::vector<Vf> x, y, z;
   std::vector<ShapePose> shapes;  // one per exact shape
-  void resize(size_t n, size_t exact) {
+  std::vector<char> ready;        // per part: spheres filled for the current batch
+  void resize(size_t n, size_t exact, size_t parts) {
     x.resize(n);
     y.resize(n);
     z.resize(n);
     shapes.resize(exact);
+    ready.assign(parts, 0);
   }
+  void forget_spheres() { std::fill(ready.begin(), ready.end(), 0); }
 };
 
 }  // namespace armada::collision
