@@ -93,11 +93,24 @@ YAML::Node load_yaml(const std::string& path) {
   }
 }
 
+// A bare name that is not shipped fails here, listing the names that are.
 std::string resolve(const std::string& name_or_path, const std::string& folder) {
   if (name_or_path.find('/') != std::string::npos || fs::exists(name_or_path) ||
       (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml"))
     return name_or_path;
-  return (fs::path(config_dir()) / folder / (name_or_path + ".yaml")).string();
+  const fs::path dir = fs::path(config_dir()) / folder;
+  const fs::path path = dir / (name_or_path + ".yaml");
+  if (fs::is_regular_file(path)) return path.string();
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw Error(name_or_path, folder == "envs" ? "scene" : "poses",
+              "unknown name: no file config/" + folder + "/" + name_or_path +
+                  ".yaml (shipped: " + known + ")");
 }
 
 }  // namespace
