@@ -207,39 +207,31 @@ inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, 
 struct LaneBox {
   Vf lo[3], hi[3];
 };
-inline LaneBox moving_parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
+inline void grow(LaneBox& box, const SphereBatch& s) {
+  box.lo[0] = min(box.lo[0], s.x - s.r);
+  box.lo[1] = min(box.lo[1], s.y - s.r);
+  box.lo[2] = min(box.lo[2], s.z - s.r);
+  box.hi[0] = max(box.hi[0], s.x + s.r);
+  box.hi[1] = max(box.hi[1], s.y + s.r);
+  box.hi[2] = max(box.hi[2], s.z + s.r);
+}
+inline LaneBox empty_box() {
   LaneBox box;
   for (int i = 0; i < 3; ++i) {
     box.lo[i] = Vf(SingleFar);
     box.hi[i] = Vf(-SingleFar);
   }
-  for (const int p : cr.moving_parts) {
-    const SphereBatch s = bound_at(cr, b, p);
-    box.lo[0] = min(box.lo[0], s.x - s.r);
-    box.lo[1] = min(box.lo[1], s.y - s.r);
-    box.lo[2] = min(box.lo[2], s.z - s.r);
-    box.hi[0] = max(box.hi[0], s.x + s.r);
-    box.hi[1] = max(box.hi[1], s.y + s.r);
-    box.hi[2] = max(box.hi[2], s.z + s.r);
-  }
+  return box;
+}
+inline LaneBox moving_parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
+  LaneBox box = empty_box();
+  for (const int p : cr.moving_parts) grow(box, bound_at(cr, b, p));
   return box;
 }
 // The same over every part (robot-robot checks, world frame).
 inline LaneBox parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
-  LaneBox box;
-  for (int i = 0; i < 3; ++i) {
-    box.lo[i] = Vf(SingleFar);
-    box.hi[i] = Vf(-SingleFar);
-  }
-  for (size_t p = 0; p < cr.parts.size(); ++p) {
-    const SphereBatch s = bound_at(cr, b, static_cast<int>(p));
-    box.lo[0] = min(box.lo[0], s.x - s.r);
-    box.lo[1] = min(box.lo[1], s.y - s.r);
-    box.lo[2] = min(box.lo[2], s.z - s.r);
-    box.hi[0] = max(box.hi[0], s.x + s.r);
-    box.hi[1] = max(box.hi[1], s.y + s.r);
-    box.hi[2] = max(box.hi[2], s.z + s.r);
-  }
+  LaneBox box = empty_box();
+  for (size_t p = 0; p < cr.parts.size(); ++p) grow(box, bound_at(cr, b, static_cast<int>(p)));
   return box;
 }
 // Does the sphere reach the box, in any lane?
