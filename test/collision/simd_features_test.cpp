@@ -19,38 +19,15 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/simd/vector.hpp"
+#include "support/scene_helpers.hpp"
 
 namespace armada {
 namespace {
 
 using simd::kLanes;
 
-// Both arms of panda_two reaching forward across the gap between their bases.
-const std::vector<double> kReach = {0, 1.0, 0, -0.5, 0, 1.5, 0};
-// A panda configuration folding link5 into link2 (self-collision only).
-const std::vector<double> kFolded = {2.03, 0.487, 1.73, -3.0, -1.35, 2.37, 0.575};
-
 // ---------------------------------------------------------------------------------------------
 // Helpers: scene geometry in double precision, straight from RobotModel.
-
-std::vector<double> named_pose(const Scene& scene, const std::string& file,
-                               const std::string& name) {
-  for (const auto& p : load_poses(file, scene))
-    if (p.name == name) return p.config;
-  ADD_FAILURE() << "no pose '" << name << "' in " << file;
-  return std::vector<double>(scene.dof(), 0.0);
-}
-
-std::vector<double> with_robot(const Scene& scene, std::vector<double> q, int r,
-                               const std::vector<double>& q_robot) {
-  std::copy(q_robot.begin(), q_robot.end(), q.begin() + scene.robots()[r].offset);
-  return q;
-}
-
-std::vector<double> robot_part(const Scene& scene, const std::vector<double>& q, int r) {
-  const auto& sr = scene.robots()[r];
-  return {q.begin() + sr.offset, q.begin() + sr.offset + sr.model->dof()};
-}
 
 Pose link_world(const Scene& scene, int r, const std::string& link, const double* q_robot) {
   const auto& sr = scene.robots()[r];

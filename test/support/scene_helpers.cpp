@@ -1,0 +1,30 @@
+#include "support/scene_helpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "armada/scene/scene_loader.hpp"
+
+namespace armada {
+
+std::vector<double> named_pose(const Scene& scene, const std::string& file,
+                               const std::string& name) {
+  for (const auto& p : load_poses(file, scene))
+    if (p.name == name) return p.config;
+  ADD_FAILURE() << "no pose '" << name << "' in " << file;
+  return std::vector<double>(scene.dof(), 0.0);
+}
+
+std::vector<double> with_robot(const Scene& scene, std::vector<double> q, int r,
+                               const std::vector<double>& q_robot) {
+  std::copy(q_robot.begin(), q_robot.end(), q.begin() + scene.robots()[r].offset);
+  return q;
+}
+
+std::vector<double> robot_part(const Scene& scene, const std::vector<double>& q, int r) {
+  const auto& sr = scene.robots()[r];
+  return {q.begin() + sr.offset, q.begin() + sr.offset + sr.model->dof()};
+}
+
+}  // namespace armada

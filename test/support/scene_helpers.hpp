@@ -1,0 +1,24 @@
+#pragma once
+// Configurations the checker tests share: named poses and per-robot edits of composite ones.
+#include <string>
+#include <vector>
+
+#include "armada/scene/scene.hpp"
+
+namespace armada {
+
+// Both arms of panda_two reaching forward across the gap between their bases.
+inline const std::vector<double> kReach = {0, 1.0, 0, -0.5, 0, 1.5, 0};
+// A panda configuration folding link5 into link2 (self-collision only).
+inline const std::vector<double> kFolded = {2.03, 0.487, 1.73, -3.0, -1.35, 2.37, 0.575};
+
+// The named pose of a pose file (a test failure, and zeros, when it is missing).
+std::vector<double> named_pose(const Scene& scene, const std::string& file,
+                               const std::string& name);
+// Composite configuration q with robot r's joints replaced by q_robot.
+std::vector<double> with_robot(const Scene& scene, std::vector<double> q, int r,
+                               const std::vector<double>& q_robot);
+// Robot r's joints of a composite configuration.
+std::vector<double> robot_part(const Scene& scene, const std::vector<double>& q, int r);
+
+}  // namespace armada
