@@ -3,7 +3,6 @@
 #include "armada/collision/simd_checker.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 #include "armada/collision/motion.hpp"
 #include "simd_compile.hpp"
