@@ -41,7 +41,8 @@ catkin_package(
 # ---------------------------------------------------------------------------------------------
 # ROS-free core: one folder per layer of the pipeline.
 file(GLOB ARMADA_CORE_SOURCES CONFIGURE_DEPENDS
-  src/model/*.cpp src/scene/*.cpp src/collision/*.cpp src/baseline/*.cpp)
+  src/model/*.cpp src/scene/*.cpp src/collision/*.cpp src/baseline/*.cpp
+  src/planning/*.cpp)
 add_library(armada_core ${ARMADA_CORE_SOURCES})
 target_include_directories(armada_core PUBLIC include)
 target_include_directories(armada_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
@@ -52,7 +53,7 @@ target_compile_definitions(armada_core PUBLIC
   ARMADA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
 # Command-line tools wrapped by scripts/armada.
-foreach(tool check bench_collision)
+foreach(tool check plan bench_collision)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/${tool}.cpp)
     continue()
   endif()
@@ -77,7 +78,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # One gtest binary per core layer: test/<layer>/*.cpp.
   file(GLOB test_support CONFIGURE_DEPENDS test/support/*.cpp)
-  foreach(layer model scene collision baseline)
+  foreach(layer model scene collision baseline planning)
     file(GLOB layer_tests CONFIGURE_DEPENDS test/${layer}/*.cpp)
     if(layer_tests)
       catkin_add_gtest(test_${layer} ${layer_tests} ${test_support}

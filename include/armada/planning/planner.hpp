@@ -1,0 +1,56 @@
+#pragma once
+// The planner interface: a scene (through its checker), a start and a goal composite
+// configuration, a time budget and a seed in; a status, a time-parametrized trajectory and
+// statistics out. The checker is a parameter, so the same planner runs on the SIMD checker or on
+// the FCL baseline.
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "armada/collision/checker.hpp"
+#include "armada/planning/trajectory.hpp"
+
+namespace armada {
+
+enum class PlanStatus { kSuccess, kTimedOut, kInvalidStart, kInvalidGoal, kInvalidRequest, kFailed };
+const char* plan_status_name(PlanStatus s);  // "success", "timed_out", "invalid_start", ...
+
+struct PlanRequest {
+  std::vector<double> start, goal;  // composite configurations, scene order
+  double time_budget = 10.0;        // seconds of planning
+  std::uint64_t seed = 1;
+  double dt = 0.1;                  // trajectory sampling
+  double max_velocity = 1.0;        // rad/s (m/s for prismatic joints), every joint
+};
+
+struct PlanStats {
+  std::uint64_t iterations = 0;
+  std::uint64_t tree_nodes = 0;
+  std::uint64_t state_checks = 0, motion_checks = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kFailed;
+  std::string message;
+  std::vector<std::vector<double>> path;  // waypoints, start first, goal last
+  Trajectory trajectory;                  // the path sampled at dt
+  double planning_time = 0;               // seconds, excluding scene loading
+  PlanStats stats;
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual const char* name() const = 0;
+  // `stop`, when given, is polled often: setting it ends planning with kTimedOut.
+  virtual PlanResult plan(CollisionChecker& checker, const PlanRequest& request,
+                          const std::atomic<bool>* stop = nullptr) = 0;
+};
+
+// Checks a request before planning: sizes, finite values, limits, start and goal collision-free.
+// Returns kSuccess or the failure status with a message naming the field or the colliding pair.
+PlanStatus validate_request(CollisionChecker& checker, const PlanRequest& request,
+                            std::string& message);
+
+}  // namespace armada

@@ -1,0 +1,113 @@
+// armada plan: one planning request on a scene, from the command line.
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "armada/baseline/fcl_checker.hpp"
+#include "armada/collision/simd_checker.hpp"
+#include "armada/common/error.hpp"
+#include "armada/planning/rrt_connect.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "cli.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: armada plan --env SCENE --start NAME|VALUES --goal NAME|VALUES [--planner rrt]\n"
+    "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
+    "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
+    "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
+    "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n";
+
+std::vector<double> parse_values(const std::string& text, const armada::Scene& scene,
+                                 const std::string& field) {
+  const auto robots = armada::cli::split(text, ';');
+  if (static_cast<int>(robots.size()) != scene.robot_count())
+    throw armada::Error("--" + field, "", "expected " + std::to_string(scene.robot_count()) +
+                                              " robots separated by ';', got " +
+                                              std::to_string(robots.size()));
+  std::vector<double> q;
+  for (size_t r = 0; r < robots.size(); ++r) {
+    const auto values = armada::cli::split(robots[r], ',');
+    const int dof = scene.robots()[r].model->dof();
+    if (static_cast<int>(values.size()) != dof)
+      throw armada::Error("--" + field, scene.robots()[r].name,
+                          "expected " + std::to_string(dof) + " joint values, got " +
+                              std::to_string(values.size()));
+    for (const auto& v : values) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !std::isfinite(x))
+        throw armada::Error("--" + field, scene.robots()[r].name, "'" + v + "' is not a number");
+      q.push_back(x);
+    }
+  }
+  return q;
+}
+
+std::vector<double> resolve_configuration(const std::string& text, const armada::Scene& scene,
+                                          const std::string& poses, const std::string& field) {
+  if (text.find_first_of(",;") != std::string::npos || scene.dof() == 1)
+    return parse_values(text, scene, field);
+  for (const auto& p : armada::load_poses(poses, scene))
+    if (p.name == text) return p.config;
+  throw armada::Error("--" + field, "", "no pose named '" + text + "' in " + poses);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  armada::cli::Args args(argc, argv, "plan",
+                         {"--env", "--start", "--goal", "--planner", "--time", "--seed",
+                          "--backend", "--poses", "--out"},
+                         {});
+  if (args.help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  try {
+    armada::Scene scene = armada::load_scene(args.require("--env"));
+    const std::string poses = args.get("--poses", scene.name());
+    armada::PlanRequest request;
+    request.start = resolve_configuration(args.require("--start"), scene, poses, "start");
+    request.goal = resolve_configuration(args.require("--goal"), scene, poses, "goal");
+    const std::string time = args.get("--time", "10");
+    char* end = nullptr;
+    request.time_budget = std::strtod(time.c_str(), &end);
+    if (*end != '\0' || !(request.time_budget > 0) || !std::isfinite(request.time_budget))
+      args.fail("--time needs a positive number of seconds, got '" + time + "'");
+    request.seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
+
+    const std::string backend = args.get("--backend", "simd");
+    std::unique_ptr<armada::CollisionChecker> checker;
+    if (backend == "simd")
+      checker = std::make_unique<armada::SimdChecker>(std::move(scene));
+    else if (backend == "fcl")
+      checker = std::make_unique<armada::FclChecker>(std::move(scene));
+    else
+      args.fail("unknown backend '" + backend + "' (simd, fcl)");
+    const std::string planner_name = args.get("--planner", "rrt");
+    if (planner_name != "rrt") args.fail("unknown planner '" + planner_name + "' (available: rrt)");
+    armada::RrtConnect planner;
+
+    const armada::PlanResult result = planner.plan(*checker, request);
+    std::cout << "status: " << armada::plan_status_name(result.status) << "\n"
+              << "message: " << result.message << "\n"
+              << std::fixed << std::setprecision(6) << "planning_time_s: " << result.planning_time
+              << "\n";
+    if (result.status != armada::PlanStatus::kSuccess) return 1;
+    std::cout << std::setprecision(2) << "makespan_s: " << result.trajectory.makespan() << "\n"
+              << "waypoints: " << result.path.size() << "\n"
+              << "iterations: " << result.stats.iterations << "\n";
+    if (args.has("--out")) {
+      std::ofstream out(args.get("--out"));
+      if (!out) args.fail(args.get("--out") + ": cannot write");
+      out << armada::trajectory_csv(checker->scene(), result.trajectory);
+    }
+  } catch (const armada::Error& e) {
+    args.fail(e.what());
+  }
+  return 0;
+}
