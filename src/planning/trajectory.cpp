@@ -35,25 +35,21 @@ Trajectory time_parametrize(const std::vector<std::vector<double>>& waypoints, d
   for (int r = 0; r < scene.robot_count(); ++r)
     for (int j = 0; j < scene.robots()[r].model->dof(); ++j)
       robot_of[scene.robots()[r].offset + j] = r;
-  std::vector<double> ends{0.0};  // time at which each waypoint is reached
-  for (size_t i = 0; i + 1 < waypoints.size(); ++i)
-    ends.push_back(ends.back() + segment_time(waypoints[i], waypoints[i + 1], robot_of,
-                                              scene.robot_count(), max_velocity));
-  const int samples = static_cast<int>(std::ceil(ends.back() / dt - 1e-9));
-  size_t seg = 0;
-  for (int k = 0; k <= samples; ++k) {
-    const double t = std::min(k * dt, ends.back());
-    while (seg + 2 < ends.size() && ends[seg + 1] < t) ++seg;
-    if (waypoints.size() == 1 || k == samples) {
-      out.points.push_back(waypoints.back());
-      continue;
+  out.points.push_back(waypoints.front());
+  for (size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    const auto &a = waypoints[i], &b = waypoints[i + 1];
+    // Whole steps per segment: every waypoint lands on the grid, and with the checker's
+    // resolution at max_velocity * dt the samples are exactly the states motion validation
+    // checked on that edge.
+    const double steps =
+        std::ceil(segment_time(a, b, robot_of, scene.robot_count(), max_velocity) / dt - 1e-9);
+    const int n = static_cast<int>(steps);
+    for (int k = 1; k <= n; ++k) {
+      std::vector<double> q(a.size());
+      const double f = static_cast<double>(k) / n;
+      for (size_t j = 0; j < q.size(); ++j) q[j] = k == n ? b[j] : a[j] + f * (b[j] - a[j]);
+      out.points.push_back(std::move(q));
     }
-    const double span = ends[seg + 1] - ends[seg];
-    const double f = span > 0 ? std::clamp((t - ends[seg]) / span, 0.0, 1.0) : 1.0;
-    std::vector<double> q(waypoints[seg].size());
-    for (size_t j = 0; j < q.size(); ++j)
-      q[j] = waypoints[seg][j] + f * (waypoints[seg + 1][j] - waypoints[seg][j]);
-    out.points.push_back(std::move(q));
   }
   return out;
 }

@@ -16,7 +16,8 @@ struct Trajectory {
 };
 
 // Every robot moves along the waypoints together; each segment lasts as long as its slowest robot
-// needs at max_velocity (L1 distance per robot / max_velocity). Sampled at dt, goal included.
+// needs at max_velocity (L1 distance per robot / max_velocity), rounded up to whole steps of dt,
+// so that every waypoint is a sample. Sampled at dt, start and goal included.
 Trajectory time_parametrize(const std::vector<std::vector<double>>& waypoints, double dt,
                             double max_velocity, const Scene& scene);
 
