@@ -53,7 +53,7 @@ target_compile_definitions(armada_core PUBLIC
   ARMADA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
 # Command-line tools wrapped by scripts/armada.
-foreach(tool check plan bench_collision)
+foreach(tool check plan bench_collision bench_planning)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/${tool}.cpp)
     continue()
   endif()

@@ -11,6 +11,7 @@
 #include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "cli.hpp"
+#include "configuration_args.hpp"
 
 namespace {
 
@@ -20,41 +21,6 @@ const char* kUsage =
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
     "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n";
-
-std::vector<double> parse_values(const std::string& text, const armada::Scene& scene,
-                                 const std::string& field) {
-  const auto robots = armada::cli::split(text, ';');
-  if (static_cast<int>(robots.size()) != scene.robot_count())
-    throw armada::Error("--" + field, "", "expected " + std::to_string(scene.robot_count()) +
-                                              " robots separated by ';', got " +
-                                              std::to_string(robots.size()));
-  std::vector<double> q;
-  for (size_t r = 0; r < robots.size(); ++r) {
-    const auto values = armada::cli::split(robots[r], ',');
-    const int dof = scene.robots()[r].model->dof();
-    if (static_cast<int>(values.size()) != dof)
-      throw armada::Error("--" + field, scene.robots()[r].name,
-                          "expected " + std::to_string(dof) + " joint values, got " +
-                              std::to_string(values.size()));
-    for (const auto& v : values) {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !std::isfinite(x))
-        throw armada::Error("--" + field, scene.robots()[r].name, "'" + v + "' is not a number");
-      q.push_back(x);
-    }
-  }
-  return q;
-}
-
-std::vector<double> resolve_configuration(const std::string& text, const armada::Scene& scene,
-                                          const std::string& poses, const std::string& field) {
-  if (text.find_first_of(",;") != std::string::npos || scene.dof() == 1)
-    return parse_values(text, scene, field);
-  for (const auto& p : armada::load_poses(poses, scene))
-    if (p.name == text) return p.config;
-  throw armada::Error("--" + field, "", "no pose named '" + text + "' in " + poses);
-}
 
 }  // namespace
 
@@ -71,8 +37,10 @@ int main(int argc, char** argv) {
     armada::Scene scene = armada::load_scene(args.require("--env"));
     const std::string poses = args.get("--poses", scene.name());
     armada::PlanRequest request;
-    request.start = resolve_configuration(args.require("--start"), scene, poses, "start");
-    request.goal = resolve_configuration(args.require("--goal"), scene, poses, "goal");
+    request.start =
+        armada::cli::resolve_configuration(args.require("--start"), scene, poses, "--start");
+    request.goal =
+        armada::cli::resolve_configuration(args.require("--goal"), scene, poses, "--goal");
     const std::string time = args.get("--time", "10");
     char* end = nullptr;
     request.time_budget = std::strtod(time.c_str(), &end);

@@ -1,0 +1,38 @@
+#!/usr/bin/python3
+"""Box plot of planning times per scene, planner and backend from `armada bench planning` CSV."""
+import csv
+import sys
+from collections import OrderedDict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(csv_path, png_path):
+    groups = OrderedDict()
+    with open(csv_path, newline="") as f:
+        for row in csv.DictReader(f):
+            key = (row["scene"], row["planner"], row["backend"])
+            groups.setdefault(key, []).append(float(row["planning_time_s"]))
+    if not groups:
+        sys.exit("plot_planning: no runs in " + csv_path)
+    scenes = list(OrderedDict.fromkeys(k[0] for k in groups))
+    fig, axes = plt.subplots(1, len(scenes), figsize=(4 * len(scenes), 4), squeeze=False)
+    for ax, scene in zip(axes[0], scenes):
+        keys = [k for k in groups if k[0] == scene]
+        ax.boxplot([groups[k] for k in keys], labels=[k[1] + "\n" + k[2] for k in keys])
+        ax.set_yscale("log")
+        ax.set_title(scene)
+        ax.set_ylabel("planning time (s)")
+        ax.grid(True, axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=120)
+    print("plot_planning: wrote " + png_path)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit("usage: plot_planning.py RUNS.csv OUT.png")
+    main(sys.argv[1], sys.argv[2])

@@ -1,0 +1,220 @@
+// armada bench planning: each planner on each backend over the paper's instances (or a user's
+// problem file), same instances and seeds for both backends; prints a summary, writes CSV.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "armada/baseline/fcl_checker.hpp"
+#include "armada/collision/simd_checker.hpp"
+#include "armada/common/error.hpp"
+#include "armada/planning/rrt_connect.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "cli.hpp"
+#include "configuration_args.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: armada bench planning [--env A,B,..] [--planner rrt] [--backend simd,fcl]\n"
+    "                             [--time S] [--limit K] [--problems FILE] [--csv FILE] [--quick]\n"
+    "  Default instances: all ordered pairs of the first 12 collision-free named poses of each\n"
+    "  scene (11 for panda_two_rod); default scenes panda_two_rod, panda_four, panda_four_bins;\n"
+    "  budget 60 s. --limit K: the first K instances of each scene. --problems FILE: a YAML list\n"
+    "  of {name, env, start, goal} (pose names or one joint list per robot). --quick: 3\n"
+    "  instances per scene with a 5 s budget.\n";
+
+struct Problem {
+  std::string name;
+  std::vector<double> start, goal;
+};
+
+struct SceneProblems {
+  std::string env;
+  std::vector<Problem> problems;
+};
+
+struct Run {
+  std::string scene, planner, backend, instance, status;
+  double time = 0, makespan = 0;
+};
+
+// All ordered pairs of the first `count` collision-free named poses.
+std::vector<Problem> paper_instances(const armada::Scene& scene, armada::CollisionChecker& check) {
+  const size_t count = scene.name() == "panda_two_rod" ? 11 : 12;
+  std::vector<armada::NamedPose> poses;
+  for (const auto& p : armada::load_poses(scene.name(), scene))
+    if (poses.size() < count && check.valid(p.config)) poses.push_back(p);
+  std::vector<Problem> out;
+  for (const auto& s : poses)
+    for (const auto& g : poses)
+      if (s.name != g.name) out.push_back({s.name + "->" + g.name, s.config, g.config});
+  return out;
+}
+
+std::vector<double> problem_configuration(const YAML::Node& node, const armada::Scene& scene,
+                                          const std::string& field) {
+  if (node.IsScalar())
+    return armada::cli::resolve_configuration(node.as<std::string>(), scene, scene.name(), field);
+  if (!node.IsSequence() || static_cast<int>(node.size()) != scene.robot_count())
+    throw armada::Error(field, "", "expected a pose name or one joint list per robot");
+  std::string text;
+  for (size_t r = 0; r < node.size(); ++r) {
+    if (!node[r].IsSequence()) throw armada::Error(field, "", "expected a list of joint values");
+    for (size_t j = 0; j < node[r].size(); ++j)
+      text += (j ? "," : "") + node[r][j].as<std::string>();
+    if (r + 1 < node.size()) text += ";";
+  }
+  return armada::cli::parse_values(text, scene, field);
+}
+
+std::vector<SceneProblems> problems_from_file(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw armada::Error(path, "YAML", e.what());
+  }
+  if (!root.IsSequence())
+    throw armada::Error(path, "", "expected a list of {name, env, start, goal}");
+  std::vector<SceneProblems> out;
+  for (size_t i = 0; i < root.size(); ++i) {
+    const std::string field = path + ": [" + std::to_string(i) + "]";
+    for (const char* key : {"name", "env", "start", "goal"})
+      if (!root[i][key]) throw armada::Error(field, key, "missing");
+    const std::string env = root[i]["env"].as<std::string>();
+    const armada::Scene scene = armada::load_scene(env);
+    Problem p{root[i]["name"].as<std::string>(),
+              problem_configuration(root[i]["start"], scene, field + ".start"),
+              problem_configuration(root[i]["goal"], scene, field + ".goal")};
+    auto it =
+        std::find_if(out.begin(), out.end(), [&](const SceneProblems& s) { return s.env == env; });
+    if (it == out.end()) it = out.insert(out.end(), SceneProblems{env, {}});
+    it->problems.push_back(std::move(p));
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  armada::cli::Args args(
+      argc, argv, "bench planning",
+      {"--env", "--planner", "--backend", "--time", "--limit", "--problems", "--csv"}, {"--quick"});
+  if (args.help()) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const bool quick = args.has("--quick");
+  const double budget = std::stod(args.get("--time", quick ? "5" : "60"));
+  if (!(budget > 0)) args.fail("--time needs a positive number of seconds");
+  const long limit = args.integer("--limit", quick ? 3 : 1000000);
+  const auto planners = armada::cli::split(args.get("--planner", "rrt"), ',');
+  for (const auto& p : planners)
+    if (p != "rrt") args.fail("unknown planner '" + p + "' (available: rrt)");
+  const auto backends = armada::cli::split(args.get("--backend", "simd,fcl"), ',');
+  for (const auto& b : backends)
+    if (b != "simd" && b != "fcl") args.fail("unknown backend '" + b + "' (simd, fcl)");
+
+  std::vector<Run> runs;
+  try {
+    std::vector<SceneProblems> sets;
+    if (args.has("--problems")) {
+      sets = problems_from_file(args.get("--problems"));
+    } else {
+      for (const auto& env :
+           armada::cli::split(args.get("--env", "panda_two_rod,panda_four,panda_four_bins"), ','))
+        sets.push_back({env, {}});
+    }
+    for (auto& set : sets) {
+      const armada::Scene scene = armada::load_scene(set.env);
+      armada::SimdChecker simd(scene);
+      armada::FclChecker fcl(scene);
+      if (set.problems.empty()) set.problems = paper_instances(scene, simd);
+      if (static_cast<long>(set.problems.size()) > limit) set.problems.resize(limit);
+      std::cerr << "bench planning: " << scene.name() << ", " << set.problems.size()
+                << " instances\n";
+      for (const auto& planner_name : planners)
+        for (const auto& backend : backends) {
+          armada::CollisionChecker& checker =
+              backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
+          armada::RrtConnect planner;
+          for (size_t i = 0; i < set.problems.size(); ++i) {
+            const Problem& p = set.problems[i];
+            armada::PlanRequest request;
+            request.start = p.start;
+            request.goal = p.goal;
+            request.time_budget = budget;
+            request.seed = i + 1;  // the same seed for both backends
+            const armada::PlanResult r = planner.plan(checker, request);
+            runs.push_back({scene.name(), planner_name, backend, p.name,
+                            armada::plan_status_name(r.status), r.planning_time,
+                            r.trajectory.makespan()});
+          }
+        }
+    }
+  } catch (const armada::Error& e) {
+    args.fail(e.what());
+  }
+
+  // Summary per scene and planner: each backend, then the ratio of median times.
+  std::cout << "\nPlanning, budget " << budget << " s (same instances and seeds per backend)\n"
+            << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
+            << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"
+            << std::setw(14) << "mean_s" << std::setw(12) << "fcl/ours"
+            << "\n";
+  std::map<std::pair<std::string, std::string>, std::map<std::string, std::vector<const Run*>>> by;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& r : runs) {
+    const auto key = std::make_pair(r.scene, r.planner);
+    if (!by.count(key)) order.push_back(key);
+    by[key][r.backend].push_back(&r);
+  }
+  for (const auto& key : order) {
+    std::map<std::string, double> medians;
+    for (const auto& backend : backends) {
+      const auto& list = by[key][backend];
+      if (list.empty()) continue;
+      std::vector<double> times;
+      int solved = 0;
+      double sum = 0;
+      for (const Run* r : list) {
+        times.push_back(r->time);
+        sum += r->time;
+        solved += r->status == "success";
+      }
+      medians[backend] = median(times);
+      std::cout << std::left << std::setw(18) << key.first << std::setw(8) << key.second
+                << std::setw(8) << backend << std::right << std::setw(5) << solved << "/"
+                << std::setw(4) << list.size() << std::fixed << std::setprecision(6)
+                << std::setw(14) << medians[backend] << std::setw(14) << sum / list.size();
+      if (backend == "fcl" && medians.count("simd") && medians["simd"] > 0)
+        std::cout << std::setprecision(1) << std::setw(11) << medians["fcl"] / medians["simd"]
+                  << "x";
+      std::cout << "\n";
+      for (const Run* r : list)
+        if (r->status != "success")
+          std::cout << "  unsolved: " << r->instance << " (" << r->status << ")\n";
+    }
+  }
+  if (args.has("--csv")) {
+    std::ofstream csv(args.get("--csv"));
+    if (!csv) args.fail(args.get("--csv") + ": cannot write");
+    csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions\n";
+    for (const auto& r : runs)
+      csv << r.scene << "," << r.planner << "," << r.backend << "," << r.instance << "," << r.status
+          << "," << r.time << "," << r.makespan << ",\n";
+  }
+  return 0;
+}
