@@ -43,7 +43,9 @@ Trajectory time_parametrize(const std::vector<std::vector<double>>& waypoints, d
     // checked on that edge.
     const double steps =
         std::ceil(segment_time(a, b, robot_of, scene.robot_count(), max_velocity) / dt - 1e-9);
-    const int n = static_cast<int>(steps);
+    // A segment too short for a step still ends on its waypoint.
+    const bool moves = a != b;
+    const int n = std::max(static_cast<int>(steps), moves ? 1 : 0);
     for (int k = 1; k <= n; ++k) {
       std::vector<double> q(a.size());
       const double f = static_cast<double>(k) / n;
