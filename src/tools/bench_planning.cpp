@@ -12,6 +12,7 @@
 #include "armada/baseline/fcl_checker.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
+#include "armada/planning/cbs.hpp"
 #include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "cli.hpp"
@@ -20,7 +21,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: armada bench planning [--env A,B,..] [--planner rrt] [--backend simd,fcl]\n"
+    "usage: armada bench planning [--env A,B,..] [--planner rrt,cbs] [--backend simd,fcl]\n"
     "                             [--time S] [--limit K] [--problems FILE] [--csv FILE] [--quick]\n"
     "  Default instances: all ordered pairs of the first 12 collision-free named poses of each\n"
     "  scene (11 for panda_two_rod); default scenes panda_two_rod, panda_four, panda_four_bins;\n"
@@ -41,6 +42,7 @@ struct SceneProblems {
 struct Run {
   std::string scene, planner, backend, instance, status;
   double time = 0, makespan = 0;
+  long ct_expansions = -1;  // cbs only
 };
 
 // All ordered pairs of the first `count` collision-free named poses.
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   const long limit = args.integer("--limit", quick ? 3 : 1000000);
   const auto planners = armada::cli::split(args.get("--planner", "rrt"), ',');
   for (const auto& p : planners)
-    if (p != "rrt") args.fail("unknown planner '" + p + "' (available: rrt)");
+    if (p != "rrt" && p != "cbs") args.fail("unknown planner '" + p + "' (available: rrt, cbs)");
   const auto backends = armada::cli::split(args.get("--backend", "simd,fcl"), ',');
   for (const auto& b : backends)
     if (b != "simd" && b != "fcl") args.fail("unknown backend '" + b + "' (simd, fcl)");
@@ -149,7 +151,11 @@ int main(int argc, char** argv) {
         for (const auto& backend : backends) {
           armada::CollisionChecker& checker =
               backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
-          armada::RrtConnect planner;
+          std::unique_ptr<armada::Planner> planner;
+          if (planner_name == "cbs")
+            planner = std::make_unique<armada::Cbs>();
+          else
+            planner = std::make_unique<armada::RrtConnect>();
           for (size_t i = 0; i < set.problems.size(); ++i) {
             const Problem& p = set.problems[i];
             armada::PlanRequest request;
@@ -157,10 +163,11 @@ int main(int argc, char** argv) {
             request.goal = p.goal;
             request.time_budget = budget;
             request.seed = i + 1;  // the same seed for both backends
-            const armada::PlanResult r = planner.plan(checker, request);
+            const armada::PlanResult r = planner->plan(checker, request);
             runs.push_back({scene.name(), planner_name, backend, p.name,
                             armada::plan_status_name(r.status), r.planning_time,
-                            r.trajectory.makespan()});
+                            r.trajectory.makespan(),
+                            planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1});
           }
         }
     }
@@ -214,7 +221,8 @@ int main(int argc, char** argv) {
     csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions\n";
     for (const auto& r : runs)
       csv << r.scene << "," << r.planner << "," << r.backend << "," << r.instance << "," << r.status
-          << "," << r.time << "," << r.makespan << ",\n";
+          << "," << r.time << "," << r.makespan << ","
+          << (r.ct_expansions >= 0 ? std::to_string(r.ct_expansions) : std::string()) << "\n";
   }
   return 0;
 }

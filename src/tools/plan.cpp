@@ -8,6 +8,7 @@
 #include "armada/baseline/fcl_checker.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
+#include "armada/planning/cbs.hpp"
 #include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "cli.hpp"
@@ -16,7 +17,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: armada plan --env SCENE --start NAME|VALUES --goal NAME|VALUES [--planner rrt]\n"
+    "usage: armada plan --env SCENE --start NAME|VALUES --goal NAME|VALUES [--planner rrt|cbs]\n"
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
@@ -57,10 +58,15 @@ int main(int argc, char** argv) {
     else
       args.fail("unknown backend '" + backend + "' (simd, fcl)");
     const std::string planner_name = args.get("--planner", "rrt");
-    if (planner_name != "rrt") args.fail("unknown planner '" + planner_name + "' (available: rrt)");
-    armada::RrtConnect planner;
+    if (planner_name != "rrt" && planner_name != "cbs")
+      args.fail("unknown planner '" + planner_name + "' (available: rrt, cbs)");
+    std::unique_ptr<armada::Planner> planner;
+    if (planner_name == "cbs")
+      planner = std::make_unique<armada::Cbs>();
+    else
+      planner = std::make_unique<armada::RrtConnect>();
 
-    const armada::PlanResult result = planner.plan(*checker, request);
+    const armada::PlanResult result = planner->plan(*checker, request);
     std::cout << "status: " << armada::plan_status_name(result.status) << "\n"
               << "message: " << result.message << "\n"
               << std::fixed << std::setprecision(6) << "planning_time_s: " << result.planning_time

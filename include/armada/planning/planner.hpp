@@ -28,6 +28,9 @@ struct PlanStats {
   std::uint64_t iterations = 0;
   std::uint64_t tree_nodes = 0;
   std::uint64_t state_checks = 0, motion_checks = 0;
+  std::uint64_t ct_expansions = 0;         // CBS: constraint-tree nodes expanded
+  std::uint64_t low_level_expansions = 0;  // CBS: space-time A* states expanded
+  double roadmap_time = 0;                 // seconds loading/building roadmaps, not planning time
 };
 
 struct PlanResult {

@@ -1,0 +1,43 @@
+#pragma once
+// CBS-MP (conflict-based search for multiple arms) on one PRM roadmap per arm.
+//
+// Low level: space-time A* per arm over (vertex, timestep) with a wait action, one timestep per
+// move or wait, heuristic = hop distance to the goal (BFS); a robot may stop at its goal only
+// after the last constraint on it. High level: best-first on makespan (timesteps), ties by the
+// number of conflicting (timestep, pair)s. Conflicts are robot-robot only and are found on the
+// same samples the time-parametrized trajectory uses (each timestep stretched to its slowest
+// robot at max_velocity, sampled at dt), so a conflict-free node re-validates densely.
+// Asymmetric split of a conflict between robots i < j at timestep t: child 1 makes i avoid j's
+// volume at j's configuration (or motion) at t, checked with real collision checks; child 2
+// forbids j that vertex (or that edge) at t.
+//
+// Roadmaps come from load_or_build (disk cache) and are kept in memory by the planner object;
+// their load/build time goes to PlanStats::roadmap_time, not planning_time. Start and goal join a
+// per-request copy with connect_vertex.
+#include <map>
+#include <string>
+
+#include "armada/planning/planner.hpp"
+#include "armada/planning/roadmap.hpp"
+
+namespace armada {
+
+class Cbs final : public Planner {
+ public:
+  struct Options {
+    RoadmapOptions roadmap;        // per arm; samples = 5000 as in the paper's benchmark
+    std::string cache_dir;         // roadmap cache; empty = default_roadmap_cache_dir()
+    double low_level_time = 10.0;  // seconds per space-time A* search (and the budget's rest)
+  };
+  Cbs() = default;
+  explicit Cbs(Options options) : options_(std::move(options)) {}
+  const char* name() const override { return "cbs"; }
+  PlanResult plan(CollisionChecker& checker, const PlanRequest& request,
+                  const std::atomic<bool>* stop = nullptr) override;
+
+ private:
+  Options options_;
+  std::map<std::string, Roadmap> roadmaps_;  // by roadmap_cache_key
+};
+
+}  // namespace armada

@@ -1,0 +1,181 @@
+// CBS-MP: shipped scenes solved on the SIMD checker and re-validated densely by FCL, conflict
+// resolution on swapping arms, seed reproducibility, request validation, the roadmap cache kept
+// clean of starts and goals.
+#include "armada/planning/cbs.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "armada/baseline/fcl_checker.hpp"
+#include "armada/collision/simd_checker.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "support/scene_helpers.hpp"
+
+namespace armada {
+namespace {
+
+// A temporary roadmap cache shared by the tests of this binary.
+const std::string& cache_dir() {
+  static const std::string dir = [] {
+    char tmpl[] = "/tmp/armada_cbs_test_XXXXXX";
+    const char* d = mkdtemp(tmpl);
+    return std::string(d ? d : "");
+  }();
+  return dir;
+}
+
+Cbs::Options small_options(int samples = 600) {
+  Cbs::Options o;
+  o.roadmap.samples = samples;
+  o.cache_dir = cache_dir();
+  return o;
+}
+
+struct Instance {
+  std::string name;
+  std::vector<double> start, goal;
+};
+
+// Consecutive pairs of the scene's named poses that both checkers find collision-free.
+std::vector<Instance> instances(const std::string& env, CollisionChecker& a, CollisionChecker& b,
+                                std::size_t count) {
+  std::vector<NamedPose> free;
+  for (const auto& p : load_poses(env, a.scene()))
+    if (a.valid(p.config) && b.valid(p.config)) free.push_back(p);
+  std::vector<Instance> out;
+  for (std::size_t i = 0; i + 1 < free.size() && out.size() < count; ++i)
+    out.push_back({free[i].name + " -> " + free[i + 1].name, free[i].config, free[i + 1].config});
+  return out;
+}
+
+void expect_solved(const PlanResult& r, const Instance& inst, CollisionChecker& planned_with,
+                   CollisionChecker& other) {
+  SCOPED_TRACE(inst.name);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << plan_status_name(r.status) << ": " << r.message;
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_EQ(r.path.front(), inst.start);
+  EXPECT_EQ(r.path.back(), inst.goal);
+  ASSERT_FALSE(r.trajectory.points.empty());
+  EXPECT_EQ(r.trajectory.points.front(), inst.start);
+  EXPECT_EQ(r.trajectory.points.back(), inst.goal);
+  EXPECT_TRUE(trajectory_valid(planned_with, r.trajectory));
+  EXPECT_TRUE(trajectory_valid(other, r.trajectory)) << "FCL rejects the SIMD plan";
+  EXPECT_GE(r.stats.ct_expansions, 1u);
+  EXPECT_GT(r.stats.low_level_expansions, 0u);
+  EXPECT_GE(r.planning_time, 0.0);
+  EXPECT_GE(r.stats.roadmap_time, 0.0);
+}
+
+class CbsScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CbsScenes, SimdPlansAreValidForFcl) {
+  const std::string env = GetParam();
+  SimdChecker simd(load_scene(env));
+  FclChecker fcl(load_scene(env));
+  const auto list = instances(env, simd, fcl, 3);
+  ASSERT_GE(list.size(), 3u);
+  Cbs cbs(small_options());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    PlanRequest req;
+    req.start = list[i].start;
+    req.goal = list[i].goal;
+    req.time_budget = 10.0;
+    req.seed = 1 + i;
+    expect_solved(cbs.plan(simd, req), list[i], simd, fcl);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cbs, CbsScenes, ::testing::Values("panda_two", "panda_four"));
+
+// Pairs of named poses whose independent roadmap paths collide: CBS must resolve the conflicts
+// (more than one CT expansion) and still return a plan FCL accepts densely.
+TEST(CbsConflicts, ConflictingSoloPathsAreResolved) {
+  SimdChecker simd(load_scene("panda_two"));
+  FclChecker fcl(load_scene("panda_two"));
+  std::vector<NamedPose> free;
+  for (const auto& p : load_poses("panda_two", simd.scene()))
+    if (simd.valid(p.config) && fcl.valid(p.config)) free.push_back(p);
+  ASSERT_GE(free.size(), 4u);
+  Cbs cbs(small_options());
+  int resolved = 0, planned = 0;
+  for (std::size_t i = 0; i < free.size() && resolved < 3; ++i)
+    for (std::size_t j = 0; j < free.size() && resolved < 3; ++j) {
+      if (i == j) continue;
+      const Instance inst{free[i].name + " -> " + free[j].name, free[i].config, free[j].config};
+      PlanRequest req;
+      req.start = inst.start;
+      req.goal = inst.goal;
+      req.time_budget = 20.0;
+      const PlanResult r = cbs.plan(simd, req);
+      ++planned;
+      ASSERT_EQ(r.status, PlanStatus::kSuccess) << inst.name << ": " << r.message;
+      if (r.stats.ct_expansions < 2) continue;  // the root was conflict-free
+      ++resolved;
+      EXPECT_GT(r.stats.tree_nodes, 1u);
+      expect_solved(r, inst, simd, fcl);
+    }
+  EXPECT_EQ(resolved, 3) << "only " << resolved << " of " << planned
+                         << " instances needed conflict resolution";
+}
+
+TEST(CbsDeterminism, SameSeedSameResult) {
+  SimdChecker simd(load_scene("panda_two"));
+  const Scene& scene = simd.scene();
+  PlanRequest req;
+  req.start = named_pose(scene, "panda_two", "twist_left");
+  req.goal = named_pose(scene, "panda_two", "twist_right");
+  req.time_budget = 20.0;
+  req.seed = 7;
+  Cbs first(small_options()), second(small_options());
+  const PlanResult a = first.plan(simd, req);
+  const PlanResult b = second.plan(simd, req);
+  ASSERT_EQ(a.status, PlanStatus::kSuccess) << a.message;
+  ASSERT_EQ(b.status, PlanStatus::kSuccess) << b.message;
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_EQ(a.stats.ct_expansions, b.stats.ct_expansions);
+  EXPECT_EQ(a.stats.low_level_expansions, b.stats.low_level_expansions);
+  // The second call on the same planner reuses its roadmaps, unpolluted by start and goal.
+  const PlanResult c = first.plan(simd, req);
+  ASSERT_EQ(c.status, PlanStatus::kSuccess) << c.message;
+  EXPECT_EQ(a.path, c.path);
+}
+
+TEST(CbsRequests, InvalidStartAndGoal) {
+  SimdChecker simd(load_scene("panda_two"));
+  const Scene& scene = simd.scene();
+  const auto ready = named_pose(scene, "panda_two", "ready");
+  const auto reach = with_robot(scene, with_robot(scene, ready, 0, kReach), 1, kReach);
+  ASSERT_FALSE(simd.valid(reach));
+  Cbs cbs(small_options());
+  PlanRequest req;
+  req.start = reach;
+  req.goal = ready;
+  EXPECT_EQ(cbs.plan(simd, req).status, PlanStatus::kInvalidStart);
+  req.start = ready;
+  req.goal = reach;
+  EXPECT_EQ(cbs.plan(simd, req).status, PlanStatus::kInvalidGoal);
+  req.goal = with_robot(scene, ready, 1, kFolded);
+  EXPECT_EQ(cbs.plan(simd, req).status, PlanStatus::kInvalidGoal);
+}
+
+TEST(CbsRequests, TinyBudgetTimesOutOrSolves) {
+  SimdChecker simd(load_scene("panda_two"));
+  const Scene& scene = simd.scene();
+  PlanRequest req;
+  req.start = named_pose(scene, "panda_two", "twist_left");
+  req.goal = named_pose(scene, "panda_two", "twist_right");
+  req.time_budget = 1e-6;
+  Cbs cbs(small_options());
+  const PlanResult r = cbs.plan(simd, req);
+  EXPECT_TRUE(r.status == PlanStatus::kTimedOut || r.status == PlanStatus::kSuccess)
+      << plan_status_name(r.status) << ": " << r.message;
+  if (r.status == PlanStatus::kTimedOut) {
+    EXPECT_FALSE(r.message.empty());
+  }
+}
+
+}  // namespace
+}  // namespace armada
