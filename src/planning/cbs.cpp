@@ -31,8 +31,11 @@ struct Constraint {
 struct Conflict {
   int time = 0;  // vertex: at time; edge: from time to time + 1
   bool edge = false;
-  int a = -1, b = -1;  // robots, a < b
+  int a = -1, b = -1;  // robots, a < b; a == b for a solo conflict
   int samples = 1;
+  // Solo: robot b's edge hits itself or the scene at this timestep's samples, which need not be
+  // the states its roadmap edge was checked at (the timestep is stretched to its slowest robot).
+  bool solo = false;
 };
 
 struct CtNode {
@@ -146,6 +149,20 @@ class Search {
       const int n = steps(a, b);
       if (n == 0) continue;
       interpolate(a, b, n, qs);
+      for (int r = 0; r < robots_; ++r) {
+        if (l1(a.data() + offset_[r], b.data() + offset_[r], dof_[r]) == 0) continue;
+        robot_qs_.resize(static_cast<std::size_t>(n) * dof_[r]);
+        for (int k = 0; k < n; ++k)
+          std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset_[r], dof_[r],
+                      robot_qs_.data() + static_cast<std::size_t>(k) * dof_[r]);
+        ++stats_.state_checks;
+        if (checker_.robot_valid_batch(r, robot_qs_.data(), static_cast<std::size_t>(n))) continue;
+        ++node.conflicts;
+        if (!found) {
+          found = true;
+          node.first = Conflict{t, true, r, r, n, true};
+        }
+      }
       ++stats_.state_checks;
       const auto hits =
           checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(n), all_pairs_);
@@ -156,20 +173,18 @@ class Search {
           pair_hit[p] = 1;
           if (!found) {
             found = true;
-            node.first.a = all_pairs_[p].a;
-            node.first.b = all_pairs_[p].b;
-            node.first.edge = k + 1 < n;
-            node.first.time = node.first.edge ? t : t + 1;
-            node.first.samples = n;
+            const bool edge = k + 1 < n;
+            node.first =
+                Conflict{edge ? t : t + 1, edge, all_pairs_[p].a, all_pairs_[p].b, n, false};
           }
         }
       for (char c : pair_hit) node.conflicts += c;
     }
   }
 
-  // The two children's new constraints for node's first conflict: {robot, constraint}.
-  std::pair<std::pair<int, Constraint>, std::pair<int, Constraint>> split(
-      const CtNode& node) const {
+  // The children's new constraints for node's first conflict, {robot, constraint} each: an
+  // avoidance constraint on a and a prohibition on b, or the prohibition alone when solo.
+  std::vector<std::pair<int, Constraint>> split(const CtNode& node) const {
     const Conflict& c = node.first;
     const auto& pb = node.paths[c.b];
     Constraint avoid, forbid;
@@ -180,6 +195,7 @@ class Search {
     avoid.samples = c.samples;
     avoid.from = forbid.from = vertex_at(pb, c.time);
     avoid.to = forbid.to = vertex_at(pb, c.edge ? c.time + 1 : c.time);
+    if (c.solo) return {{c.b, forbid}};
     return {{c.a, avoid}, {c.b, forbid}};
   }
 
@@ -310,7 +326,24 @@ class Search {
   std::vector<int> offset_, dof_;
   std::vector<RobotPair> all_pairs_;
   std::vector<std::vector<int>> heuristic_;
+  std::vector<double> robot_qs_;
 };
+
+// Where a trajectory fails: the first invalid sample and its contact, for the error message.
+std::string describe_failure(CollisionChecker& checker, const Trajectory& trajectory) {
+  for (std::size_t k = 0; k < trajectory.points.size(); ++k) {
+    const bool bad =
+        !checker.valid(trajectory.points[k]) ||
+        (k > 0 && !checker.motion_valid(trajectory.points[k - 1], trajectory.points[k]));
+    if (!bad) continue;
+    std::string out =
+        " (at sample " + std::to_string(k) + " of " + std::to_string(trajectory.points.size());
+    for (const auto& c : checker.contacts(trajectory.points[k].data(), false))
+      out += std::string(": ") + contact_kind_name(c.kind) + " " + c.first + " / " + c.second;
+    return out + ")";
+  }
+  return "";
+}
 
 }  // namespace
 
@@ -411,14 +444,15 @@ PlanResult Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
       result.trajectory = time_parametrize(result.path, request.dt, request.max_velocity, scene);
       if (!trajectory_valid(checker, result.trajectory))
         return finish(PlanStatus::kFailed,
-                      "internal error: the trajectory failed dense re-validation");
+                      "internal error: the trajectory failed dense re-validation" +
+                          describe_failure(checker, result.trajectory));
       result.stats.tree_nodes = nodes.size();
       return finish(PlanStatus::kSuccess,
                     "path of " + std::to_string(result.path.size()) + " timesteps after " +
                         std::to_string(result.stats.ct_expansions) + " CT expansions");
     }
     const auto children = search.split(node);
-    for (const auto& [robot, constraint] : {children.first, children.second}) {
+    for (const auto& [robot, constraint] : children) {
       auto child = std::make_unique<CtNode>();
       child->paths = node.paths;
       child->constraints = node.constraints;
