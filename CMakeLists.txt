@@ -9,15 +9,13 @@ endif()
 
 # AVX2 (8 float lanes) is the baseline target; ARMADA_AVX512 builds 16-lane kernels instead.
 option(ARMADA_AVX512 "Build the SIMD kernels for AVX-512 (16 float lanes)" OFF)
-if(ARMADA_AVX512)
-  set(ARMADA_SIMD_FLAGS -mavx512f -mavx512dq -mavx512vl -mavx2 -mfma)
-else()
-  set(ARMADA_SIMD_FLAGS -mavx2 -mfma)
-endif()
 set(ARMADA_WARNINGS -Wall -Wextra -Wpedantic -Werror)
 if(ARMADA_AVX512)
+  set(ARMADA_SIMD_FLAGS -mavx512f -mavx512dq -mavx512vl -mavx2 -mfma)
   # GCC 12 flags the undefined pass-through operand inside its own AVX-512 intrinsics.
   list(APPEND ARMADA_WARNINGS -Wno-maybe-uninitialized)
+else()
+  set(ARMADA_SIMD_FLAGS -mavx2 -mfma)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
@@ -54,9 +52,6 @@ target_compile_definitions(armada_core PUBLIC
 
 # Command-line tools wrapped by scripts/armada.
 foreach(tool check plan bench_collision bench_planning)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/${tool}.cpp)
-    continue()
-  endif()
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)
@@ -65,13 +60,10 @@ endforeach()
 # ---------------------------------------------------------------------------------------------
 # ROS layer: thin adapters over the core.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/planner_node.cpp)
-add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp
- )
+add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp)
 target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
 target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
 add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp)
-endif()
 
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -88,7 +80,5 @@ if(CATKIN_ENABLE_TESTING)
       target_link_libraries(test_${layer} armada_core)
     endif()
   endforeach()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_state.test)
-    add_rostest(test/ros/check_state.test DEPENDENCIES armada_planner)
-  endif()
+  add_rostest(test/ros/check_state.test DEPENDENCIES armada_planner)
 endif()
