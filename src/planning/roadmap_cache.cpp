@@ -15,7 +15,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <typeinfo>
 
 #include "armada/common/error.hpp"
 #include "armada/planning/roadmap.hpp"
@@ -182,7 +181,7 @@ std::string roadmap_cache_key(CollisionChecker& checker, int robot, const Roadma
   const RobotModel& m = *sr.model;
   Writer w;
   w.str("armada-roadmap-key/1");
-  w.str(typeid(checker).name());
+  w.str(checker.backend_name());
   w.f64(checker.resolution());
   w.i32(options.samples);
   w.f64(options.radius);
@@ -271,8 +270,10 @@ std::string default_roadmap_cache_dir() {
 std::string roadmap_cache_path(const CollisionChecker& checker, int robot,
                                const std::string& cache_dir) {
   const Scene& scene = checker.scene();
+  // One file per backend too: their roadmaps differ, and sharing a file would rebuild each
+  // whenever the other ran.
   return cache_dir + "/" + sanitized(scene.name()) + "_" + std::to_string(robot) + "_" +
-         sanitized(scene.robots().at(robot).name) + ".roadmap";
+         sanitized(scene.robots().at(robot).name) + "_" + checker.backend_name() + ".roadmap";
 }
 
 bool save_roadmap(const Roadmap& rm, const std::string& path, std::string& error) {

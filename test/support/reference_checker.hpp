@@ -37,6 +37,7 @@ class ReferenceChecker final : public CollisionChecker {
  public:
   explicit ReferenceChecker(Scene scene);
   ~ReferenceChecker() override;
+  const char* backend_name() const override { return "reference"; }
 
   bool valid(const double* q) override;
   bool valid_batch(const double* qs, std::size_t count) override;

@@ -13,6 +13,7 @@ namespace armada {
 class FclChecker final : public CollisionChecker {
  public:
   explicit FclChecker(Scene scene);
+  const char* backend_name() const override { return "fcl"; }
   ~FclChecker() override;
 
   bool valid(const double* q) override;

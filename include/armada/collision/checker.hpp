@@ -37,6 +37,9 @@ class CollisionChecker {
   CollisionChecker(const CollisionChecker&) = delete;
   CollisionChecker& operator=(const CollisionChecker&) = delete;
 
+  // Which implementation this is ("simd", "fcl", ...): for messages and cache file names.
+  virtual const char* backend_name() const = 0;
+
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
 

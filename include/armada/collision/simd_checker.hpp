@@ -11,6 +11,7 @@ class SimdChecker final : public CollisionChecker {
  public:
   explicit SimdChecker(Scene scene);
   ~SimdChecker() override;
+  const char* backend_name() const override { return "simd"; }
   using CollisionChecker::motion_valid;
   using CollisionChecker::valid;
 
