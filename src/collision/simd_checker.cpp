@@ -70,12 +70,7 @@ struct SimdChecker::Impl {
       for (int r = 0; r < n(); ++r)
         if (v.bases[r] != seen.bases[r] || v.obstacles != seen.obstacles) {
           // Only this robot's base-frame data depends on its base.
-          const auto& base = scene.robots()[r].base;
-          for (int row = 0; row < 3; ++row) {
-            for (int c = 0; c < 3; ++c)
-              robots[r].base[row * 4 + c] = static_cast<float>(base.linear()(row, c));
-            robots[r].base[row * 4 + 3] = static_cast<float>(base.translation()[row]);
-          }
+          collision::to_rows(scene.robots()[r].base, robots[r].base);
           collision::cache_obstacles(scene, r, robots[r]);
         }
     }

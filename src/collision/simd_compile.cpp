@@ -6,14 +6,14 @@
 #include "armada/collision/simd_checker.hpp"
 
 namespace armada::collision {
-namespace {
-
 void to_rows(const Pose& p, float* m) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) m[r * 4 + c] = static_cast<float>(p.linear()(r, c));
     m[r * 4 + 3] = static_cast<float>(p.translation()[r]);
   }
 }
+
+namespace {
 
 // Adds a part from sphere centres given in its FK frame; computes the enclosing sphere.
 void add_part(CompiledRobot& cr, Part part, const std::vector<Eigen::Vector4d>& spheres) {

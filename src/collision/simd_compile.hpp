@@ -5,6 +5,9 @@
 
 namespace armada::collision {
 
+// A pose as the kernels store it: row-major 3x4 floats.
+void to_rows(const Pose& p, float* m);
+
 // Kinematics, link and attachment spheres, self pairs and base pose of robot r.
 CompiledRobot compile_robot(const Scene& scene, int r);
 // (Re)build robot r's obstacle cache: enabled obstacles within reach, in its base frame.

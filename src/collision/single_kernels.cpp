@@ -118,6 +118,21 @@ bool parts_collide(const CompiledRobot& ra, const SingleLayout& la, const Single
   return false;
 }
 
+// The box around the bounds of the parts [first, last).
+template <class It>
+Aabb bounds_box(const SingleLayout& l, const SingleBuffer& b, It first, It last) {
+  Aabb box{{kFar, kFar, kFar}, {-kFar, -kFar, -kFar}};
+  for (It it = first; it != last; ++it) {
+    const int p = *it;
+    const float c[3] = {b.bx[p], b.by[p], b.bz[p]};
+    for (int i = 0; i < 3; ++i) {
+      box.lo[i] = std::min(box.lo[i], c[i] - l.br[p]);
+      box.hi[i] = std::max(box.hi[i], c[i] + l.br[p]);
+    }
+  }
+  return box;
+}
+
 // out = p * m for row-major 3x4 rigid transforms; one 4-float row of m per SSE register.
 void compose(const float* p, const float* m, float* out) {
   const __m128 m0 = _mm_loadu_ps(m), m1 = _mm_loadu_ps(m + 4), m2 = _mm_loadu_ps(m + 8);
@@ -146,6 +161,8 @@ void SingleLayout::build(const CompiledRobot& cr) {
   std::copy(cr.sr.begin(), cr.sr.end(), r.begin());
   br.assign(cr.parts.size() + kLanes, 0.0f);
   for (size_t p = 0; p < cr.parts.size(); ++p) br[p] = cr.parts[p].bound[3];
+  all_parts.resize(cr.parts.size());
+  for (size_t p = 0; p < all_parts.size(); ++p) all_parts[p] = static_cast<int>(p);
   moving = 0;
   for (const int p : cr.moving_parts) moving |= std::uint64_t{1} << p;
   self_partners.assign(cr.parts.size(), 0);
@@ -234,14 +251,7 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
   const ObstacleCache& c = cr.obstacles;
   if (!c.static_hits.empty()) return true;
   // The box around the moving parts' bounds: obstacles outside it are skipped whole.
-  Aabb arm{{kFar, kFar, kFar}, {-kFar, -kFar, -kFar}};
-  for (const int p : cr.moving_parts) {
-    const float centre[3] = {b.bx[p], b.by[p], b.bz[p]};
-    for (int i = 0; i < 3; ++i) {
-      arm.lo[i] = std::min(arm.lo[i], centre[i] - layout.br[p]);
-      arm.hi[i] = std::max(arm.hi[i], centre[i] + layout.br[p]);
-    }
-  }
+  const Aabb arm = bounds_box(layout, b, cr.moving_parts.begin(), cr.moving_parts.end());
   auto outside = [&](const Aabb& o) {
     return o.lo[0] > arm.hi[0] || o.hi[0] < arm.lo[0] || o.lo[1] > arm.hi[1] ||
            o.hi[1] < arm.lo[1] || o.lo[2] > arm.hi[2] || o.hi[2] < arm.lo[2];
@@ -283,16 +293,8 @@ bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const
                           const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
                           const std::vector<std::uint64_t>& partners) {
   // Each robot's box over its part bounds; parts outside the other's box meet nothing of it.
-  auto box_of = [](const CompiledRobot& cr, const SingleLayout& l, const SingleBuffer& buf) {
-    Aabb box{{kFar, kFar, kFar}, {-kFar, -kFar, -kFar}};
-    for (size_t p = 0; p < cr.parts.size(); ++p) {
-      const float c[3] = {buf.bx[p], buf.by[p], buf.bz[p]};
-      for (int i = 0; i < 3; ++i) {
-        box.lo[i] = std::min(box.lo[i], c[i] - l.br[p]);
-        box.hi[i] = std::max(box.hi[i], c[i] + l.br[p]);
-      }
-    }
-    return box;
+  auto box_of = [](const SingleLayout& l, const SingleBuffer& buf) {
+    return bounds_box(l, buf, l.all_parts.begin(), l.all_parts.end());
   };
   auto near_mask = [](const CompiledRobot& cr, const SingleLayout& l, const SingleBuffer& buf,
                       const Aabb& box) {
@@ -308,9 +310,9 @@ bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const
     }
     return bits;
   };
-  const std::uint64_t near_a = near_mask(ra, la, a, box_of(rb, lb, b));
+  const std::uint64_t near_a = near_mask(ra, la, a, box_of(lb, b));
   if (!near_a) return false;
-  const std::uint64_t near_b = near_mask(rb, lb, b, box_of(ra, la, a));
+  const std::uint64_t near_b = near_mask(rb, lb, b, box_of(la, a));
   return parts_collide(ra, la, a, rb, lb, b, partners, near_a, near_b);
 }
 

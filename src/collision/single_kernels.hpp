@@ -30,6 +30,7 @@ struct SingleLayout {
   std::vector<float> br;                     // part bound radii
   std::vector<std::uint64_t> self_partners;  // per part i: parts j > i checked against it
   std::uint64_t moving = 0;                  // parts not fixed to the base
+  std::vector<int> all_parts;                // 0, 1, ..., parts - 1
   void build(const CompiledRobot& cr);
 };
 
