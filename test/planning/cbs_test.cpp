@@ -12,6 +12,7 @@
 #include "armada/baseline/fcl_checker.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "support/plan_checks.hpp"
 #include "support/scene_helpers.hpp"
 
 namespace armada {
@@ -54,15 +55,8 @@ std::vector<Instance> instances(const std::string& env, CollisionChecker& a, Col
 void expect_solved(const PlanResult& r, const Instance& inst, CollisionChecker& planned_with,
                    CollisionChecker& other) {
   SCOPED_TRACE(inst.name);
-  ASSERT_EQ(r.status, PlanStatus::kSuccess) << plan_status_name(r.status) << ": " << r.message;
-  ASSERT_GE(r.path.size(), 2u);
-  EXPECT_EQ(r.path.front(), inst.start);
-  EXPECT_EQ(r.path.back(), inst.goal);
-  ASSERT_FALSE(r.trajectory.points.empty());
-  EXPECT_EQ(r.trajectory.points.front(), inst.start);
-  EXPECT_EQ(r.trajectory.points.back(), inst.goal);
-  EXPECT_TRUE(trajectory_valid(planned_with, r.trajectory));
-  EXPECT_TRUE(trajectory_valid(other, r.trajectory)) << "FCL rejects the SIMD plan";
+  expect_solved_with_exact_ends(r, inst.start, inst.goal, planned_with, other);
+  if (::testing::Test::HasFatalFailure()) return;
   EXPECT_GE(r.stats.ct_expansions, 1u);
   EXPECT_GT(r.stats.low_level_expansions, 0u);
   EXPECT_GE(r.planning_time, 0.0);

@@ -1,0 +1,25 @@
+#include "support/plan_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include "armada/planning/trajectory.hpp"
+
+namespace armada {
+
+void expect_solved_with_exact_ends(const PlanResult& r, const std::vector<double>& start,
+                                   const std::vector<double>& goal, CollisionChecker& planned_with,
+                                   CollisionChecker& other) {
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << plan_status_name(r.status) << ": " << r.message;
+  ASSERT_GE(r.path.size(), 2u);
+  EXPECT_EQ(r.path.front(), start);
+  EXPECT_EQ(r.path.back(), goal);
+  ASSERT_FALSE(r.trajectory.points.empty());
+  EXPECT_EQ(r.trajectory.points.front(), start);
+  EXPECT_EQ(r.trajectory.points.back(), goal);
+  for (const auto& q : r.trajectory.points) ASSERT_EQ(q.size(), start.size());
+  EXPECT_TRUE(trajectory_valid(planned_with, r.trajectory));
+  EXPECT_TRUE(trajectory_valid(other, r.trajectory))
+      << "the other backend rejects the trajectory (near-contact disagreement?)";
+}
+
+}  // namespace armada
