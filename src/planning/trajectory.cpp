@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
+
+#include "armada/common/error.hpp"
 
 namespace armada {
 namespace {
@@ -62,6 +65,75 @@ bool trajectory_valid(CollisionChecker& checker, const Trajectory& trajectory) {
   for (size_t k = 0; k + 1 < trajectory.points.size(); ++k)
     if (!checker.motion_valid(trajectory.points[k], trajectory.points[k + 1])) return false;
   return true;
+}
+
+namespace {
+
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else if (c != '\r' && c != ' ')
+      out.back() += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+Trajectory trajectory_from_csv(const Scene& scene, const std::string& text,
+                               const std::string& source) {
+  std::vector<std::string> expected = {"t"};
+  for (const auto& r : scene.robots())
+    for (const auto& j : r.model->joints) expected.push_back(r.name + "_" + j.name);
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  auto where = [&] { return "line " + std::to_string(number); };
+  Trajectory out;
+  std::vector<double> times;
+  std::vector<int> lines;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \r") == std::string::npos) continue;
+    const auto fields = csv_fields(line);
+    if (number == 1) {
+      if (fields != expected)
+        throw Error(source, "header",
+                    "expected t and the " + std::to_string(scene.dof()) + " joints of scene '" +
+                        scene.name() + "' in scene order (" + expected[1] + ", ...)");
+      continue;
+    }
+    if (fields.size() != expected.size())
+      throw Error(source, where(),
+                  "has " + std::to_string(fields.size()) + " values, expected " +
+                      std::to_string(expected.size()));
+    std::vector<double> values;
+    for (const auto& f : fields) {
+      char* end = nullptr;
+      const double v = std::strtod(f.c_str(), &end);
+      if (f.empty() || *end != '\0' || !std::isfinite(v))
+        throw Error(source, where(), "'" + f + "' is not a finite number");
+      values.push_back(v);
+    }
+    times.push_back(values.front());
+    lines.push_back(number);
+    out.points.emplace_back(values.begin() + 1, values.end());
+  }
+  if (number == 0) throw Error(source, "", "is empty");
+  if (out.points.empty()) throw Error(source, "", "has a header but no samples");
+  auto line_of = [&](std::size_t k) { return "line " + std::to_string(lines[k]); };
+  if (std::abs(times.front()) > 1e-9) throw Error(source, line_of(0), "t must start at 0");
+  if (times.size() > 1) {
+    out.dt = times[1] - times[0];
+    if (!(out.dt > 0)) throw Error(source, line_of(1), "t must increase");
+    for (std::size_t k = 1; k < times.size(); ++k)
+      if (std::abs(times[k] - k * out.dt) > 1e-6 * std::max(1.0, k * out.dt))
+        throw Error(source, line_of(k),
+                    "t is not on the uniform grid of step " + std::to_string(out.dt));
+  }
+  return out;
 }
 
 std::string trajectory_csv(const Scene& scene, const Trajectory& trajectory) {

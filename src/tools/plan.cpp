@@ -5,30 +5,31 @@
 #include <iostream>
 #include <memory>
 
-#include "armada/baseline/fcl_checker.hpp"
-#include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
-#include "armada/planning/cbs.hpp"
-#include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "armada/shortcut/shortcutter.hpp"
+#include "backends.hpp"
 #include "cli.hpp"
 #include "configuration_args.hpp"
+#include "shortcut_report.hpp"
 
 namespace {
 
 const char* kUsage =
     "usage: armada plan --env SCENE --start NAME|VALUES --goal NAME|VALUES [--planner rrt|cbs]\n"
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
+    "                   [--shortcut S [--method dts|composite|prioritized|path|rr]]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
-    "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n";
+    "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n"
+    "  --shortcut S: then shortcut the trajectory for S seconds (written instead to --out).\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "plan",
                          {"--env", "--start", "--goal", "--planner", "--time", "--seed",
-                          "--backend", "--poses", "--out"},
+                          "--backend", "--poses", "--out", "--shortcut", "--method"},
                          {});
   if (args.help()) {
     std::cout << kUsage;
@@ -42,29 +43,17 @@ int main(int argc, char** argv) {
         armada::cli::resolve_configuration(args.require("--start"), scene, poses, "--start");
     request.goal =
         armada::cli::resolve_configuration(args.require("--goal"), scene, poses, "--goal");
-    const std::string time = args.get("--time", "10");
-    char* end = nullptr;
-    request.time_budget = std::strtod(time.c_str(), &end);
-    if (*end != '\0' || !(request.time_budget > 0) || !std::isfinite(request.time_budget))
-      args.fail("--time needs a positive number of seconds, got '" + time + "'");
+    request.time_budget = armada::cli::seconds(args, "--time", "10");
     request.seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
+    armada::ShortcutOptions shortcut;
+    if (args.has("--shortcut")) shortcut.time_budget = armada::cli::seconds(args, "--shortcut", "");
+    shortcut.seed = request.seed;
+    const std::string method = args.get("--method", "dts");
+    if (!armada::parse_shortcut_method(method, shortcut.method))
+      args.fail("unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
 
-    const std::string backend = args.get("--backend", "simd");
-    std::unique_ptr<armada::CollisionChecker> checker;
-    if (backend == "simd")
-      checker = std::make_unique<armada::SimdChecker>(std::move(scene));
-    else if (backend == "fcl")
-      checker = std::make_unique<armada::FclChecker>(std::move(scene));
-    else
-      args.fail("unknown backend '" + backend + "' (simd, fcl)");
-    const std::string planner_name = args.get("--planner", "rrt");
-    if (planner_name != "rrt" && planner_name != "cbs")
-      args.fail("unknown planner '" + planner_name + "' (available: rrt, cbs)");
-    std::unique_ptr<armada::Planner> planner;
-    if (planner_name == "cbs")
-      planner = std::make_unique<armada::Cbs>();
-    else
-      planner = std::make_unique<armada::RrtConnect>();
+    auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
+    auto planner = armada::cli::make_planner(args, args.get("--planner", "rrt"));
 
     const armada::PlanResult result = planner->plan(*checker, request);
     std::cout << "status: " << armada::plan_status_name(result.status) << "\n"
@@ -75,10 +64,19 @@ int main(int argc, char** argv) {
     std::cout << std::setprecision(2) << "makespan_s: " << result.trajectory.makespan() << "\n"
               << "waypoints: " << result.path.size() << "\n"
               << "iterations: " << result.stats.iterations << "\n";
+    armada::Trajectory trajectory = result.trajectory;
+    if (args.has("--shortcut")) {
+      const armada::ShortcutResult s =
+          armada::shortcut_trajectory(*checker, result.trajectory, shortcut);
+      if (s.status == armada::ShortcutStatus::kInvalidInput)
+        args.fail("shortcut: " + s.message);  // a planner bug: its trajectories are valid
+      armada::cli::print_shortcut_report(result.trajectory, s);
+      trajectory = s.trajectory;
+    }
     if (args.has("--out")) {
       std::ofstream out(args.get("--out"));
       if (!out) args.fail(args.get("--out") + ": cannot write");
-      out << armada::trajectory_csv(checker->scene(), result.trajectory);
+      out << armada::trajectory_csv(checker->scene(), trajectory);
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());

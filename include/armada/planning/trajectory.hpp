@@ -26,5 +26,9 @@ bool trajectory_valid(CollisionChecker& checker, const Trajectory& trajectory);
 
 // CSV with a header row: t, then one column per joint named robot_joint.
 std::string trajectory_csv(const Scene& scene, const Trajectory& trajectory);
+// Reads that CSV back: the header must name the scene's joints in order and the times must be a
+// uniform grid from 0. Throws armada::Error naming `source`, the line and the field.
+Trajectory trajectory_from_csv(const Scene& scene, const std::string& text,
+                               const std::string& source);
 
 }  // namespace armada
