@@ -10,25 +10,14 @@
 #include <vector>
 
 #include "armada/collision/simd_checker.hpp"
+#include "armada/common/error.hpp"
 #include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "support/scene_helpers.hpp"
+#include "support/trajectory_checks.hpp"
 
 namespace armada {
 namespace {
-
-// Largest per-robot L1 step between consecutive samples.
-double largest_step(const Scene& scene, const Trajectory& t) {
-  double worst = 0;
-  for (std::size_t k = 0; k + 1 < t.points.size(); ++k)
-    for (const auto& r : scene.robots()) {
-      double l1 = 0;
-      for (int j = r.offset; j < r.offset + r.model->dof(); ++j)
-        l1 += std::abs(t.points[k + 1][j] - t.points[k][j]);
-      worst = std::max(worst, l1);
-    }
-  return worst;
-}
 
 void expect_velocity_bound(const Scene& scene, const Trajectory& t, double dt, double vmax) {
   EXPECT_LE(largest_step(scene, t), dt * vmax + 1e-9);
@@ -232,6 +221,48 @@ TEST_F(TrajectoryTest, CsvHasHeaderAndOneRowPerSample) {
   }
   EXPECT_EQ(rows, t.points.size());
   EXPECT_EQ(csv.back(), '\n');
+}
+
+TEST_F(TrajectoryTest, CsvReadsBackWhatItWrote) {
+  const Trajectory t =
+      time_parametrize({ready, moved(ready, 0, 0.35), moved(ready, 9, -0.2)}, 0.1, 1.0, scene);
+  const Trajectory back = trajectory_from_csv(scene, trajectory_csv(scene, t), "t.csv");
+  EXPECT_NEAR(back.dt, 0.1, 1e-12);
+  ASSERT_EQ(back.points.size(), t.points.size());
+  for (std::size_t k = 0; k < t.points.size(); ++k)
+    for (std::size_t j = 0; j < t.points[k].size(); ++j)
+      EXPECT_NEAR(back.points[k][j], t.points[k][j], 1e-9);
+}
+
+TEST_F(TrajectoryTest, CsvErrorsNameTheFileAndTheLine) {
+  const Trajectory t = time_parametrize({ready, moved(ready, 0, 0.35)}, 0.1, 1.0, scene);
+  const std::string good = trajectory_csv(scene, t);
+  std::vector<std::string> lines;
+  std::istringstream in(good);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_GE(lines.size(), 3u);
+  const std::string header = lines[0] + "\n";
+  const std::string row = lines[1] + "\n";  // t = 0
+  ASSERT_EQ(row.substr(0, 2), "0,");
+  auto message = [&](const std::string& text) {
+    try {
+      trajectory_from_csv(scene, text, "in.csv");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("").find("in.csv: is empty"), std::string::npos);
+  EXPECT_NE(message(header).find("no samples"), std::string::npos);
+  EXPECT_NE(message("t,a,b\n0,1,2\n").find("in.csv: header"), std::string::npos);
+  EXPECT_NE(message(header + "0,1,2\n").find("line 2"), std::string::npos);
+  std::string bad_number = good;
+  bad_number.replace(bad_number.rfind(',') + 1, std::string::npos, "nan\n");
+  EXPECT_NE(message(bad_number).find("not a finite number"), std::string::npos);
+  EXPECT_NE(message(header + row + "0.1" + row.substr(1) + "0.25" + row.substr(1))
+                .find("line 4: t is not on the uniform grid"),
+            std::string::npos);
+  EXPECT_EQ(message(good), "no error");
 }
 
 }  // namespace

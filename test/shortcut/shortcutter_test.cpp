@@ -1,0 +1,205 @@
+// The shortcutting loop: its invariants on every shipped scene with both backends, each method,
+// the stop flag, progress callbacks, convergence and the rejection of bad input.
+#include "armada/shortcut/shortcutter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "armada/baseline/fcl_checker.hpp"
+#include "armada/collision/simd_checker.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "support/scene_helpers.hpp"
+#include "support/trajectory_checks.hpp"
+
+namespace armada {
+namespace {
+
+struct Case {
+  const char* scene;
+  const char* start;
+  const char* goal;
+};
+const Case kCases[] = {
+    {"panda_two", "twist_left", "coop_up"},
+    {"panda_two_rod", "left_up", "twist_right"},
+    {"panda_four", "ready", "back"},
+    {"panda_four_bins", "up", "four_bins_2"},
+};
+
+void expect_log_consistent(const ShortcutResult& r, double initial_makespan) {
+  ASSERT_GE(r.log.size(), 2u);
+  EXPECT_NEAR(r.log.front().makespan, initial_makespan, 1e-9);
+  EXPECT_NEAR(r.log.back().makespan, r.trajectory.makespan(), 1e-9);
+  EXPECT_NEAR(r.log.back().path_length, path_length(r.trajectory), 1e-6);
+  for (std::size_t i = 1; i < r.log.size(); ++i) {
+    EXPECT_GE(r.log[i].time, r.log[i - 1].time);
+    EXPECT_LE(r.log[i].makespan, r.log[i - 1].makespan + 1e-9) << "makespan grew at log " << i;
+    for (int s = 0; s < kShortcutStrategies; ++s)
+      EXPECT_LE(r.log[i].accepted[s], r.log[i].tried[s]);
+  }
+}
+
+class ShortcutScenes : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ShortcutScenes, DtsShortensAndStaysValidForBothBackends) {
+  const Case c = GetParam();
+  SimdChecker simd(load_scene(c.scene));
+  FclChecker fcl(load_scene(c.scene));
+  const Trajectory initial = planned_trajectory(simd, c.start, c.goal, 11);
+  ASSERT_FALSE(HasFailure());
+  for (bool ours : {true, false}) {
+    SCOPED_TRACE(ours ? "simd" : "fcl");
+    CollisionChecker& used = ours ? static_cast<CollisionChecker&>(simd) : fcl;
+    CollisionChecker& other = ours ? static_cast<CollisionChecker&>(fcl) : simd;
+    ShortcutOptions options;
+    options.time_budget = ours ? 0.2 : 0.5;
+    const ShortcutResult r = shortcut_trajectory(used, initial, options);
+    ASSERT_EQ(r.status, ShortcutStatus::kSuccess) << r.message;
+    expect_valid_shortcut(initial, r.trajectory, used, other);
+    expect_log_consistent(r, initial.makespan());
+    EXPECT_LT(r.trajectory.makespan(), initial.makespan() - 1e-9)
+        << "an RRT trajectory should get shorter";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ShortcutScenes, ::testing::ValuesIn(kCases),
+                         [](const auto& info) { return std::string(info.param.scene); });
+
+struct ShortcutTest : ::testing::Test {
+  Scene scene = load_scene("panda_two_rod");
+  SimdChecker simd{scene};
+  FclChecker fcl{scene};
+  Trajectory initial = planned_trajectory(simd, "left_up", "twist_right", 3);
+};
+
+TEST_F(ShortcutTest, EachMethodUsesOnlyItsStrategiesAndEachHelps) {
+  for (auto method : {ShortcutMethod::kComposite, ShortcutMethod::kPrioritized,
+                      ShortcutMethod::kPath, ShortcutMethod::kRoundRobin}) {
+    SCOPED_TRACE(shortcut_method_name(method));
+    ShortcutOptions options;
+    options.method = method;
+    options.time_budget = 0.1;
+    const ShortcutResult r = shortcut_trajectory(simd, initial, options);
+    ASSERT_EQ(r.status, ShortcutStatus::kSuccess) << r.message;
+    expect_valid_shortcut(initial, r.trajectory, simd, fcl);
+    const auto& last = r.log.back();
+    for (int s = 0; s < kShortcutStrategies; ++s) {
+      const auto strategy = static_cast<ShortcutStrategy>(s);
+      const bool used = method == ShortcutMethod::kRoundRobin ||
+                        static_cast<int>(method) - 1 == static_cast<int>(strategy);
+      if (used) {
+        EXPECT_GT(last.tried[s], 0u) << shortcut_strategy_name(strategy);
+        EXPECT_GT(last.accepted[s], 0u) << shortcut_strategy_name(strategy);
+      } else {
+        EXPECT_EQ(last.tried[s], 0u) << shortcut_strategy_name(strategy);
+      }
+    }
+    EXPECT_LT(r.trajectory.makespan(), initial.makespan() - 1e-9);
+  }
+}
+
+TEST_F(ShortcutTest, ParseMethodNames) {
+  ShortcutMethod m = ShortcutMethod::kPath;
+  for (const char* name : {"dts", "composite", "prioritized", "path", "rr"}) {
+    ASSERT_TRUE(parse_shortcut_method(name, m)) << name;
+    EXPECT_EQ(std::string(shortcut_method_name(m)), name);
+  }
+  EXPECT_FALSE(parse_shortcut_method("thompson", m));
+}
+
+TEST_F(ShortcutTest, StopFlagEndsAHugeBudgetWithTheBestSoFar) {
+  std::atomic<bool> stop{false};
+  ShortcutOptions options;
+  options.time_budget = 600;
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    stop = true;
+  });
+  const ShortcutResult r = shortcut_trajectory(simd, initial, options, &stop);
+  stopper.join();
+  EXPECT_EQ(r.status, ShortcutStatus::kPreempted);
+  EXPECT_LT(r.log.back().time, 600);
+  expect_valid_shortcut(initial, r.trajectory, simd, fcl);
+}
+
+TEST_F(ShortcutTest, StopFlagSetBeforehandReturnsTheInput) {
+  std::atomic<bool> stop{true};
+  const ShortcutResult r = shortcut_trajectory(simd, initial, ShortcutOptions{}, &stop);
+  EXPECT_EQ(r.status, ShortcutStatus::kPreempted);
+  EXPECT_EQ(r.trajectory.points, initial.points);
+  for (int s = 0; s < kShortcutStrategies; ++s) EXPECT_EQ(r.log.back().tried[s], 0u);
+}
+
+TEST_F(ShortcutTest, ProgressCallbackReportsWhileRunningAndAtTheEnd) {
+  std::vector<ShortcutProgress> seen;
+  ShortcutOptions options;
+  options.time_budget = 0.1;
+  options.feedback_interval = 0.01;
+  const ShortcutResult r = shortcut_trajectory(
+      simd, initial, options, nullptr, [&](const ShortcutProgress& p) { seen.push_back(p); });
+  ASSERT_GE(seen.size(), 3u);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].time, seen[i - 1].time);
+  EXPECT_NEAR(seen.back().makespan, r.trajectory.makespan(), 1e-9);
+  EXPECT_LT(seen.back().makespan, initial.makespan());
+}
+
+TEST_F(ShortcutTest, StraightLineIsAlreadyOptimalAndReturnsAtOnce) {
+  const Trajectory straight =
+      time_parametrize({initial.points.front(), initial.points.front()}, 0.1, 1.0, scene);
+  auto goal = initial.points.front();
+  goal[0] += 0.35;
+  ASSERT_TRUE(simd.motion_valid(initial.points.front(), goal));
+  const Trajectory line = time_parametrize({initial.points.front(), goal}, 0.1, 1.0, scene);
+  ShortcutOptions options;
+  options.time_budget = 600;  // would run for minutes if it did not notice
+  for (const Trajectory* t : {&straight, &line}) {
+    const ShortcutResult r = shortcut_trajectory(simd, *t, options);
+    ASSERT_EQ(r.status, ShortcutStatus::kSuccess) << r.message;
+    EXPECT_EQ(r.trajectory.points, t->points);
+    for (int s = 0; s < kShortcutStrategies; ++s) EXPECT_EQ(r.log.back().tried[s], 0u);
+  }
+}
+
+TEST_F(ShortcutTest, BadInputIsRejectedWithAMessageNamingTheProblem) {
+  auto rejected = [&](Trajectory t, ShortcutOptions o, const std::string& expected) {
+    const ShortcutResult r = shortcut_trajectory(simd, t, o);
+    EXPECT_EQ(r.status, ShortcutStatus::kInvalidInput) << expected;
+    EXPECT_NE(r.message.find(expected), std::string::npos) << r.message;
+    EXPECT_EQ(r.trajectory.points.size(), t.points.size());
+  };
+  const ShortcutOptions o;
+  rejected(Trajectory{}, o, "trajectory: has no samples");
+  Trajectory t = initial;
+  t.points[2].pop_back();
+  rejected(t, o, "sample 2 has 13 values");
+  t = initial;
+  t.points[3][4] = std::numeric_limits<double>::quiet_NaN();
+  rejected(t, o, "sample 3 has a non-finite value");
+  t = initial;
+  t.points.erase(t.points.begin() + 1, t.points.begin() + 4);
+  rejected(t, o, "more than max_velocity * dt");
+  t = initial;
+  t.dt = 0;
+  rejected(t, o, "trajectory.dt");
+  ShortcutOptions bad = o;
+  bad.time_budget = -1;
+  rejected(initial, bad, "time_budget");
+  bad = o;
+  bad.max_velocity = std::numeric_limits<double>::infinity();
+  rejected(initial, bad, "max_velocity");
+  // A sample in collision: both arms folded onto the rod.
+  t = initial;
+  const std::vector<double> folded = with_robot(scene, t.points[1], 0, kFolded);
+  ASSERT_FALSE(simd.valid(folded));
+  t.points = {folded};
+  rejected(t, o, "sample 0 (t = 0 s) is in collision: self panda0/");
+}
+
+}  // namespace
+}  // namespace armada
