@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "cbs_roadmap_ends.hpp"
+
 namespace armada {
 namespace {
 
@@ -71,12 +73,11 @@ class Search {
       for (int b = a + 1; b < robots_; ++b) all_pairs_.push_back({a, b});
   }
 
-  // Hop distance to each robot's goal; false (with the robot) when a start cannot reach its goal.
+  // Hop distance to each robot's goal (-1 where the goal cannot be reached).
   void compute_heuristics() {
     heuristic_.assign(robots_, {});
     for (int r = 0; r < robots_; ++r) heuristic_[r] = bfs(roadmaps_[r], goals_[r]);
   }
-  int hops_to_goal(int r, int v) const { return heuristic_[r][v]; }
 
   bool out_of_time() const { return Clock::now() > deadline_ || (stop_ && stop_->load()); }
 
@@ -378,37 +379,30 @@ PlanResult Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(request.time_budget));
 
+  auto out_of_time = [&] { return Clock::now() > deadline || (stop && stop->load()); };
+
   std::vector<int> starts(robots), goals(robots);
+  std::string joined_by_rrt;
   for (int r = 0; r < robots; ++r) {
     const int off = scene.robots()[r].offset;
-    const std::string who = "robot " + scene.robots()[r].name;
-    starts[r] = connect_vertex(maps[r], checker, request.start.data() + off);
-    if (starts[r] < 0)
-      return finish(PlanStatus::kFailed, who + ": the start connects to no roadmap vertex");
-    goals[r] = connect_vertex(maps[r], checker, request.goal.data() + off);
-    if (goals[r] < 0)
-      return finish(PlanStatus::kFailed, who + ": the goal connects to no roadmap vertex");
+    // A stream per arm, fixed by the request seed.
+    const std::uint64_t seed =
+        request.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(r + 1);
+    cbs::RoadmapEnds ends;
+    if (!cbs::join_roadmap_ends(maps[r], checker, request.start.data() + off,
+                                request.goal.data() + off, options_.fallback, seed, out_of_time,
+                                result.stats, ends))
+      return finish(PlanStatus::kTimedOut,
+                    "robot " + scene.robots()[r].name +
+                        ": start and goal are not joined on its roadmap, and single-arm "
+                        "RRT-Connect found no path between them within the budget");
+    starts[r] = ends.start;
+    goals[r] = ends.goal;
+    if (ends.by_rrt) joined_by_rrt += (joined_by_rrt.empty() ? "" : ", ") + scene.robots()[r].name;
   }
   Search search(checker, request, maps, starts, goals, result.stats, deadline,
                 options_.low_level_time, stop);
   search.compute_heuristics();
-  for (int r = 0; r < robots; ++r) {
-    if (search.hops_to_goal(r, starts[r]) >= 0) continue;
-    // Different components: the direct single-arm motion, when valid, joins them.
-    const int off = scene.robots()[r].offset;
-    ++result.stats.motion_checks;
-    if (checker.robot_motion_valid(r, request.start.data() + off, request.goal.data() + off)) {
-      auto& adj = maps[r].adjacency;
-      adj[starts[r]].push_back(goals[r]);
-      adj[goals[r]].push_back(starts[r]);
-      search.compute_heuristics();
-      continue;
-    }
-    return finish(PlanStatus::kFailed, "robot " + scene.robots()[r].name +
-                                           ": start and goal lie in different components of its " +
-                                           std::to_string(maps[r].size()) +
-                                           "-vertex roadmap (use more samples)");
-  }
 
   // The constraint tree.
   std::vector<std::unique_ptr<CtNode>> nodes;
@@ -449,7 +443,10 @@ PlanResult Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
       result.stats.tree_nodes = nodes.size();
       return finish(PlanStatus::kSuccess,
                     "path of " + std::to_string(result.path.size()) + " timesteps after " +
-                        std::to_string(result.stats.ct_expansions) + " CT expansions");
+                        std::to_string(result.stats.ct_expansions) + " CT expansions" +
+                        (joined_by_rrt.empty()
+                             ? ""
+                             : " (RRT-Connect joined start and goal of " + joined_by_rrt + ")"));
     }
     const auto children = search.split(node);
     for (const auto& [robot, constraint] : children) {

@@ -5,19 +5,40 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
+
+#include "rrt_connect_search.hpp"
 
 namespace armada {
+namespace rrt {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// One coordinate of the search space: where it sits in a configuration and its joint limits.
+struct Coordinate {
+  int index;
+  double lower, upper;
+};
 
-// The composite metric: the largest L1 distance of any one robot.
-class Metric {
+// The configuration space of the whole scene (robot == kComposite) or of one robot.
+class Space {
  public:
-  explicit Metric(const Scene& scene) {
-    for (const auto& r : scene.robots()) ranges_.emplace_back(r.offset, r.model->dof());
+  Space(CollisionChecker& checker, int robot) : checker_(checker), robot_(robot) {
+    const Scene& scene = checker.scene();
+    for (int r = 0; r < scene.robot_count(); ++r) {
+      if (robot != kComposite && r != robot) continue;
+      const auto& sr = scene.robots()[r];
+      const int first = robot == kComposite ? sr.offset : 0;
+      ranges_.emplace_back(first, sr.model->dof());
+      for (int j = 0; j < sr.model->dof(); ++j)
+        coordinates_.push_back({first + j, sr.model->joints[j].lower, sr.model->joints[j].upper});
+    }
   }
-  double operator()(const double* a, const double* b) const {
+
+  int dof() const { return static_cast<int>(coordinates_.size()); }
+  const std::vector<Coordinate>& coordinates() const { return coordinates_; }
+
+  // The largest L1 distance of any one robot.
+  double distance(const double* a, const double* b) const {
     double worst = 0;
     for (const auto& [first, n] : ranges_) {
       double l1 = 0;
@@ -26,9 +47,19 @@ class Metric {
     }
     return worst;
   }
+  bool valid(const double* q) {
+    return robot_ == kComposite ? checker_.valid(q) : checker_.robot_valid(robot_, q);
+  }
+  bool motion_valid(const double* a, const double* b) {
+    return robot_ == kComposite ? checker_.motion_valid(a, b)
+                                : checker_.robot_motion_valid(robot_, a, b);
+  }
 
  private:
-  std::vector<std::pair<int, int>> ranges_;
+  CollisionChecker& checker_;
+  int robot_;
+  std::vector<std::pair<int, int>> ranges_;  // first coordinate and count, per robot
+  std::vector<Coordinate> coordinates_;      // in sampling order
 };
 
 // A tree with configurations stored flat, `dof` doubles a node.
@@ -43,11 +74,11 @@ struct Tree {
     parent.push_back(from);
     return size() - 1;
   }
-  int nearest(const double* q, const Metric& metric) const {
+  int nearest(const double* q, const Space& space) const {
     int best = 0;
     double best_d = std::numeric_limits<double>::infinity();
     for (int i = 0; i < size(); ++i) {
-      const double d = metric(at(i), q);
+      const double d = space.distance(at(i), q);
       if (d < best_d) {
         best_d = d;
         best = i;
@@ -61,27 +92,24 @@ enum class Extend { kTrapped, kAdvanced, kReached };
 
 class Search {
  public:
-  Search(CollisionChecker& checker, const PlanRequest& request, const RrtConnect::Options& opt,
-         PlanStats& stats)
-      : checker_(checker),
+  Search(Space& space, const RrtConnect::Options& opt, std::uint64_t seed, PlanStats& stats)
+      : space_(space),
         opt_(opt),
         stats_(stats),
-        metric_(checker.scene()),
-        rng_(request.seed),
-        dof_(checker.scene().dof()),
-        target_(dof_),
-        scratch_(dof_) {}
+        rng_(seed),
+        target_(space.dof()),
+        scratch_(space.dof()) {}
 
   // Grows `tree` one step from its node nearest to q. On success `added` is the new node.
   Extend extend(Tree& tree, const double* q, int& added) {
-    const int near = tree.nearest(q, metric_);
+    const int near = tree.nearest(q, space_);
     const double* from = tree.at(near);
-    const double d = metric_(from, q);
+    const double d = space_.distance(from, q);
     const bool reaches = d <= opt_.step;
-    for (int j = 0; j < dof_; ++j)
+    for (int j = 0; j < space_.dof(); ++j)
       scratch_[j] = reaches ? q[j] : from[j] + (q[j] - from[j]) * (opt_.step / d);
     ++stats_.motion_checks;
-    if (!checker_.motion_valid(from, scratch_.data())) return Extend::kTrapped;
+    if (!space_.motion_valid(from, scratch_.data())) return Extend::kTrapped;
     added = tree.add(scratch_.data(), near);
     return reaches ? Extend::kReached : Extend::kAdvanced;
   }
@@ -95,72 +123,58 @@ class Search {
     return e;
   }
 
-  // A collision-free configuration uniform in the joint limits.
+  // A valid configuration uniform in the joint limits.
   const double* sample() {
-    const Scene& scene = checker_.scene();
     do {
-      for (const auto& r : scene.robots())
-        for (int j = 0; j < r.model->dof(); ++j) {
-          const auto& info = r.model->joints[j];
-          target_[r.offset + j] = std::uniform_real_distribution<double>(info.lower, info.upper)(rng_);
-        }
+      for (const Coordinate& c : space_.coordinates())
+        target_[c.index] = std::uniform_real_distribution<double>(c.lower, c.upper)(rng_);
       ++stats_.state_checks;
-    } while (!checker_.valid(target_.data()));
+    } while (!space_.valid(target_.data()));
     return target_.data();
   }
 
   bool coin(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
 
  private:
-  CollisionChecker& checker_;
+  Space& space_;
   const RrtConnect::Options& opt_;
   PlanStats& stats_;
-  Metric metric_;
   std::mt19937_64 rng_;
-  int dof_;
   std::vector<double> target_, scratch_;
 };
 
 std::vector<std::vector<double>> path_to_root(const Tree& tree, int node) {
   std::vector<std::vector<double>> out;
-  for (int i = node; i >= 0; i = tree.parent[i]) out.emplace_back(tree.at(i), tree.at(i) + tree.dof);
+  for (int i = node; i >= 0; i = tree.parent[i])
+    out.emplace_back(tree.at(i), tree.at(i) + tree.dof);
   return out;
 }
 
 }  // namespace
 
-PlanResult RrtConnect::plan(CollisionChecker& checker, const PlanRequest& request,
-                            const std::atomic<bool>* stop) {
-  const auto started = Clock::now();
-  PlanResult result;
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
-  result.status = validate_request(checker, request, result.message);
-  if (result.status != PlanStatus::kSuccess) {
-    result.planning_time = elapsed();
-    return result;
-  }
-  const int dof = checker.scene().dof();
+std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, const double* start,
+                                         const double* goal, const RrtConnect::Options& options,
+                                         std::uint64_t seed,
+                                         const std::function<bool()>& out_of_time,
+                                         PlanStats& stats) {
+  Space space(checker, robot);
+  const int dof = space.dof();
   Tree from_start{dof, {}, {}}, from_goal{dof, {}, {}};
-  from_start.add(request.start.data(), -1);
-  from_goal.add(request.goal.data(), -1);
-  Search search(checker, request, options_, result.stats);
+  from_start.add(start, -1);
+  from_goal.add(goal, -1);
+  Search search(space, options, seed, stats);
   Tree* a = &from_start;
   Tree* b = &from_goal;
   int meet_a = -1, meet_b = -1;
   // The straight motion first: many requests need nothing more.
-  ++result.stats.motion_checks;
-  if (checker.motion_valid(request.start.data(), request.goal.data())) {
+  ++stats.motion_checks;
+  if (space.motion_valid(start, goal)) {
     meet_a = 0;
-    meet_b = from_goal.add(request.start.data(), 0);
+    meet_b = from_goal.add(start, 0);
   }
-  while (meet_a < 0) {
-    if (elapsed() > request.time_budget || (stop && stop->load())) {
-      result.status = PlanStatus::kTimedOut;
-      result.message = "no path within " + std::to_string(request.time_budget) + " s";
-      break;
-    }
-    ++result.stats.iterations;
-    const double* target = search.coin(options_.goal_bias) ? b->at(0) : search.sample();
+  while (meet_a < 0 && !out_of_time()) {
+    ++stats.iterations;
+    const double* target = search.coin(options.goal_bias) ? b->at(0) : search.sample();
     int added = -1;
     if (search.extend(*a, target, added) != Extend::kTrapped) {
       int reached = -1;
@@ -172,21 +186,43 @@ PlanResult RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reques
     }
     std::swap(a, b);
   }
-  result.stats.tree_nodes = static_cast<std::uint64_t>(from_start.size() + from_goal.size());
-  if (meet_a < 0) {
-    result.planning_time = elapsed();
-    return result;
-  }
+  stats.tree_nodes = static_cast<std::uint64_t>(from_start.size() + from_goal.size());
+  if (meet_a < 0) return {};
   // meet_a / meet_b index into *a / *b, the trees as they were when they met.
   const Tree& start_tree = a == &from_start ? *a : *b;
   const Tree& goal_tree = a == &from_start ? *b : *a;
   const int start_node = a == &from_start ? meet_a : meet_b;
   const int goal_node = a == &from_start ? meet_b : meet_a;
-  auto half = path_to_root(start_tree, start_node);
-  std::reverse(half.begin(), half.end());
+  auto path = path_to_root(start_tree, start_node);
+  std::reverse(path.begin(), path.end());
   const auto rest = path_to_root(goal_tree, goal_node);
-  half.insert(half.end(), rest.begin() + 1, rest.end());  // the meeting node once
-  result.path = std::move(half);
+  path.insert(path.end(), rest.begin() + 1, rest.end());  // the meeting node once
+  return path;
+}
+
+}  // namespace rrt
+
+PlanResult RrtConnect::plan(CollisionChecker& checker, const PlanRequest& request,
+                            const std::atomic<bool>* stop) {
+  const auto started = std::chrono::steady_clock::now();
+  PlanResult result;
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  result.status = validate_request(checker, request, result.message);
+  if (result.status != PlanStatus::kSuccess) {
+    result.planning_time = elapsed();
+    return result;
+  }
+  result.path = rrt::connect(
+      checker, rrt::kComposite, request.start.data(), request.goal.data(), options_, request.seed,
+      [&] { return elapsed() > request.time_budget || (stop && stop->load()); }, result.stats);
+  if (result.path.empty()) {
+    result.status = PlanStatus::kTimedOut;
+    result.message = "no path within " + std::to_string(request.time_budget) + " s";
+    result.planning_time = elapsed();
+    return result;
+  }
   result.trajectory =
       time_parametrize(result.path, request.dt, request.max_velocity, checker.scene());
   if (!trajectory_valid(checker, result.trajectory)) {

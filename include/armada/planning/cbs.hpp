@@ -13,12 +13,15 @@
 //
 // Roadmaps come from load_or_build (disk cache) and are kept in memory by the planner object;
 // their load/build time goes to PlanStats::roadmap_time, not planning_time. Start and goal join a
-// per-request copy with connect_vertex.
+// per-request copy with connect_vertex; when an arm's start and goal end up unconnected or in
+// different components, a single-arm RRT-Connect path between them (self + environment, seeded
+// from the request seed, within the time budget) is added to that copy.
 #include <map>
 #include <string>
 
 #include "armada/planning/planner.hpp"
 #include "armada/planning/roadmap.hpp"
+#include "armada/planning/rrt_connect.hpp"
 
 namespace armada {
 
@@ -28,6 +31,7 @@ class Cbs final : public Planner {
     RoadmapOptions roadmap;        // per arm; samples = 5000 as in the paper's benchmark
     std::string cache_dir;         // roadmap cache; empty = default_roadmap_cache_dir()
     double low_level_time = 10.0;  // seconds per space-time A* search (and the budget's rest)
+    RrtConnect::Options fallback;  // single-arm RRT-Connect joining a start and goal (L1 step)
   };
   Cbs() = default;
   explicit Cbs(Options options) : options_(std::move(options)) {}
