@@ -1,0 +1,75 @@
+#include "cbs_internal.hpp"
+
+namespace armada::cbs {
+
+ConflictDetector::ConflictDetector(CollisionChecker& checker, const Timeline& timeline,
+                                   PlanStats& stats)
+    : checker_(checker), timeline_(timeline), stats_(stats) {
+  for (int a = 0; a < timeline.robots(); ++a)
+    for (int b = a + 1; b < timeline.robots(); ++b) all_pairs_.push_back({a, b});
+}
+
+void ConflictDetector::evaluate(CtNode& node) {
+  int length = 0;
+  for (const auto& p : node.paths) length = std::max(length, static_cast<int>(p.size()));
+  node.makespan = length - 1;
+  node.conflicts = 0;
+  bool found = false;
+  std::vector<double> a, b, qs;
+  for (int t = 0; t + 1 < length; ++t) {
+    timeline_.composite(node.paths, t, a);
+    timeline_.composite(node.paths, t + 1, b);
+    const int n = timeline_.samples(a, b);
+    if (n == 0) continue;
+    Timeline::interpolate(a, b, n, qs);
+    // Solo: each moving robot's own samples against itself and the scene.
+    for (int r = 0; r < timeline_.robots(); ++r) {
+      const int offset = timeline_.offset(r), dof = timeline_.dof(r);
+      if (l1(a.data() + offset, b.data() + offset, dof) == 0) continue;
+      robot_qs_.resize(static_cast<std::size_t>(n) * dof);
+      for (int k = 0; k < n; ++k)
+        std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset, dof,
+                    robot_qs_.data() + static_cast<std::size_t>(k) * dof);
+      ++stats_.state_checks;
+      if (checker_.robot_valid_batch(r, robot_qs_.data(), static_cast<std::size_t>(n))) continue;
+      ++node.conflicts;
+      if (!found) {
+        found = true;
+        node.first = Conflict{t, true, r, r, n, true};
+      }
+    }
+    // Robot-robot: every pair, counted once a timestep; a hit on the last sample is a vertex
+    // conflict at t + 1, earlier ones an edge conflict.
+    ++stats_.state_checks;
+    const auto hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(n), all_pairs_);
+    std::vector<char> pair_hit(all_pairs_.size(), 0);
+    for (int k = 0; k < n; ++k)
+      for (std::size_t p = 0; p < all_pairs_.size(); ++p) {
+        if (!hits[static_cast<std::size_t>(k) * all_pairs_.size() + p]) continue;
+        pair_hit[p] = 1;
+        if (!found) {
+          found = true;
+          const bool edge = k + 1 < n;
+          node.first = Conflict{edge ? t : t + 1, edge, all_pairs_[p].a, all_pairs_[p].b, n, false};
+        }
+      }
+    for (char c : pair_hit) node.conflicts += c;
+  }
+}
+
+std::vector<std::pair<int, Constraint>> split(const CtNode& node) {
+  const Conflict& c = node.first;
+  const auto& pb = node.paths[c.b];
+  Constraint avoid, forbid;
+  avoid.time = forbid.time = c.time;
+  avoid.edge = forbid.edge = c.edge;
+  avoid.avoid = true;
+  avoid.other = c.b;
+  avoid.samples = c.samples;
+  avoid.from = forbid.from = vertex_at(pb, c.time);
+  avoid.to = forbid.to = vertex_at(pb, c.edge ? c.time + 1 : c.time);
+  if (c.solo) return {{c.b, forbid}};
+  return {{c.a, avoid}, {c.b, forbid}};
+}
+
+}  // namespace armada::cbs

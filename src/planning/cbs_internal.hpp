@@ -1,0 +1,136 @@
+#pragma once
+// CBS-MP's parts (see armada/planning/cbs.hpp for the algorithm), shared by the files that make
+// it up: cbs_timeline.cpp (paths as composite timesteps), cbs_low_level.cpp (space-time A*),
+// cbs_conflicts.cpp (conflict detection and splitting), cbs_roadmap_ends.cpp (start and goal on
+// the roadmaps) and cbs.cpp (the constraint tree).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "armada/planning/planner.hpp"
+#include "armada/planning/roadmap.hpp"
+
+namespace armada::cbs {
+
+using Clock = std::chrono::steady_clock;
+
+// A constraint on one robot. Vertex constraints hold at `time`; edge constraints on the action
+// (move or wait) from `time` to `time + 1`.
+struct Constraint {
+  int time = 0;
+  bool edge = false;
+  bool avoid = false;      // true: stay clear of robot `other` at its from/to; false: forbidden
+  int from = -1, to = -1;  // forbidden: own vertices; avoid: `other`'s vertices
+  int other = -1;
+  int samples = 1;  // avoid edge: interpolation samples of the composite timestep it came from
+};
+
+struct Conflict {
+  int time = 0;  // vertex: at time; edge: from time to time + 1
+  bool edge = false;
+  int a = -1, b = -1;  // robots, a < b; a == b for a solo conflict
+  int samples = 1;
+  // Solo: robot b's edge hits itself or the scene at this timestep's samples, which need not be
+  // the states its roadmap edge was checked at (the timestep is stretched to its slowest robot).
+  bool solo = false;
+};
+
+// A constraint-tree node.
+struct CtNode {
+  std::vector<std::vector<int>> paths;               // vertex per timestep, per robot
+  std::vector<std::vector<Constraint>> constraints;  // per robot
+  int makespan = 0;
+  int conflicts = 0;
+  Conflict first;
+};
+
+// A robot's vertex at timestep t; after its path ends it stays at the last one (its goal).
+inline int vertex_at(const std::vector<int>& path, int t) {
+  return path[std::min<std::size_t>(static_cast<std::size_t>(t), path.size() - 1)];
+}
+
+double l1(const double* a, const double* b, int n);
+
+// The robots' vertex paths as composite configurations, one a timestep, and the samples of a
+// timestep as time_parametrize places them (stretched to its slowest robot at max_velocity,
+// sampled at dt), so conflicts are found where the trajectory will be.
+class Timeline {
+ public:
+  Timeline(const Scene& scene, const PlanRequest& request, const std::vector<Roadmap>& roadmaps);
+
+  int robots() const { return static_cast<int>(offset_.size()); }
+  int offset(int r) const { return offset_[r]; }
+  int dof(int r) const { return dof_[r]; }
+  const Roadmap& roadmap(int r) const { return roadmaps_[r]; }
+  const std::vector<double>& start() const { return request_.start; }
+
+  // The composite configuration at timestep t.
+  void composite(const std::vector<std::vector<int>>& paths, int t, std::vector<double>& q) const;
+  // Every timestep's composite configuration.
+  std::vector<std::vector<double>> waypoints(const std::vector<std::vector<int>>& paths) const;
+  // Samples of a timestep whose slowest robot moves an L1 distance `worst` (0 when none moves).
+  int samples(double worst) const;
+  // Samples of the composite timestep a -> b.
+  int samples(const std::vector<double>& a, const std::vector<double>& b) const;
+  // Samples k / n, k = 1..n, of a -> b (b exactly at k = n), into qs (n rows).
+  static void interpolate(const std::vector<double>& a, const std::vector<double>& b, int n,
+                          std::vector<double>& qs);
+
+ private:
+  const PlanRequest& request_;
+  const std::vector<Roadmap>& roadmaps_;
+  std::vector<int> offset_, dof_;
+};
+
+enum class LowLevelStatus { kFound, kNoPath, kTimedOut };
+
+// Space-time A* for one robot on its roadmap, under that robot's constraints.
+class LowLevel {
+ public:
+  // `time_limit` seconds per search, never past `deadline` or a raised `stop`.
+  LowLevel(CollisionChecker& checker, const Timeline& timeline, std::vector<int> starts,
+           std::vector<int> goals, PlanStats& stats, Clock::time_point deadline, double time_limit,
+           const std::atomic<bool>* stop);
+
+  LowLevelStatus search(int r, const std::vector<Constraint>& constraints, std::vector<int>& path);
+
+ private:
+  using ByTime = std::vector<std::vector<const Constraint*>>;
+  bool allowed_vertex(int r, int w, int t, const ByTime& at);
+  bool allowed_edge(int r, int v, int w, int t, const ByTime& at);
+  bool collides(int r, const double* ra, const double* rb, int o, const double* oa,
+                const double* ob, int n);
+
+  CollisionChecker& checker_;
+  const Timeline& timeline_;
+  std::vector<int> starts_, goals_;
+  PlanStats& stats_;
+  Clock::time_point deadline_;
+  double time_limit_;
+  const std::atomic<bool>* stop_;
+  std::vector<std::vector<int>> hops_to_goal_;  // per robot and vertex; -1: cannot reach it
+};
+
+// Robot-robot conflicts of a node's paths, and solo ones (see Conflict).
+class ConflictDetector {
+ public:
+  ConflictDetector(CollisionChecker& checker, const Timeline& timeline, PlanStats& stats);
+  // Sets the node's makespan, conflict count and first conflict.
+  void evaluate(CtNode& node);
+
+ private:
+  CollisionChecker& checker_;
+  const Timeline& timeline_;
+  PlanStats& stats_;
+  std::vector<RobotPair> all_pairs_;
+  std::vector<double> robot_qs_;
+};
+
+// The children's new constraints for node's first conflict, {robot, constraint} each: an
+// avoidance constraint on a and a prohibition on b, or the prohibition alone when solo.
+std::vector<std::pair<int, Constraint>> split(const CtNode& node);
+
+}  // namespace armada::cbs

@@ -1,0 +1,61 @@
+#include <cmath>
+
+#include "cbs_internal.hpp"
+
+namespace armada::cbs {
+
+double l1(const double* a, const double* b, int n) {
+  double d = 0;
+  for (int j = 0; j < n; ++j) d += std::abs(b[j] - a[j]);
+  return d;
+}
+
+Timeline::Timeline(const Scene& scene, const PlanRequest& request,
+                   const std::vector<Roadmap>& roadmaps)
+    : request_(request), roadmaps_(roadmaps) {
+  for (const auto& r : scene.robots()) {
+    offset_.push_back(r.offset);
+    dof_.push_back(r.model->dof());
+  }
+}
+
+void Timeline::composite(const std::vector<std::vector<int>>& paths, int t,
+                         std::vector<double>& q) const {
+  q.assign(request_.start.begin(), request_.start.end());
+  for (int r = 0; r < robots(); ++r) {
+    const double* v = roadmaps_[r].vertex(vertex_at(paths[r], t));
+    std::copy(v, v + dof_[r], q.begin() + offset_[r]);
+  }
+}
+
+std::vector<std::vector<double>> Timeline::waypoints(
+    const std::vector<std::vector<int>>& paths) const {
+  int length = 0;
+  for (const auto& p : paths) length = std::max(length, static_cast<int>(p.size()));
+  std::vector<std::vector<double>> out(static_cast<std::size_t>(length));
+  for (int t = 0; t < length; ++t) composite(paths, t, out[t]);
+  return out;
+}
+
+int Timeline::samples(double worst) const {
+  return static_cast<int>(std::ceil(worst / request_.max_velocity / request_.dt - 1e-9));
+}
+
+int Timeline::samples(const std::vector<double>& a, const std::vector<double>& b) const {
+  double worst = 0;
+  for (int r = 0; r < robots(); ++r)
+    worst = std::max(worst, l1(a.data() + offset_[r], b.data() + offset_[r], dof_[r]));
+  return samples(worst);
+}
+
+void Timeline::interpolate(const std::vector<double>& a, const std::vector<double>& b, int n,
+                           std::vector<double>& qs) {
+  qs.resize(static_cast<std::size_t>(n) * a.size());
+  for (int k = 1; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    double* q = qs.data() + static_cast<std::size_t>(k - 1) * a.size();
+    for (std::size_t j = 0; j < a.size(); ++j) q[j] = k == n ? b[j] : a[j] + f * (b[j] - a[j]);
+  }
+}
+
+}  // namespace armada::cbs
