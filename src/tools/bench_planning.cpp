@@ -25,7 +25,8 @@ const char* kUsage =
     "                             [--time S] [--limit K] [--problems FILE] [--csv FILE] [--quick]\n"
     "  Default instances: all ordered pairs of the first 12 collision-free named poses of each\n"
     "  scene (11 for panda_two_rod); default scenes panda_two_rod, panda_four, panda_four_bins;\n"
-    "  budget 60 s. --limit K: the first K instances of each scene. --problems FILE: a YAML list\n"
+    "  by default each planner (rrt, cbs) runs on each backend (simd, fcl) with a budget of\n"
+    "  60 s. --limit K: the first K instances of each scene. --problems FILE: a YAML list\n"
     "  of {name, env, start, goal} (pose names or one joint list per robot). --quick: 3\n"
     "  instances per scene with a 5 s budget.\n";
 
@@ -122,7 +123,7 @@ int main(int argc, char** argv) {
   const double budget = std::stod(args.get("--time", quick ? "5" : "60"));
   if (!(budget > 0)) args.fail("--time needs a positive number of seconds");
   const long limit = args.integer("--limit", quick ? 3 : 1000000);
-  const auto planners = armada::cli::split(args.get("--planner", "rrt"), ',');
+  const auto planners = armada::cli::split(args.get("--planner", "rrt,cbs"), ',');
   for (const auto& p : planners)
     if (p != "rrt" && p != "cbs") args.fail("unknown planner '" + p + "' (available: rrt, cbs)");
   const auto backends = armada::cli::split(args.get("--backend", "simd,fcl"), ',');
