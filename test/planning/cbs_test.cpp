@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -14,18 +13,15 @@
 #include "armada/scene/scene_loader.hpp"
 #include "support/plan_checks.hpp"
 #include "support/scene_helpers.hpp"
+#include "support/temp_files.hpp"
 
 namespace armada {
 namespace {
 
-// A temporary roadmap cache shared by the tests of this binary.
+// A temporary roadmap cache shared by the tests of this binary, removed when it exits.
 const std::string& cache_dir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/armada_cbs_test_XXXXXX";
-    const char* d = mkdtemp(tmpl);
-    return std::string(d ? d : "");
-  }();
-  return dir;
+  static const armada_test::TempDir dir;
+  return dir.path();
 }
 
 Cbs::Options small_options(int samples = 600) {
