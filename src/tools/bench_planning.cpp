@@ -17,6 +17,7 @@
 #include "armada/scene/scene_loader.hpp"
 #include "cli.hpp"
 #include "configuration_args.hpp"
+#include "paper_instances.hpp"
 
 namespace {
 
@@ -30,10 +31,8 @@ const char* kUsage =
     "  of {name, env, start, goal} (pose names or one joint list per robot). --quick: 3\n"
     "  instances per scene with a 5 s budget.\n";
 
-struct Problem {
-  std::string name;
-  std::vector<double> start, goal;
-};
+using armada::cli::paper_instances;
+using armada::cli::Problem;
 
 struct SceneProblems {
   std::string env;
@@ -45,19 +44,6 @@ struct Run {
   double time = 0, makespan = 0;
   long ct_expansions = -1;  // cbs only
 };
-
-// All ordered pairs of the first `count` collision-free named poses.
-std::vector<Problem> paper_instances(const armada::Scene& scene, armada::CollisionChecker& check) {
-  const size_t count = scene.name() == "panda_two_rod" ? 11 : 12;
-  std::vector<armada::NamedPose> poses;
-  for (const auto& p : armada::load_poses(scene.name(), scene))
-    if (poses.size() < count && check.valid(p.config)) poses.push_back(p);
-  std::vector<Problem> out;
-  for (const auto& s : poses)
-    for (const auto& g : poses)
-      if (s.name != g.name) out.push_back({s.name + "->" + g.name, s.config, g.config});
-  return out;
-}
 
 std::vector<double> problem_configuration(const YAML::Node& node, const armada::Scene& scene,
                                           const std::string& field) {

@@ -232,6 +232,26 @@ int main(int argc, char** argv) {
       std::cout << "\n";
     }
   }
+  // The target's form: how much sooner ours reaches what FCL reaches in one second.
+  const double fcl_mark = std::min(1.0, fcl_budget);
+  std::cout << "\nTime ours needs to reach FCL's improvement at " << fcl_mark << " s\n"
+            << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::right
+            << std::setw(12) << "fcl_gain" << std::setw(13) << "ours_s" << std::setw(11) << "sooner"
+            << "\n";
+  for (const auto& key : order) {
+    const double gain = mean_improvement_at(by[key]["fcl"], fcl_mark);
+    std::cout << std::left << std::setw(17) << key.first << std::setw(8) << key.second << std::right
+              << std::fixed << std::setprecision(1) << std::setw(11) << 100 * gain << "%";
+    const double t = time_to_reach(by[key]["simd"], gain);
+    if (!(gain > 0))
+      std::cout << std::setw(13) << "no gain";
+    else if (!std::isfinite(t))
+      std::cout << std::setw(13) << "not reached";
+    else
+      std::cout << std::setw(13) << seconds_text(t) << std::setw(10) << std::setprecision(1)
+                << (t > 0 ? fcl_mark / t : kInfinity) << "x";
+    std::cout << "\n";
+  }
   for (const auto& u : unplanned) std::cout << "  not planned: " << u << "\n";
 
   if (args.has("--csv")) {
