@@ -27,14 +27,20 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
-add_message_files(FILES ContactPair.msg ErrorCodes.msg)
-add_service_files(FILES CheckState.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+add_message_files(FILES ContactPair.msg ErrorCodes.msg Obstacle.msg AttachedObject.msg
+  RobotInfo.msg)
+add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
+  MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
+  AllowContacts.srv SetCollisionPair.srv)
+add_action_files(FILES Plan.action Shortcut.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs shape_msgs trajectory_msgs
+  visualization_msgs actionlib_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES armada_core
-  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs)
+  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs shape_msgs
+    trajectory_msgs visualization_msgs actionlib_msgs)
 
 # ---------------------------------------------------------------------------------------------
 # ROS-free core: one folder per layer of the pipeline.
@@ -60,7 +66,8 @@ endforeach()
 # ---------------------------------------------------------------------------------------------
 # ROS layer: thin adapters over the core.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
-add_executable(armada_planner src/ros/planner_node.cpp src/ros/conversions.cpp)
+file(GLOB ARMADA_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+add_executable(armada_planner ${ARMADA_ROS_SOURCES})
 target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
 target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
 add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp)
@@ -80,5 +87,7 @@ if(CATKIN_ENABLE_TESTING)
       target_link_libraries(test_${layer} armada_core)
     endif()
   endforeach()
-  add_rostest(test/ros/check_state.test DEPENDENCIES armada_planner)
+  foreach(rostest check_state plan_action scene_services robustness)
+    add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
+  endforeach()
 endif()

@@ -68,7 +68,12 @@ PlanResult Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(request.time_budget));
 
-  auto out_of_time = [&] { return Clock::now() > deadline || (stop && stop->load()); };
+  ProgressTicker ticker(request);
+  auto out_of_time = [&] {
+    const auto now = Clock::now();
+    ticker.poll(seconds(now - started) - result.stats.roadmap_time, result.stats);
+    return now > deadline || (stop && stop->load());
+  };
 
   std::vector<int> starts(robots), goals(robots);
   std::string joined_by_rrt;

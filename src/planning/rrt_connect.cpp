@@ -214,9 +214,14 @@ PlanResult RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reques
     result.planning_time = elapsed();
     return result;
   }
-  result.path = rrt::connect(
-      checker, rrt::kComposite, request.start.data(), request.goal.data(), options_, request.seed,
-      [&] { return elapsed() > request.time_budget || (stop && stop->load()); }, result.stats);
+  ProgressTicker ticker(request);
+  auto out_of_time = [&] {
+    const double t = elapsed();
+    ticker.poll(t, result.stats);
+    return t > request.time_budget || (stop && stop->load());
+  };
+  result.path = rrt::connect(checker, rrt::kComposite, request.start.data(), request.goal.data(),
+                             options_, request.seed, out_of_time, result.stats);
   if (result.path.empty()) {
     result.status = PlanStatus::kTimedOut;
     result.message = "no path within " + std::to_string(request.time_budget) + " s";

@@ -5,6 +5,7 @@
 // the FCL baseline.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,14 +17,6 @@ namespace armada {
 enum class PlanStatus { kSuccess, kTimedOut, kInvalidStart, kInvalidGoal, kInvalidRequest, kFailed };
 const char* plan_status_name(PlanStatus s);  // "success", "timed_out", "invalid_start", ...
 
-struct PlanRequest {
-  std::vector<double> start, goal;  // composite configurations, scene order
-  double time_budget = 10.0;        // seconds of planning
-  std::uint64_t seed = 1;
-  double dt = 0.1;                  // trajectory sampling
-  double max_velocity = 1.0;        // rad/s (m/s for prismatic joints), every joint
-};
-
 struct PlanStats {
   std::uint64_t iterations = 0;
   std::uint64_t tree_nodes = 0;
@@ -33,6 +26,19 @@ struct PlanStats {
   double roadmap_time = 0;                 // seconds loading/building roadmaps, not planning time
 };
 
+struct PlanRequest {
+  std::vector<double> start, goal;  // composite configurations, scene order
+  double time_budget = 10.0;        // seconds of planning
+  std::uint64_t seed = 1;
+  double dt = 0.1;                  // trajectory sampling
+  double max_velocity = 1.0;        // rad/s (m/s for prismatic joints), every joint
+  // Called from the planning thread about every progress_interval seconds with the seconds
+  // spent planning and the statistics so far (the ROS actions turn it into feedback).
+  std::function<void(double elapsed, const PlanStats& stats)> progress;
+  double progress_interval = 0.1;
+};
+
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kFailed;
   std::string message;
@@ -40,6 +46,21 @@ struct PlanResult {
   Trajectory trajectory;                  // the path sampled at dt
   double planning_time = 0;               // seconds, excluding scene loading
   PlanStats stats;
+};
+
+// Throttles PlanRequest::progress; cheap enough to poll in every iteration.
+class ProgressTicker {
+ public:
+  explicit ProgressTicker(const PlanRequest& request) : request_(request) {}
+  void poll(double elapsed, const PlanStats& stats) {
+    if (!request_.progress || elapsed < next_) return;
+    next_ = elapsed + request_.progress_interval;
+    request_.progress(elapsed, stats);
+  }
+
+ private:
+  const PlanRequest& request_;
+  double next_ = 0;
 };
 
 class Planner {
