@@ -27,7 +27,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
-add_message_files(FILES ContactPair.msg ErrorCodes.msg Obstacle.msg AttachedObject.msg
+add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
   RobotInfo.msg)
 add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
   MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
@@ -88,6 +88,8 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endforeach()
   foreach(rostest check_state plan_action scene_services robustness)
-    add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/${rostest}.test)  # TEMP while being written
+      add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
+    endif()
   endforeach()
 endif()

@@ -37,10 +37,10 @@ std::string describe_failure(CollisionChecker& checker, const Trajectory& trajec
 
 }  // namespace
 
-PlanResult Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
+PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
                      const std::atomic<bool>* stop) {
   const auto started = Clock::now();
-  PlanResult result;
+  PlanOutcome result;
   auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;

@@ -202,10 +202,10 @@ std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, c
 
 }  // namespace rrt
 
-PlanResult RrtConnect::plan(CollisionChecker& checker, const PlanRequest& request,
+PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& request,
                             const std::atomic<bool>* stop) {
   const auto started = std::chrono::steady_clock::now();
-  PlanResult result;
+  PlanOutcome result;
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };

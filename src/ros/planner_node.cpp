@@ -1,15 +1,19 @@
-// armada_planner: the long-running node. Loads the scene named by ~scene, keeps one SimdChecker
-// for its lifetime, publishes each robot's base as a static transform and answers ~check_state.
-// A thin adapter: conversions in conversions.cpp, checking in the core.
+// armada_planner: the long-running planning service. Loads the scene named by ~scene and keeps it
+// (robot models, per-base obstacle caches, roadmaps) for its lifetime; serves ~check_state,
+// ~get_state_markers, the scene services and the ~plan / ~shortcut actions; publishes the bases
+// as static transforms and the scene as latched markers. A thin adapter over the core.
 #include <armada/CheckState.h>
 #include <armada/ErrorCodes.h>
+#include <armada/GetStateMarkers.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +21,10 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "conversions.hpp"
+#include "motion_actions.hpp"
+#include "scene_markers.hpp"
+#include "scene_services.hpp"
+#include "shared_scene.hpp"
 
 namespace armada_ros {
 namespace {
@@ -57,23 +65,93 @@ std::string scene_summary(const armada::Scene& scene, const std::string& source)
   return out.str();
 }
 
+// The state the scene markers show before anything was planned: the first named pose, or each
+// joint at the middle of its limits.
+std::vector<double> display_state(const armada::Scene& scene,
+                                  const std::vector<armada::NamedPose>& poses) {
+  if (!poses.empty()) return poses.front().config;
+  std::vector<double> q(static_cast<std::size_t>(scene.dof()));
+  for (const auto& r : scene.robots())
+    for (int j = 0; j < r.model->dof(); ++j)
+      q[r.offset + j] = 0.5 * (r.model->joints[j].lower + r.model->joints[j].upper);
+  return q;
+}
+
+std::vector<std::string> names_of(const std::vector<armada::NamedPose>& poses) {
+  std::vector<std::string> out;
+  for (const auto& p : poses) out.push_back(p.name);
+  return out;
+}
+
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& private_nh, armada::Scene scene)
-      : checker_(std::move(scene)),
+  PlannerNode(ros::NodeHandle& private_nh, armada::Scene scene,
+              std::vector<armada::NamedPose> poses, const ActionSettings& settings)
+      : shared_(scene),
+        checker_(std::move(scene)),
+        display_(display_state(checker_.scene(), poses)),
+        markers_(private_nh.advertise<visualization_msgs::MarkerArray>("scene_markers", 1, true)),
         check_state_(
-            private_nh.advertiseService("check_state", &PlannerNode::on_check_state, this)) {
-    std::vector<geometry_msgs::TransformStamped> bases;
-    for (const auto& r : checker_.scene().robots()) bases.push_back(base_transform(r));
-    tf_.sendTransform(bases);
+            private_nh.advertiseService("check_state", &PlannerNode::on_check_state, this)),
+        state_markers_(
+            private_nh.advertiseService("get_state_markers", &PlannerNode::on_state_markers, this)),
+        services_(private_nh, shared_, names_of(poses), [this] { scene_changed(); }),
+        actions_(private_nh, shared_, std::move(poses), settings,
+                 [this](const std::vector<double>& goal) { show(goal); }) {
+    scene_changed();
   }
 
  private:
+  // After a scene change: new static transforms and markers.
+  void scene_changed() {
+    const armada::Scene scene = shared_.snapshot();
+    std::vector<geometry_msgs::TransformStamped> bases;
+    for (const auto& r : scene.robots()) bases.push_back(base_transform(r));
+    tf_.sendTransform(bases);
+    std::lock_guard<std::mutex> lock(display_mutex_);
+    markers_.publish(scene_markers(scene, display_));
+  }
+  // After a plan (worker thread): the robots at its goal.
+  void show(const std::vector<double>& q) {
+    const armada::Scene scene = shared_.snapshot();
+    std::lock_guard<std::mutex> lock(display_mutex_);
+    display_ = q;
+    markers_.publish(scene_markers(scene, display_));
+  }
+
+  bool on_state_markers(armada::GetStateMarkers::Request& req,
+                        armada::GetStateMarkers::Response& res) {
+    using Codes = armada::ErrorCodes;
+    try {
+      std::lock_guard<std::mutex> lock(checker_mutex_);
+      shared_.sync(checker_, seen_revision_);
+      const armada::Scene& scene = checker_.scene();
+      const std::vector<double> q = to_configuration(req.state, scene, "get_state_markers");
+      scene.check_config(q.data(), static_cast<int>(q.size()), "get_state_markers");
+      res.markers = state_markers(scene, q, req.ns.empty() ? "" : req.ns + "/");
+      res.error_code.val = Codes::SUCCESS;
+    } catch (const StateError& e) {
+      res.error_code.val = e.kind() == StateError::Kind::kUnknownName
+                               ? Codes::INVALID_ROBOT_OR_JOINT
+                               : Codes::INVALID_ROBOT_STATE;
+      res.message = e.what();
+    } catch (const armada::Error& e) {
+      res.error_code.val = Codes::INVALID_ROBOT_STATE;
+      res.message = e.what();
+    } catch (const std::exception& e) {
+      res.error_code.val = Codes::FAILURE;
+      res.message = std::string("get_state_markers: internal error: ") + e.what();
+    }
+    return true;
+  }
+
   bool on_check_state(armada::CheckState::Request& req, armada::CheckState::Response& res) {
     using Codes = armada::ErrorCodes;
     res.valid = false;
     res.contacts.clear();
     try {
+      std::lock_guard<std::mutex> lock(checker_mutex_);
+      shared_.sync(checker_, seen_revision_);
       const armada::Scene& scene = checker_.scene();
       const std::vector<double> q = to_configuration(req.state, scene, "check_state");
       scene.check_config(q.data(), static_cast<int>(q.size()), "check_state");
@@ -109,9 +187,18 @@ class PlannerNode {
     return true;  // the answer is in error_code; a false return would hide the message
   }
 
+  SharedScene shared_;
+  // For check_state and get_state_markers; the actions have their own.
+  std::mutex checker_mutex_;
   armada::SimdChecker checker_;
+  std::uint64_t seen_revision_ = 0;
+  std::mutex display_mutex_;
+  std::vector<double> display_;
   tf2_ros::StaticTransformBroadcaster tf_;
-  ros::ServiceServer check_state_;
+  ros::Publisher markers_;
+  ros::ServiceServer check_state_, state_markers_;
+  SceneServices services_;
+  MotionActions actions_;
 };
 
 }  // namespace
@@ -129,18 +216,42 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  armada_ros::ActionSettings settings;
+  private_nh.param<std::string>("default_planner", settings.default_planner, "rrt");
+  private_nh.param("default_time_budget", settings.default_time_budget, 10.0);
+  private_nh.param("max_time_budget", settings.max_time_budget, 300.0);
+  int max_queued = 50;
+  private_nh.param("max_queued_goals", max_queued, 50);
+  settings.max_queued_goals = static_cast<std::size_t>(std::max(1, max_queued));
+
   std::unique_ptr<armada_ros::PlannerNode> node;
   try {
     armada::Scene scene = armada::load_scene(scene_arg);
     const std::string summary =
         armada_ros::scene_summary(scene, armada::resolve_scene_path(scene_arg));
-    node = std::make_unique<armada_ros::PlannerNode>(private_nh, std::move(scene));
-    ROS_INFO_STREAM(summary << "; serving " << private_nh.resolveName("check_state"));
+    std::vector<armada::NamedPose> poses;
+    std::string poses_arg;
+    private_nh.param<std::string>("poses", poses_arg, scene.name());
+    try {
+      poses = armada::load_poses(poses_arg, scene);
+    } catch (const armada::Error& e) {
+      // A scene without a pose file still plans between states.
+      if (private_nh.hasParam("poses")) throw;
+      ROS_WARN_STREAM("armada_planner: no named poses: " << e.what());
+    }
+    node = std::make_unique<armada_ros::PlannerNode>(private_nh, std::move(scene), std::move(poses),
+                                                     settings);
+    ROS_INFO_STREAM(summary << "; serving " << private_nh.resolveName("plan") << ", "
+                            << private_nh.resolveName("shortcut") << " and the scene services");
   } catch (const std::exception& e) {
-    ROS_FATAL("armada_planner: cannot load scene '%s': %s", scene_arg.c_str(), e.what());
+    ROS_FATAL("armada_planner: cannot start with scene '%s': %s", scene_arg.c_str(), e.what());
     return 1;
   }
 
-  ros::spin();
+  // Actions and services on two threads, so that a slow service never delays a cancel.
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::waitForShutdown();
+  node.reset();
   return 0;
 }

@@ -126,10 +126,10 @@ double path_length(const Trajectory& trajectory) {
   return d;
 }
 
-ShortcutResult shortcut_trajectory(CollisionChecker& checker, const Trajectory& input,
+ShortcutOutcome shortcut_trajectory(CollisionChecker& checker, const Trajectory& input,
                                    const ShortcutOptions& options, const std::atomic<bool>* stop,
                                    const ShortcutCallback& progress) {
-  ShortcutResult result;
+  ShortcutOutcome result;
   result.trajectory = input;
   result.message = input_problem(checker, input, options);
   if (!result.message.empty()) return result;

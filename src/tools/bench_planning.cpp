@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
             request.goal = p.goal;
             request.time_budget = budget;
             request.seed = i + 1;  // the same seed for both backends
-            const armada::PlanResult r = planner->plan(checker, request);
+            const armada::PlanOutcome r = planner->plan(checker, request);
             runs.push_back({scene.name(), planner_name, backend, p.name,
                             armada::plan_status_name(r.status), r.planning_time,
                             r.trajectory.makespan(),

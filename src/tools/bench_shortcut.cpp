@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
           request.goal = problems[i].goal;
           request.time_budget = plan_budget;
           request.seed = i + 1;
-          const armada::PlanResult plan = planner->plan(simd, request);
+          const armada::PlanOutcome plan = planner->plan(simd, request);
           if (plan.status != armada::PlanStatus::kSuccess) {
             unplanned.push_back(scene.name() + " " + planner_name + " " + problems[i].name + " (" +
                                 armada::plan_status_name(plan.status) + ")");

@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
     auto planner = armada::cli::make_planner(args, args.get("--planner", "rrt"));
 
-    const armada::PlanResult result = planner->plan(*checker, request);
+    const armada::PlanOutcome result = planner->plan(*checker, request);
     std::cout << "status: " << armada::plan_status_name(result.status) << "\n"
               << "message: " << result.message << "\n"
               << std::fixed << std::setprecision(6) << "planning_time_s: " << result.planning_time
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
               << "iterations: " << result.stats.iterations << "\n";
     armada::Trajectory trajectory = result.trajectory;
     if (args.has("--shortcut")) {
-      const armada::ShortcutResult s =
+      const armada::ShortcutOutcome s =
           armada::shortcut_trajectory(*checker, result.trajectory, shortcut);
       if (s.status == armada::ShortcutStatus::kInvalidInput)
         args.fail("shortcut: " + s.message);  // a planner bug: its trajectories are valid

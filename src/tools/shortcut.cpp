@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
       args.fail("unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
     auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
 
-    const armada::ShortcutResult result = armada::shortcut_trajectory(*checker, input, options);
+    const armada::ShortcutOutcome result = armada::shortcut_trajectory(*checker, input, options);
     if (result.status == armada::ShortcutStatus::kInvalidInput)
       args.fail(path + ": " + result.message);
     armada::cli::print_shortcut_report(input, result);

@@ -7,7 +7,7 @@
 
 namespace armada::cli {
 
-inline void print_shortcut_report(const Trajectory& before, const ShortcutResult& r) {
+inline void print_shortcut_report(const Trajectory& before, const ShortcutOutcome& r) {
   const ShortcutProgress& last = r.log.back();
   std::cout << "shortcut_status: " << shortcut_status_name(r.status) << "\n"
             << std::fixed << std::setprecision(2) << "makespan_before_s: " << before.makespan()

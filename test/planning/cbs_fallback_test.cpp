@@ -95,7 +95,7 @@ TEST_P(CbsFallback, RrtConnectJoinsTheEnds) {
             c.ends);
 
   Cbs cbs(options);
-  const PlanResult r = cbs.plan(simd, req);
+  const PlanOutcome r = cbs.plan(simd, req);
   expect_solved_with_exact_ends(r, req.start, req.goal, simd, fcl);
   if (HasFatalFailure()) return;
   EXPECT_NE(r.message.find("RRT-Connect joined start and goal of " + scene.robots()[c.robot].name),
@@ -141,7 +141,7 @@ TEST(CbsFallbackLimits, UnjoinableEndsTimeOutWithinTheBudget) {
   req.time_budget = 0.3;
   TempDir cache;
   Cbs cbs(options_with_cache(cache.path()));
-  const PlanResult r = cbs.plan(simd, req);
+  const PlanOutcome r = cbs.plan(simd, req);
   EXPECT_EQ(r.status, PlanStatus::kTimedOut) << r.message;
   EXPECT_NE(r.message.find("panda0"), std::string::npos) << r.message;
   EXPECT_TRUE(r.path.empty());

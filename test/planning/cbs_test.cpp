@@ -48,7 +48,7 @@ std::vector<Instance> instances(const std::string& env, CollisionChecker& a, Col
   return out;
 }
 
-void expect_solved(const PlanResult& r, const Instance& inst, CollisionChecker& planned_with,
+void expect_solved(const PlanOutcome& r, const Instance& inst, CollisionChecker& planned_with,
                    CollisionChecker& other) {
   SCOPED_TRACE(inst.name);
   expect_solved_with_exact_ends(r, inst.start, inst.goal, planned_with, other);
@@ -99,7 +99,7 @@ TEST(CbsConflicts, ConflictingSoloPathsAreResolved) {
       req.start = inst.start;
       req.goal = inst.goal;
       req.time_budget = 20.0;
-      const PlanResult r = cbs.plan(simd, req);
+      const PlanOutcome r = cbs.plan(simd, req);
       ++planned;
       ASSERT_EQ(r.status, PlanStatus::kSuccess) << inst.name << ": " << r.message;
       if (r.stats.ct_expansions < 2) continue;  // the root was conflict-free
@@ -120,15 +120,15 @@ TEST(CbsDeterminism, SameSeedSameResult) {
   req.time_budget = 20.0;
   req.seed = 7;
   Cbs first(small_options()), second(small_options());
-  const PlanResult a = first.plan(simd, req);
-  const PlanResult b = second.plan(simd, req);
+  const PlanOutcome a = first.plan(simd, req);
+  const PlanOutcome b = second.plan(simd, req);
   ASSERT_EQ(a.status, PlanStatus::kSuccess) << a.message;
   ASSERT_EQ(b.status, PlanStatus::kSuccess) << b.message;
   EXPECT_EQ(a.path, b.path);
   EXPECT_EQ(a.stats.ct_expansions, b.stats.ct_expansions);
   EXPECT_EQ(a.stats.low_level_expansions, b.stats.low_level_expansions);
   // The second call on the same planner reuses its roadmaps, unpolluted by start and goal.
-  const PlanResult c = first.plan(simd, req);
+  const PlanOutcome c = first.plan(simd, req);
   ASSERT_EQ(c.status, PlanStatus::kSuccess) << c.message;
   EXPECT_EQ(a.path, c.path);
 }
@@ -159,7 +159,7 @@ TEST(CbsRequests, TinyBudgetTimesOutOrSolves) {
   req.goal = named_pose(scene, "panda_two", "twist_right");
   req.time_budget = 1e-6;
   Cbs cbs(small_options());
-  const PlanResult r = cbs.plan(simd, req);
+  const PlanOutcome r = cbs.plan(simd, req);
   EXPECT_TRUE(r.status == PlanStatus::kTimedOut || r.status == PlanStatus::kSuccess)
       << plan_status_name(r.status) << ": " << r.message;
   if (r.status == PlanStatus::kTimedOut) {

@@ -40,7 +40,7 @@ std::vector<Instance> instances(const std::string& env, CollisionChecker& a, Col
 }
 
 // Success, exact ends, and dense re-validation by `other` (and by the planning checker).
-void expect_solved(const PlanResult& r, const Instance& inst, CollisionChecker& planned_with,
+void expect_solved(const PlanOutcome& r, const Instance& inst, CollisionChecker& planned_with,
                    CollisionChecker& other, const std::string& label) {
   SCOPED_TRACE(label + ": " + inst.start_name + " -> " + inst.goal_name);
   expect_solved_with_exact_ends(r, inst.start, inst.goal, planned_with, other);
@@ -105,7 +105,7 @@ struct Fixture : ::testing::Test {
   void expect_rejected(const PlanRequest& req, PlanStatus status,
                        const std::vector<std::string>& words) {
     RrtConnect rrt;
-    const PlanResult r = rrt.plan(simd, req);
+    const PlanOutcome r = rrt.plan(simd, req);
     EXPECT_EQ(r.status, status) << plan_status_name(r.status) << ": " << r.message;
     for (const auto& w : words)
       EXPECT_NE(r.message.find(w), std::string::npos) << "'" << w << "' not in: " << r.message;
@@ -136,7 +136,7 @@ TEST_F(RrtConnectRequests, StartInCollisionNamesThePair) {
   const auto fcl_contacts = fcl.contacts(colliding.data(), false);
   ASSERT_FALSE(fcl_contacts.empty());
   RrtConnect rrt;
-  const PlanResult r = rrt.plan(fcl, request(colliding, ready));
+  const PlanOutcome r = rrt.plan(fcl, request(colliding, ready));
   EXPECT_EQ(r.status, PlanStatus::kInvalidStart) << r.message;
   EXPECT_NE(r.message.find(fcl_contacts.front().first), std::string::npos) << r.message;
   EXPECT_NE(r.message.find(fcl_contacts.front().second), std::string::npos) << r.message;
@@ -248,7 +248,7 @@ TEST_F(Barrier, UnreachableGoalTimesOutWithStatistics) {
   auto req = request(start, goal);
   req.time_budget = 0.3;
   RrtConnect rrt;
-  const PlanResult r = rrt.plan(simd, req);
+  const PlanOutcome r = rrt.plan(simd, req);
   EXPECT_EQ(r.status, PlanStatus::kTimedOut) << r.message;
   EXPECT_FALSE(r.message.empty());
   EXPECT_TRUE(r.path.empty());
@@ -268,7 +268,7 @@ TEST_F(RrtConnectRequests, StopFlagEndsPlanning) {
   auto req = request(ready, twist);
   req.time_budget = 10.0;
   RrtConnect rrt;
-  const PlanResult r = rrt.plan(simd, req, &stop);
+  const PlanOutcome r = rrt.plan(simd, req, &stop);
   EXPECT_EQ(r.status, PlanStatus::kTimedOut) << r.message;
   EXPECT_TRUE(r.path.empty());
   EXPECT_LT(r.planning_time, 1.0);
@@ -286,8 +286,8 @@ TEST(RrtConnectSeeds, SameSeedSamePathAndTrajectory) {
   req.goal = named_pose(simd.scene(), "panda_four_bins", "four_bins_1");
   req.seed = 7;
   RrtConnect rrt;
-  const PlanResult a = rrt.plan(simd, req);
-  const PlanResult b = rrt.plan(simd, req);
+  const PlanOutcome a = rrt.plan(simd, req);
+  const PlanOutcome b = rrt.plan(simd, req);
   ASSERT_EQ(a.status, PlanStatus::kSuccess) << a.message;
   ASSERT_EQ(b.status, PlanStatus::kSuccess) << b.message;
   ASSERT_GT(a.path.size(), 2u);  // a real search, not the straight motion
@@ -304,7 +304,7 @@ TEST(RrtConnectSeeds, SameSeedSamePathAndTrajectory) {
 
   // Verified for this instance: seed 8 finds another path.
   req.seed = 8;
-  const PlanResult c = rrt.plan(simd, req);
+  const PlanOutcome c = rrt.plan(simd, req);
   ASSERT_EQ(c.status, PlanStatus::kSuccess) << c.message;
   EXPECT_NE(c.path, a.path);
 }

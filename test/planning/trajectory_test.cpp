@@ -144,7 +144,7 @@ TEST_F(TrajectoryTest, PlannedTrajectoriesRespectTheVelocityBound) {
       req.goal = named_pose(simd.scene(), "panda_four_bins", "three_bins_1");
       req.dt = dt;
       req.max_velocity = vmax;
-      const PlanResult r = rrt.plan(simd, req);
+      const PlanOutcome r = rrt.plan(simd, req);
       ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
       EXPECT_DOUBLE_EQ(r.trajectory.dt, dt);
       EXPECT_EQ(r.trajectory.points.front(), req.start);

@@ -32,7 +32,7 @@ const Case kCases[] = {
     {"panda_four_bins", "up", "four_bins_2"},
 };
 
-void expect_log_consistent(const ShortcutResult& r, double initial_makespan) {
+void expect_log_consistent(const ShortcutOutcome& r, double initial_makespan) {
   ASSERT_GE(r.log.size(), 2u);
   EXPECT_NEAR(r.log.front().makespan, initial_makespan, 1e-9);
   EXPECT_NEAR(r.log.back().makespan, r.trajectory.makespan(), 1e-9);
@@ -59,7 +59,7 @@ TEST_P(ShortcutScenes, DtsShortensAndStaysValidForBothBackends) {
     CollisionChecker& other = ours ? static_cast<CollisionChecker&>(fcl) : simd;
     ShortcutOptions options;
     options.time_budget = ours ? 0.2 : 0.5;
-    const ShortcutResult r = shortcut_trajectory(used, initial, options);
+    const ShortcutOutcome r = shortcut_trajectory(used, initial, options);
     ASSERT_EQ(r.status, ShortcutStatus::kSuccess) << r.message;
     expect_valid_shortcut(initial, r.trajectory, used, other);
     expect_log_consistent(r, initial.makespan());
@@ -85,7 +85,7 @@ TEST_F(ShortcutTest, EachMethodUsesOnlyItsStrategiesAndEachHelps) {
     ShortcutOptions options;
     options.method = method;
     options.time_budget = 0.1;
-    const ShortcutResult r = shortcut_trajectory(simd, initial, options);
+    const ShortcutOutcome r = shortcut_trajectory(simd, initial, options);
     ASSERT_EQ(r.status, ShortcutStatus::kSuccess) << r.message;
     expect_valid_shortcut(initial, r.trajectory, simd, fcl);
     const auto& last = r.log.back();
@@ -121,7 +121,7 @@ TEST_F(ShortcutTest, StopFlagEndsAHugeBudgetWithTheBestSoFar) {
     std::this_thread::sleep_for(std::chrono::milliseconds(30));
     stop = true;
   });
-  const ShortcutResult r = shortcut_trajectory(simd, initial, options, &stop);
+  const ShortcutOutcome r = shortcut_trajectory(simd, initial, options, &stop);
   stopper.join();
   EXPECT_EQ(r.status, ShortcutStatus::kPreempted);
   EXPECT_LT(r.log.back().time, 600);
@@ -130,7 +130,7 @@ TEST_F(ShortcutTest, StopFlagEndsAHugeBudgetWithTheBestSoFar) {
 
 TEST_F(ShortcutTest, StopFlagSetBeforehandReturnsTheInput) {
   std::atomic<bool> stop{true};
-  const ShortcutResult r = shortcut_trajectory(simd, initial, ShortcutOptions{}, &stop);
+  const ShortcutOutcome r = shortcut_trajectory(simd, initial, ShortcutOptions{}, &stop);
   EXPECT_EQ(r.status, ShortcutStatus::kPreempted);
   EXPECT_EQ(r.trajectory.points, initial.points);
   for (int s = 0; s < kShortcutStrategies; ++s) EXPECT_EQ(r.log.back().tried[s], 0u);
@@ -141,7 +141,7 @@ TEST_F(ShortcutTest, ProgressCallbackReportsWhileRunningAndAtTheEnd) {
   ShortcutOptions options;
   options.time_budget = 0.1;
   options.feedback_interval = 0.01;
-  const ShortcutResult r = shortcut_trajectory(
+  const ShortcutOutcome r = shortcut_trajectory(
       simd, initial, options, nullptr, [&](const ShortcutProgress& p) { seen.push_back(p); });
   ASSERT_GE(seen.size(), 3u);
   for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].time, seen[i - 1].time);
@@ -159,7 +159,7 @@ TEST_F(ShortcutTest, StraightLineIsAlreadyOptimalAndReturnsAtOnce) {
   ShortcutOptions options;
   options.time_budget = 600;  // would run for minutes if it did not notice
   for (const Trajectory* t : {&straight, &line}) {
-    const ShortcutResult r = shortcut_trajectory(simd, *t, options);
+    const ShortcutOutcome r = shortcut_trajectory(simd, *t, options);
     ASSERT_EQ(r.status, ShortcutStatus::kSuccess) << r.message;
     EXPECT_EQ(r.trajectory.points, t->points);
     for (int s = 0; s < kShortcutStrategies; ++s) EXPECT_EQ(r.log.back().tried[s], 0u);
@@ -168,7 +168,7 @@ TEST_F(ShortcutTest, StraightLineIsAlreadyOptimalAndReturnsAtOnce) {
 
 TEST_F(ShortcutTest, BadInputIsRejectedWithAMessageNamingTheProblem) {
   auto rejected = [&](Trajectory t, ShortcutOptions o, const std::string& expected) {
-    const ShortcutResult r = shortcut_trajectory(simd, t, o);
+    const ShortcutOutcome r = shortcut_trajectory(simd, t, o);
     EXPECT_EQ(r.status, ShortcutStatus::kInvalidInput) << expected;
     EXPECT_NE(r.message.find(expected), std::string::npos) << r.message;
     EXPECT_EQ(r.trajectory.points.size(), t.points.size());

@@ -6,7 +6,7 @@
 
 namespace armada {
 
-void expect_solved_with_exact_ends(const PlanResult& r, const std::vector<double>& start,
+void expect_solved_with_exact_ends(const PlanOutcome& r, const std::vector<double>& start,
                                    const std::vector<double>& goal, CollisionChecker& planned_with,
                                    CollisionChecker& other) {
   ASSERT_EQ(r.status, PlanStatus::kSuccess) << plan_status_name(r.status) << ": " << r.message;

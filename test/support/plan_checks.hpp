@@ -9,7 +9,7 @@
 namespace armada {
 
 // Fatal failures return early: callers check ::testing::Test::HasFatalFailure().
-void expect_solved_with_exact_ends(const PlanResult& r, const std::vector<double>& start,
+void expect_solved_with_exact_ends(const PlanOutcome& r, const std::vector<double>& start,
                                    const std::vector<double>& goal, CollisionChecker& planned_with,
                                    CollisionChecker& other);
 

@@ -30,7 +30,7 @@ Trajectory planned_trajectory(CollisionChecker& checker, const std::string& star
   request.goal = named_pose(scene, scene.name(), goal_pose);
   request.time_budget = 10;
   request.seed = seed;
-  const PlanResult r = RrtConnect().plan(checker, request);
+  const PlanOutcome r = RrtConnect().plan(checker, request);
   EXPECT_EQ(r.status, PlanStatus::kSuccess)
       << start_pose << " -> " << goal_pose << ": " << r.message;
   return r.trajectory;

@@ -36,7 +36,7 @@ class Cbs final : public Planner {
   Cbs() = default;
   explicit Cbs(Options options) : options_(std::move(options)) {}
   const char* name() const override { return "cbs"; }
-  PlanResult plan(CollisionChecker& checker, const PlanRequest& request,
+  PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
                   const std::atomic<bool>* stop = nullptr) override;
 
  private:

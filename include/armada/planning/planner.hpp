@@ -39,7 +39,7 @@ struct PlanRequest {
 };
 
 
-struct PlanResult {
+struct PlanOutcome {
   PlanStatus status = PlanStatus::kFailed;
   std::string message;
   std::vector<std::vector<double>> path;  // waypoints, start first, goal last
@@ -68,7 +68,7 @@ class Planner {
   virtual ~Planner() = default;
   virtual const char* name() const = 0;
   // `stop`, when given, is polled often: setting it ends planning with kTimedOut.
-  virtual PlanResult plan(CollisionChecker& checker, const PlanRequest& request,
+  virtual PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
                           const std::atomic<bool>* stop = nullptr) = 0;
 };
 

@@ -14,7 +14,7 @@ class RrtConnect final : public Planner {
   RrtConnect() = default;
   explicit RrtConnect(Options options) : options_(options) {}
   const char* name() const override { return "rrt"; }
-  PlanResult plan(CollisionChecker& checker, const PlanRequest& request,
+  PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
                   const std::atomic<bool>* stop = nullptr) override;
 
  private:

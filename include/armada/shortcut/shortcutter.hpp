@@ -46,7 +46,7 @@ struct ShortcutProgress {
 enum class ShortcutStatus { kSuccess, kPreempted, kInvalidInput };
 const char* shortcut_status_name(ShortcutStatus s);  // "success", "preempted", "invalid_input"
 
-struct ShortcutResult {
+struct ShortcutOutcome {
   ShortcutStatus status = ShortcutStatus::kInvalidInput;
   std::string message;
   Trajectory trajectory;  // the input when it was rejected; otherwise the best found
@@ -61,7 +61,7 @@ using ShortcutCallback = std::function<void(const ShortcutProgress&)>;
 // trajectory so far), or until the makespan reaches its lower bound (the slowest robot's straight
 // line from start to goal). Input that breaks these rules is answered with kInvalidInput and a
 // message naming what is wrong.
-ShortcutResult shortcut_trajectory(CollisionChecker& checker, const Trajectory& input,
+ShortcutOutcome shortcut_trajectory(CollisionChecker& checker, const Trajectory& input,
                                    const ShortcutOptions& options,
                                    const std::atomic<bool>* stop = nullptr,
                                    const ShortcutCallback& progress = nullptr);

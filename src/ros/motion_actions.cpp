@@ -1,0 +1,252 @@
+#include "motion_actions.hpp"
+
+#include <cmath>
+
+#include "armada/shortcut/shortcutter.hpp"
+#include "conversions.hpp"
+#include "request_error.hpp"
+#include "trajectory_conversions.hpp"
+
+namespace armada_ros {
+namespace {
+
+using Codes = armada::ErrorCodes;
+// Answers a goal that ended, by outcome: succeeded, cancelled (PREEMPTED) or refused/failed.
+template <class GoalHandle, class Result>
+void finish(GoalHandle& gh, Result& result, int code, const std::string& message) {
+  result.error_code.val = code;
+  result.message = message;
+  if (code == Codes::SUCCESS)
+    gh.setSucceeded(result, message);
+  else if (code == Codes::PREEMPTED)
+    gh.setCanceled(result, message);
+  else
+    gh.setAborted(result, message);
+}
+
+// The code and message of whatever a request handler threw.
+template <class GoalHandle, class Result>
+void finish_with_current_exception(GoalHandle& gh, Result& result) {
+  try {
+    throw;
+  } catch (const RequestError& e) {
+    finish(gh, result, e.code(), e.what());
+  } catch (const StateError& e) {
+    finish(gh, result,
+           e.kind() == StateError::Kind::kUnknownName ? Codes::INVALID_ROBOT_OR_JOINT
+                                                      : Codes::INVALID_ROBOT_STATE,
+           e.what());
+  } catch (const armada::Error& e) {
+    finish(gh, result, Codes::INVALID_REQUEST, e.what());
+  } catch (const std::exception& e) {
+    ROS_ERROR_STREAM("armada_planner: internal error: " << e.what());
+    finish(gh, result, Codes::FAILURE, std::string("internal error: ") + e.what());
+  }
+}
+
+}  // namespace
+
+MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
+                             std::vector<armada::NamedPose> poses, ActionSettings settings,
+                             std::function<void(const std::vector<double>&)> planned)
+    : scene_(scene),
+      poses_(std::move(poses)),
+      settings_(std::move(settings)),
+      planned_(std::move(planned)),
+      checker_(scene.snapshot()),
+      plan_server_(nh, "plan", false),
+      shortcut_server_(nh, "shortcut", false),
+      queue_(settings_.max_queued_goals) {
+  seen_revision_ = 0;
+  plan_server_.registerGoalCallback(
+      [this](PlanServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan); });
+  plan_server_.registerCancelCallback(
+      [this](PlanServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+  shortcut_server_.registerGoalCallback(
+      [this](ShortcutServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_shortcut); });
+  shortcut_server_.registerCancelCallback(
+      [this](ShortcutServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+  plan_server_.start();
+  shortcut_server_.start();
+}
+
+template <class Action>
+void MotionActions::enqueue(actionlib::ServerGoalHandle<Action> gh,
+                            void (MotionActions::*run)(actionlib::ServerGoalHandle<Action>,
+                                                       const std::atomic<bool>&)) {
+  using Result = typename Action::_action_result_type::_result_type;
+  // Accepted first: the worker may finish the goal before push() even returns.
+  gh.setAccepted("queued");
+  auto job = std::make_shared<Job>();
+  job->id = gh.getGoalID().id;
+  job->run = [this, gh, run](const std::atomic<bool>& stop) { (this->*run)(gh, stop); };
+  job->cancel_waiting = [gh]() mutable {
+    Result result;
+    finish(gh, result, Codes::PREEMPTED, "cancelled while waiting in the queue");
+  };
+  if (!queue_.push(job)) {
+    Result result;
+    finish(gh, result, Codes::INVALID_REQUEST,
+           "queue full: " + std::to_string(settings_.max_queued_goals) +
+               " goals are already waiting; try again later");
+  }
+}
+
+double MotionActions::budget(double requested, double fallback, const std::string& field) const {
+  if (requested == 0) return fallback;
+  if (!std::isfinite(requested) || requested < 0 || requested > settings_.max_time_budget)
+    throw RequestError(Codes::INVALID_REQUEST, "goal", field,
+                       "must be between 0 and " + std::to_string(settings_.max_time_budget) +
+                           " s (~max_time_budget), got " + std::to_string(requested));
+  return requested;
+}
+
+std::vector<double> MotionActions::end_state(const std::string& pose,
+                                             const sensor_msgs::JointState& state,
+                                             const std::string& field, int collision_code) {
+  const armada::Scene& scene = checker_.scene();
+  std::vector<double> q;
+  if (!pose.empty()) {
+    for (const auto& p : poses_)
+      if (p.name == pose) q = p.config;
+    if (q.empty()) {
+      std::string names;
+      for (const auto& p : poses_) names += (names.empty() ? "" : ", ") + p.name;
+      throw RequestError(
+          Codes::INVALID_ROBOT_OR_JOINT, "goal", field + "_pose",
+          "no named pose '" + pose + "' (" + (names.empty() ? "no pose file loaded" : names) + ")");
+    }
+  } else {
+    q = to_configuration(state, scene, "goal", field);
+  }
+  try {
+    scene.check_config(q.data(), static_cast<int>(q.size()), field);
+  } catch (const armada::Error& e) {
+    throw RequestError(Codes::INVALID_ROBOT_STATE, "goal", "", e.what());
+  }
+  const auto contacts = checker_.contacts(q.data(), false);
+  if (!contacts.empty())
+    throw RequestError(collision_code, "goal", field,
+                       std::string("in collision: ") + armada::contact_kind_name(contacts[0].kind) +
+                           " " + contacts[0].first + " - " + contacts[0].second);
+  return q;
+}
+
+void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop) {
+  armada::PlanResult result;
+  try {
+    scene_.sync(checker_, seen_revision_);
+    const armada::PlanGoal& goal = *gh.getGoal();
+    const std::string planner_name =
+        goal.planner.empty() ? settings_.default_planner : goal.planner;
+    armada::Planner* planner = nullptr;
+    if (planner_name == "rrt") planner = &rrt_;
+    if (planner_name == "cbs") planner = &cbs_;
+    if (!planner)
+      throw RequestError(Codes::INVALID_REQUEST, "goal", "planner",
+                         "unknown planner '" + planner_name + "' (rrt, cbs)");
+    armada::PlanRequest request;
+    request.time_budget = budget(goal.time_budget, settings_.default_time_budget, "time_budget");
+    const double shortcut_budget = budget(goal.shortcut_time, 0, "shortcut_time");
+    request.seed = goal.seed == 0 ? 1 : goal.seed;
+    request.start =
+        end_state(goal.start_pose, goal.start, "start", Codes::START_STATE_IN_COLLISION);
+    request.goal = end_state(goal.goal_pose, goal.goal, "goal", Codes::GOAL_IN_COLLISION);
+    const bool cbs = planner == &cbs_;
+    request.progress = [&](double elapsed, const armada::PlanStats& stats) {
+      armada::PlanFeedback feedback;
+      feedback.stage = "planning";
+      feedback.elapsed = elapsed;
+      feedback.iterations = cbs ? stats.ct_expansions : stats.iterations;
+      gh.publishFeedback(feedback);
+    };
+
+    const armada::PlanOutcome plan = planner->plan(checker_, request, &stop);
+    result.planning_time = plan.planning_time;
+    result.iterations = cbs ? plan.stats.ct_expansions : plan.stats.iterations;
+    if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled while planning");
+    switch (plan.status) {
+      case armada::PlanStatus::kSuccess:
+        break;
+      case armada::PlanStatus::kTimedOut:
+        return finish(gh, result, Codes::TIMED_OUT, plan.message);
+      case armada::PlanStatus::kInvalidStart:
+        return finish(gh, result, Codes::START_STATE_IN_COLLISION, plan.message);
+      case armada::PlanStatus::kInvalidGoal:
+        return finish(gh, result, Codes::GOAL_IN_COLLISION, plan.message);
+      case armada::PlanStatus::kInvalidRequest:
+        return finish(gh, result, Codes::INVALID_REQUEST, plan.message);
+      case armada::PlanStatus::kFailed:
+        return finish(gh, result, Codes::PLANNING_FAILED, plan.message);
+    }
+    armada::Trajectory trajectory = plan.trajectory;
+    result.makespan_before_shortcut = trajectory.makespan();
+    std::string message = plan.message;
+    if (shortcut_budget > 0) {
+      armada::ShortcutOptions options;
+      options.time_budget = shortcut_budget;
+      options.seed = request.seed;
+      const auto shortcut = armada::shortcut_trajectory(checker_, trajectory, options, &stop,
+                                                        [&](const armada::ShortcutProgress& p) {
+                                                          armada::PlanFeedback feedback;
+                                                          feedback.stage = "shortcutting";
+                                                          feedback.elapsed = p.time;
+                                                          feedback.iterations = result.iterations;
+                                                          feedback.makespan = p.makespan;
+                                                          gh.publishFeedback(feedback);
+                                                        });
+      if (shortcut.status == armada::ShortcutStatus::kInvalidInput)
+        return finish(gh, result, Codes::FAILURE, "internal error: " + shortcut.message);
+      trajectory = shortcut.trajectory;
+      result.shortcut_time = shortcut.log.back().time;
+      message += "; shortcut for " + std::to_string(result.shortcut_time) + " s";
+    }
+    result.trajectory = to_msg(trajectory, checker_.scene());
+    result.makespan = trajectory.makespan();
+    if (stop)  // during shortcutting: the trajectory so far is valid and goes back with the code
+      return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
+    if (planned_) planned_(request.goal);
+    finish(gh, result, Codes::SUCCESS, message);
+  } catch (...) {
+    finish_with_current_exception(gh, result);
+  }
+}
+
+void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop) {
+  armada::ShortcutResult result;
+  try {
+    scene_.sync(checker_, seen_revision_);
+    const armada::ShortcutGoal& goal = *gh.getGoal();
+    armada::ShortcutOptions options;
+    options.time_budget = budget(goal.time_budget, 1.0, "time_budget");
+    options.seed = goal.seed == 0 ? 1 : goal.seed;
+    const std::string method = goal.method.empty() ? "dts" : goal.method;
+    if (!armada::parse_shortcut_method(method, options.method))
+      throw RequestError(Codes::INVALID_REQUEST, "goal", "method",
+                         "unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
+    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "goal");
+    const auto out = armada::shortcut_trajectory(checker_, input, options, &stop,
+                                                 [&](const armada::ShortcutProgress& p) {
+                                                   armada::ShortcutFeedback feedback;
+                                                   feedback.elapsed = p.time;
+                                                   feedback.makespan = p.makespan;
+                                                   feedback.path_length = p.path_length;
+                                                   gh.publishFeedback(feedback);
+                                                 });
+    if (out.status == armada::ShortcutStatus::kInvalidInput)
+      throw RequestError(Codes::INVALID_REQUEST, "goal", "", out.message);
+    result.trajectory = to_msg(out.trajectory, checker_.scene());
+    result.makespan_before = input.makespan();
+    result.makespan = out.trajectory.makespan();
+    result.shortcut_time = out.log.back().time;
+    if (out.status == armada::ShortcutStatus::kPreempted)
+      return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
+    finish(gh, result, Codes::SUCCESS,
+           "makespan " + std::to_string(result.makespan_before) + " s -> " +
+               std::to_string(result.makespan) + " s");
+  } catch (...) {
+    finish_with_current_exception(gh, result);
+  }
+}
+
+}  // namespace armada_ros

@@ -1,0 +1,67 @@
+#pragma once
+// The ~plan and ~shortcut action servers. Goals are queued (job_queue.hpp) and run on the worker
+// thread against the worker's own checker, synced to the shared scene when a goal starts, so a
+// running goal keeps the scene it started with.
+#include <actionlib/server/action_server.h>
+#include <armada/PlanAction.h>
+#include <armada/ShortcutAction.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "armada/collision/simd_checker.hpp"
+#include "armada/planning/cbs.hpp"
+#include "armada/planning/rrt_connect.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "job_queue.hpp"
+#include "shared_scene.hpp"
+
+namespace armada_ros {
+
+struct ActionSettings {
+  std::string default_planner = "rrt";
+  double default_time_budget = 10;
+  double max_time_budget = 300;
+  std::size_t max_queued_goals = 50;
+};
+
+class MotionActions {
+ public:
+  // `planned` is called (worker thread) with each successful plan's goal state.
+  MotionActions(ros::NodeHandle& nh, SharedScene& scene, std::vector<armada::NamedPose> poses,
+                ActionSettings settings, std::function<void(const std::vector<double>&)> planned);
+
+ private:
+  using PlanServer = actionlib::ActionServer<armada::PlanAction>;
+  using ShortcutServer = actionlib::ActionServer<armada::ShortcutAction>;
+
+  template <class Action>
+  void enqueue(actionlib::ServerGoalHandle<Action> gh,
+               void (MotionActions::*run)(actionlib::ServerGoalHandle<Action>,
+                                          const std::atomic<bool>&));
+  void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop);
+  void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop);
+  // A start or goal: a named pose, or a state; in limits and collision-free.
+  std::vector<double> end_state(const std::string& pose, const sensor_msgs::JointState& state,
+                                const std::string& field, int collision_code);
+  double budget(double requested, double fallback, const std::string& field) const;
+
+  SharedScene& scene_;
+  std::vector<armada::NamedPose> poses_;
+  ActionSettings settings_;
+  std::function<void(const std::vector<double>&)> planned_;
+  // Worker thread only.
+  armada::SimdChecker checker_;
+  std::uint64_t seen_revision_ = 0;
+  armada::RrtConnect rrt_;
+  armada::Cbs cbs_;
+
+  PlanServer plan_server_;
+  ShortcutServer shortcut_server_;
+  JobQueue queue_;  // last: destroyed first, so the worker stops before what it uses goes
+};
+
+}  // namespace armada_ros

@@ -1,0 +1,22 @@
+#pragma once
+// RViz markers of a scene: obstacles, and the robots' collision spheres and attached objects at a
+// composite state, all in the world frame.
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+#include "armada/scene/scene.hpp"
+
+namespace armada_ros {
+
+// Obstacles (namespace "obstacles") and, at state q, robots and attached objects (ns_prefix +
+// "robots", ns_prefix + "attachments"); the first marker deletes every earlier one of those
+// namespaces when `replace_all`.
+visualization_msgs::MarkerArray scene_markers(const armada::Scene& scene,
+                                              const std::vector<double>& q);
+visualization_msgs::MarkerArray state_markers(const armada::Scene& scene,
+                                              const std::vector<double>& q,
+                                              const std::string& ns_prefix);
+
+}  // namespace armada_ros
