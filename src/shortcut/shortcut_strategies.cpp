@@ -18,20 +18,30 @@ double l1(const double* a, const double* b, int n) {
 // New states first..first+count-1 of a candidate, between the unchanged samples `prev` and (when
 // given) `next`: every state with the full check, and a motion check wherever consecutive states
 // are further apart than the checker's resolution (otherwise the state checks cover the motion).
-bool states_valid(CollisionChecker& checker, const double* prev, const double* states, int count,
-                  const double* next) {
+bool states_valid(CollisionChecker& checker, WorkingTrajectory& w, const double* prev,
+                  const double* states, int count, const double* next) {
   const Scene& scene = checker.scene();
   const int dof = scene.dof();
+  w.count_checked(count);
   if (count > 0 && !checker.valid_batch(states, count)) return false;
   const double res = checker.resolution();
   for (int i = 0; i <= count; ++i) {
     const double* from = i == 0 ? prev : states + (i - 1) * dof;
     const double* to = i < count ? states + i * dof : next;
     if (to == nullptr) break;
-    if (motion_state_count(scene, from, to, res) > 1 && !checker.motion_valid(from, to))
-      return false;
+    const int n = motion_state_count(scene, from, to, res);
+    if (n == 1) continue;
+    w.count_checked(n);
+    if (!checker.motion_valid(from, to)) return false;
   }
   return true;
+}
+
+bool robot_line_valid(CollisionChecker& checker, WorkingTrajectory& w, int robot, const double* a,
+                      const double* b) {
+  w.count_checked(robot_motion_state_count(*checker.scene().robots()[robot].model, a, b,
+                                           checker.resolution()));
+  return checker.robot_motion_valid(robot, a, b);
 }
 
 // out[j] for j in [0, n): a + f (b - a), exactly b at f == 1.
@@ -99,8 +109,9 @@ bool try_composite(CollisionChecker& checker, WorkingTrajectory& w, int a, int b
   for (int k = 1; k <= n; ++k) lerp(qa, qb, static_cast<double>(k) / n, dof, &buf[(k - 1) * dof]);
   // When the checker's states are the samples, its rake finds a collision sooner.
   if (motion_state_count(scene, qa, qb, checker.resolution()) == n) {
+    w.count_checked(n);
     if (!checker.motion_valid(qa, qb)) return false;
-  } else if (!states_valid(checker, qa, buf.data(), n, nullptr)) {
+  } else if (!states_valid(checker, w, qa, buf.data(), n, nullptr)) {
     return false;
   }
   w.replace(a + 1, b, buf.data(), n);
@@ -117,7 +128,7 @@ bool try_prioritized(CollisionChecker& checker, WorkingTrajectory& w, int robot,
   const int n = robot_motion_state_count(*info.model, ra, rb, w.step_limit());
   if (n >= b - a) return false;
   // Its own straight line against itself and the scene first: the likeliest failure, and cheap.
-  if (!checker.robot_motion_valid(robot, ra, rb)) return false;
+  if (!robot_line_valid(checker, w, robot, ra, rb)) return false;
   const int saved = b - a - n;
   const int count = steps - a;
   auto& buf = w.scratch();
@@ -130,7 +141,7 @@ bool try_prioritized(CollisionChecker& checker, WorkingTrajectory& w, int robot,
     else
       std::copy_n(w.state(std::min(t + saved, steps)) + off, rdof, q + off);
   }
-  if (!states_valid(checker, w.state(a), buf.data(), count, nullptr)) return false;
+  if (!states_valid(checker, w, w.state(a), buf.data(), count, nullptr)) return false;
   w.replace(a + 1, steps, buf.data(), count);
   w.trim();
   return true;
@@ -144,7 +155,7 @@ bool try_path(CollisionChecker& checker, WorkingTrajectory& w, int robot, int a,
   double travelled = 0;
   for (int t = a; t < b; ++t) travelled += l1(w.state(t) + off, w.state(t + 1) + off, rdof);
   if (l1(ra, rb, rdof) >= travelled - 1e-9) return false;
-  if (!checker.robot_motion_valid(robot, ra, rb)) return false;
+  if (!robot_line_valid(checker, w, robot, ra, rb)) return false;
   const int count = b - a - 1;
   auto& buf = w.scratch();
   buf.resize(static_cast<std::size_t>(count) * dof);
@@ -153,7 +164,7 @@ bool try_path(CollisionChecker& checker, WorkingTrajectory& w, int robot, int a,
     std::copy(w.state(t), w.state(t) + dof, q);
     lerp(ra, rb, static_cast<double>(t - a) / (b - a), rdof, q + off);
   }
-  if (!states_valid(checker, w.state(a), buf.data(), count, w.state(b))) return false;
+  if (!states_valid(checker, w, w.state(a), buf.data(), count, w.state(b))) return false;
   w.replace(a + 1, b - 1, buf.data(), count);
   retime(checker, w);
   return true;
@@ -184,7 +195,7 @@ bool retime(CollisionChecker& checker, WorkingTrajectory& w) {
     const double f = len > 0 ? std::min(1.0, (s - arc[k]) / len) : 1.0;
     lerp(w.state(k), w.state(k + 1), f, dof, &buf[(i - 1) * dof]);
   }
-  if (!states_valid(checker, w.state(0), buf.data(), count, w.state(steps))) return false;
+  if (!states_valid(checker, w, w.state(0), buf.data(), count, w.state(steps))) return false;
   w.replace(1, steps - 1, buf.data(), count);
   return true;
 }

@@ -173,7 +173,7 @@ ShortcutOutcome shortcut_trajectory(CollisionChecker& checker, const Trajectory&
     if (b - a < 2) continue;
 
     const int before = w.steps();
-    const auto attempt_start = Clock::now();
+    const std::uint64_t checked_before = w.checked_states();
     bool accepted = false;
     switch (s) {
       case ShortcutStrategy::kComposite:
@@ -186,7 +186,7 @@ ShortcutOutcome shortcut_trajectory(CollisionChecker& checker, const Trajectory&
         accepted = try_path(checker, w, robot, a, b);
         break;
     }
-    const double cost = seconds_since(attempt_start);
+    const double cost = static_cast<double>(w.checked_states() - checked_before);
     const int i = static_cast<int>(s);
     ++now.tried[i];
     if (accepted) ++now.accepted[i];

@@ -49,14 +49,14 @@ ShortcutStrategy StrategySelector::next(std::mt19937_64& rng) {
   return static_cast<ShortcutStrategy>(best);
 }
 
-void StrategySelector::report(ShortcutStrategy s, double gain, double seconds) {
+void StrategySelector::report(ShortcutStrategy s, double gain, double cost) {
   ++attempts_;
-  mean_seconds_ += (seconds - mean_seconds_) / static_cast<double>(attempts_);
+  mean_cost_ += (cost - mean_cost_) / static_cast<double>(attempts_);
   const int i = static_cast<int>(s);
   if (gain > 0) {
-    // Per unit of time: an attempt twice as expensive as the average earns half the reward.
-    const double cost = mean_seconds_ > 0 && seconds > 0 ? seconds / mean_seconds_ : 1.0;
-    alpha_[i] += std::min(kMaxReward, kRewardPerGain * gain / cost);
+    // Per unit of cost: an attempt twice as expensive as the average earns half the reward.
+    const double relative = mean_cost_ > 0 && cost > 0 ? cost / mean_cost_ : 1.0;
+    alpha_[i] += std::min(kMaxReward, kRewardPerGain * gain / relative);
   } else {
     beta_[i] += kFailurePenalty;
   }

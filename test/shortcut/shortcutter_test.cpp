@@ -113,6 +113,30 @@ TEST_F(ShortcutTest, ParseMethodNames) {
   EXPECT_FALSE(parse_shortcut_method("thompson", m));
 }
 
+TEST_F(ShortcutTest, SameSeedMakesTheSameChangesOnEitherBackend) {
+  // Strategy rewards count checked states, not seconds, so the changes a seed makes do not
+  // depend on the machine's load or the backend; only how many fit in the budget does.
+  SimdChecker simd4(load_scene("panda_four"));
+  FclChecker fcl4(load_scene("panda_four"));
+  const Trajectory start = planned_trajectory(simd4, "ready", "back", 2);
+  ShortcutOptions options;
+  options.seed = 9;
+  options.time_budget = 0.05;
+  const ShortcutOutcome a = shortcut_trajectory(simd4, start, options);
+  const ShortcutOutcome b = shortcut_trajectory(simd4, start, options);
+  options.time_budget = 0.5;
+  const ShortcutOutcome c = shortcut_trajectory(fcl4, start, options);
+  for (const ShortcutOutcome* other : {&b, &c}) {
+    // The log minus its last entry (which only marks the end) is a prefix of the other's.
+    const std::size_t n = std::min(a.log.size(), other->log.size()) - 1;
+    ASSERT_GE(n, 2u);
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_NEAR(a.log[i].makespan, other->log[i].makespan, 1e-9) << "change " << i;
+      EXPECT_NEAR(a.log[i].path_length, other->log[i].path_length, 1e-9) << "change " << i;
+    }
+  }
+}
+
 TEST_F(ShortcutTest, StopFlagEndsAHugeBudgetWithTheBestSoFar) {
   std::atomic<bool> stop{false};
   ShortcutOptions options;

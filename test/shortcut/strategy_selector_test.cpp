@@ -52,13 +52,13 @@ TEST(StrategySelector, ThompsonSamplingStartsWithCompositeAndFollowsTheRewards) 
   EXPECT_LT(s.alpha()[0] / (s.alpha()[0] + s.beta()[0]), 0.5);
 }
 
-TEST(StrategySelector, RewardIsPerUnitOfTime) {
+TEST(StrategySelector, RewardIsPerUnitOfCost) {
   // The same gain earns less alpha when it cost ten times the average attempt.
   StrategySelector cheap(ShortcutMethod::kDts), dear(ShortcutMethod::kDts);
   for (auto* s : {&cheap, &dear})
-    for (int i = 0; i < 10; ++i) s->report(ShortcutStrategy::kPrioritized, 0.0, 1e-5);
-  cheap.report(ShortcutStrategy::kPath, 0.01, 1e-5);
-  dear.report(ShortcutStrategy::kPath, 0.01, 1e-4);
+    for (int i = 0; i < 10; ++i) s->report(ShortcutStrategy::kPrioritized, 0.0, 10);
+  cheap.report(ShortcutStrategy::kPath, 0.01, 10);
+  dear.report(ShortcutStrategy::kPath, 0.01, 100);
   EXPECT_GT(cheap.alpha()[2] - 1, 5 * (dear.alpha()[2] - 1));
   EXPECT_GT(dear.alpha()[2], 1);
 }

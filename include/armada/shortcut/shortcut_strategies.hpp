@@ -3,6 +3,7 @@
 // either applies a collision-checked change that does not lengthen the trajectory and returns
 // true, or leaves the trajectory untouched and returns false. Indices a < b are samples of the
 // common timeline; `robot` is a scene robot index.
+#include <cstdint>
 #include <vector>
 
 #include "armada/collision/checker.hpp"
@@ -31,11 +32,16 @@ class WorkingTrajectory {
   // Drops trailing samples equal to the goal, so that the last sample is where the makespan ends.
   void trim();
   std::vector<double>& scratch() { return scratch_; }
+  // States handed to the checker so far: the cost of attempts in a unit that does not depend on
+  // the backend or the machine's load, so that a seed fixes the strategy choices.
+  std::uint64_t checked_states() const { return checked_; }
+  void count_checked(int states) { checked_ += static_cast<std::uint64_t>(states); }
 
  private:
   int dof_;
   double dt_, step_limit_;
   std::vector<double> q_, scratch_;
+  std::uint64_t checked_ = 0;
 };
 
 // Composite: every robot moves straight from its pose at a to its pose at b, at the velocity

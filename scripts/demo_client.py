@@ -1,0 +1,235 @@
+#!/usr/bin/python3
+"""armada demo client: plan between two named poses of the planner's scene, then animate.
+
+Waits for the planner node, reads its scene (~get_scene) for the named poses, sends one Plan goal
+(~plan: RRT or CBS, then DTS shortcutting) and prints, one per line on stdout:
+
+    scene: panda_four
+    start -> goal: ready -> up
+    planning time: 0.012 s
+    makespan before shortcutting: 3.40 s
+    makespan after shortcutting: 2.10 s
+    shortcut time: 1.000 s
+
+or, when the goal fails, `error: CODE_NAME (value): message` and a non-zero exit. It then
+animates the trajectory in real time: for each point, the robots' spheres at that state
+(~get_state_markers, namespace "trajectory") as a visualization_msgs/MarkerArray on the latched
+topic ~trajectory_markers. It exits 0 after the animation, so that roslaunch with
+required="true" ends.
+
+Parameters (private):
+  ~planner_ns           the planner node's namespace (/armada_planner)
+  ~start_pose, ~goal_pose  named poses; empty (default): the first two pose names that work
+                        (a start or goal in collision is skipped, up to ~max_attempts goals)
+  ~planner              rrt (default) or cbs
+  ~time_budget          planning budget in seconds (10)
+  ~shortcut_time        DTS budget in seconds after planning (1.0; 0 = none)
+  ~seed                 planner seed (0: the node's default, 1)
+  ~animate              publish the animation (true)
+  ~loops                times to play it (1; 0 = until shut down)
+  ~wait_for_subscriber  seconds to wait for a subscriber (RViz) before animating (0)
+  ~wait_timeout         seconds to wait for the planner's services and actions (60)
+  ~max_attempts         goals to try when the poses are not given (5)
+  ~status_file          if set, the exit status is written there (roslaunch does not pass it on)
+"""
+
+import sys
+import time
+
+import actionlib
+import rospy
+from actionlib_msgs.msg import GoalStatus
+from sensor_msgs.msg import JointState
+from visualization_msgs.msg import MarkerArray
+
+from armada.msg import ErrorCodes, PlanAction, PlanGoal
+from armada.srv import GetScene, GetStateMarkers
+
+CODE_NAMES = {v: k for k, v in vars(ErrorCodes).items() if k.isupper() and isinstance(v, int)}
+STATE_NAMES = {v: k for k, v in vars(GoalStatus).items() if k.isupper() and isinstance(v, int)}
+
+
+class DemoError(Exception):
+    """A failure to report as `error: ...` on stdout."""
+
+
+def out(line):
+    print(line, flush=True)
+
+
+def code_name(val):
+    return "%s (%d)" % (CODE_NAMES.get(val, "UNKNOWN_CODE"), val)
+
+
+def param(name, default):
+    return rospy.get_param("~" + name, default)
+
+
+class Demo:
+    def __init__(self):
+        ns = str(param("planner_ns", "/armada_planner")).rstrip("/")
+        self.ns = ns
+        self.start_pose = str(param("start_pose", ""))
+        self.goal_pose = str(param("goal_pose", ""))
+        self.planner = str(param("planner", "rrt"))
+        self.time_budget = float(param("time_budget", 10.0))
+        self.shortcut_time = float(param("shortcut_time", 1.0))
+        self.seed = int(param("seed", 0))
+        self.animate = bool(param("animate", True))
+        self.loops = int(param("loops", 1))
+        self.wait_for_subscriber = float(param("wait_for_subscriber", 0.0))
+        self.wait_timeout = float(param("wait_timeout", 60.0))
+        self.max_attempts = max(1, int(param("max_attempts", 5)))
+        self.planned = False  # set once a trajectory is in hand
+
+    def wait_for_planner(self):
+        for srv in ("get_scene", "get_state_markers"):
+            try:
+                rospy.wait_for_service(self.ns + "/" + srv, timeout=self.wait_timeout)
+            except rospy.ROSException:
+                raise DemoError("planner not available: service %s/%s did not appear within %g s"
+                                % (self.ns, srv, self.wait_timeout))
+        self.get_scene = rospy.ServiceProxy(self.ns + "/get_scene", GetScene)
+        self.get_markers = rospy.ServiceProxy(self.ns + "/get_state_markers", GetStateMarkers)
+        self.plan_client = actionlib.SimpleActionClient(self.ns + "/plan", PlanAction)
+        if not self.plan_client.wait_for_server(rospy.Duration(self.wait_timeout)):
+            raise DemoError("planner not available: action %s/plan did not appear within %g s"
+                            % (self.ns, self.wait_timeout))
+
+    def pairs(self, pose_names):
+        """Candidate (start, goal) pairs in order: the given names, else the scene's poses."""
+        starts = [self.start_pose] if self.start_pose else list(pose_names)
+        goals = [self.goal_pose] if self.goal_pose else list(pose_names)
+        if not starts or not goals:
+            raise DemoError("scene has no named poses (get_scene returned pose_names [])"
+                            " and ~start_pose / ~goal_pose are not both set")
+        return starts, goals
+
+    def plan(self, start, goal):
+        """Sends one Plan goal and waits; returns (state, result)."""
+        g = PlanGoal(start_pose=start, goal_pose=goal, planner=self.planner,
+                     time_budget=self.time_budget, seed=self.seed,
+                     shortcut_time=self.shortcut_time)
+        self.plan_client.send_goal(g)
+        # The node bounds planning and shortcutting by their budgets; allow for queueing.
+        limit = (self.time_budget if self.time_budget > 0 else 10.0) + self.shortcut_time + 60.0
+        if not self.plan_client.wait_for_result(rospy.Duration(limit)):
+            if rospy.is_shutdown():
+                raise rospy.ROSInterruptException("shut down while planning")
+            self.plan_client.cancel_goal()
+            raise DemoError("no result from %s/plan within %g s (goal cancelled)"
+                            % (self.ns, limit))
+        return self.plan_client.get_state(), self.plan_client.get_result()
+
+    def choose_and_plan(self, pose_names):
+        starts, goals = self.pairs(pose_names)
+        explicit = bool(self.start_pose and self.goal_pose)
+        attempts = 0
+        si = 0
+        while si < len(starts):
+            start = starts[si]
+            si += 1
+            for goal in goals:
+                if goal == start and not explicit:
+                    continue
+                attempts += 1
+                state, result = self.plan(start, goal)
+                code = result.error_code.val if result is not None else None
+                if state == GoalStatus.SUCCEEDED and code == ErrorCodes.SUCCESS:
+                    return start, goal, result
+                if result is None:
+                    msg = "goal ended %s without a result" % STATE_NAMES.get(state, state)
+                    raise DemoError("%s -> %s: %s" % (start, goal, msg))
+                failure = "%s: %s" % (code_name(code), result.message)
+                if state == GoalStatus.SUCCEEDED or code == ErrorCodes.SUCCESS:
+                    raise DemoError("%s -> %s: goal ended %s with error code %s"
+                                    % (start, goal, STATE_NAMES.get(state, state), failure))
+                # Only when the names were not given: move on to the next candidate pose.
+                retry = (not explicit and attempts < self.max_attempts and code in (
+                    ErrorCodes.START_STATE_IN_COLLISION, ErrorCodes.GOAL_IN_COLLISION,
+                    ErrorCodes.PLANNING_FAILED, ErrorCodes.TIMED_OUT))
+                if not retry:
+                    out("start -> goal: %s -> %s" % (start, goal))
+                    raise DemoError(failure)
+                rospy.logwarn("demo_client: %s -> %s: %s; trying the next pose", start, goal,
+                              failure)
+                if code == ErrorCodes.START_STATE_IN_COLLISION and not self.start_pose:
+                    break  # this start is unusable: next start
+        raise DemoError("no pair of the scene's named poses could be planned (%d attempts)"
+                        % attempts)
+
+    def markers_at(self, names, positions):
+        resp = self.get_markers(state=JointState(name=list(names), position=list(positions)),
+                                ns="trajectory")
+        if resp.error_code.val != ErrorCodes.SUCCESS:
+            raise DemoError("%s/get_state_markers: %s: %s"
+                            % (self.ns, code_name(resp.error_code.val), resp.message))
+        return resp.markers
+
+    def play(self, trajectory):
+        pub = rospy.Publisher("~trajectory_markers", MarkerArray, queue_size=1, latch=True)
+        frames = [(p.time_from_start.to_sec(), self.markers_at(trajectory.joint_names, p.positions))
+                  for p in trajectory.points]
+        rospy.loginfo("demo_client: animating %d states on %s (%s)", len(frames),
+                      pub.resolved_name,
+                      "until shut down" if self.loops <= 0 else "%d time(s)" % self.loops)
+        deadline = time.monotonic() + self.wait_for_subscriber
+        while pub.get_num_connections() == 0 and time.monotonic() < deadline:
+            rospy.sleep(0.1)
+        loop = 0
+        while not rospy.is_shutdown() and (self.loops <= 0 or loop < self.loops):
+            if loop > 0:
+                rospy.sleep(1.0)  # rest at the goal before starting over
+            t0 = time.monotonic()
+            for t, markers in frames:
+                wait = t0 + t - time.monotonic()
+                if wait > 0:
+                    rospy.sleep(wait)
+                if rospy.is_shutdown():
+                    return
+                pub.publish(markers)
+            loop += 1
+        rospy.sleep(0.5)  # let the last message go out before the node ends
+
+    def run(self):
+        self.wait_for_planner()
+        scene = self.get_scene()
+        out("scene: %s" % scene.name)
+        start, goal, result = self.choose_and_plan(scene.pose_names)
+        out("start -> goal: %s -> %s" % (start, goal))
+        out("planning time: %.3f s" % result.planning_time)
+        out("makespan before shortcutting: %.2f s" % result.makespan_before_shortcut)
+        out("makespan after shortcutting: %.2f s" % result.makespan)
+        out("shortcut time: %.3f s" % result.shortcut_time)
+        if not result.trajectory.points:
+            raise DemoError("%s/plan succeeded with an empty trajectory" % self.ns)
+        self.planned = True
+        if self.animate:
+            self.play(result.trajectory)
+
+
+def main():
+    rospy.init_node("demo_client")
+    status_file = str(rospy.get_param("~status_file", ""))
+    demo = Demo()
+    rc = 1
+    try:
+        demo.run()
+        rc = 0
+    except DemoError as e:
+        out("error: %s" % e)
+    except rospy.ServiceException as e:
+        out("error: service call failed: %s" % e)
+    except rospy.ROSInterruptException:
+        # Shut down (Ctrl-C, RViz closed): fine once the plan is in hand.
+        rc = 0 if demo.planned else 1
+        if rc:
+            out("error: shut down before the plan was done")
+    if status_file:
+        with open(status_file, "w") as f:
+            f.write("%d\n" % rc)
+    return rc
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,396 @@
+#!/usr/bin/python3
+"""rostest for armada_planner's Plan and Shortcut actions: one node per shipped scene
+(/planner_SCENE, see plan_action.test), success between named poses re-checked through the node's
+own ~check_state, shortcutting, the goal queue with two clients, and a request that produces each
+error code."""
+import copy
+import math
+import random
+import time
+import unittest
+
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from genpy import Duration
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from armada.msg import ErrorCodes, ShortcutGoal
+from armada_test_support import (DT, SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run,
+                                 load_poses, plan_goal, positional, walled_off)
+
+PKG = 'armada'
+SCENES = ['panda_two', 'panda_two_rod', 'panda_four', 'panda_four_bins', 'panda_single']
+# Two named poses per scene (panda_single ships no pose file: two joint vectors instead).
+PROBLEMS = {
+    'panda_two': ('ready', 'twist_left'),
+    'panda_two_rod': ('ready_pose', 'left_up'),
+    'panda_four': ('ready', 'front'),
+    'panda_four_bins': ('ready_pose', 'four_bins_2'),
+    'panda_single': (SINGLE_START, SINGLE_GOAL),
+}
+# Named poses in collision, and a free one to pair them with.
+IN_COLLISION = {
+    'panda_two': ('mirror', 'ready'),
+    'panda_two_rod': ('mirror', 'ready_pose'),
+    'panda_four': ('tiled_clean', 'ready'),
+    'panda_four_bins': ('cross_throw', 'up'),
+}
+OK = GoalStatus.SUCCEEDED
+ABORTED = GoalStatus.ABORTED
+
+
+class PlanActionTest(Asserts, unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.planners = {s: Planner('/planner_' + s) for s in SCENES}
+        cls.poses = {s: load_poses(s) for s in SCENES}
+
+    def resolve(self, scene, value):
+        return self.poses[scene][value] if isinstance(value, str) else list(value)
+
+    def plan_ok(self, scene, start, goal, **kw):
+        p = self.planners[scene]
+        kw.setdefault('time_budget', 20.0)
+        run = p.run_plan(plan_goal(start, goal, **kw), timeout=kw['time_budget'] + 30.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        r = run.result
+        self.assert_trajectory(p, r.trajectory, self.resolve(scene, start),
+                               self.resolve(scene, goal))
+        self.assert_makespan(r.trajectory, r.makespan)
+        return run
+
+    # --- success on every scene -----------------------------------------------------------
+    def test_scene_is_the_one_asked_for(self):
+        for scene in SCENES:
+            p = self.planners[scene]
+            self.assertEqual(p.scene.name, scene)
+            self.assertEqual(sorted(p.scene.pose_names), sorted(self.poses[scene]), scene)
+
+    def test_plan_each_scene(self):
+        for scene in SCENES:
+            start, goal = PROBLEMS[scene]
+            with self.subTest(scene=scene):
+                t0 = time.monotonic()
+                run = self.plan_ok(scene, start, goal, time_budget=20.0)
+                r = run.result
+                n = len(r.trajectory.points)
+                print('[plan_action] %s: %s -> %s: %d points, makespan %.1f s, planning %.4f s, '
+                      '%d iterations, answered in %.3f s' % (
+                          scene, start if isinstance(start, str) else 'state',
+                          goal if isinstance(goal, str) else 'state', n, r.makespan,
+                          r.planning_time, r.iterations, time.monotonic() - t0))
+                self.assertGreaterEqual(n, 2)
+                self.assertGreater(r.planning_time, 0.0)
+                self.assertLessEqual(r.planning_time, 20.0 + 0.5)
+                self.assertAlmostEqual(r.makespan_before_shortcut, r.makespan, delta=1e-6,
+                                       msg='no shortcutting asked, yet the makespan changed')
+                self.assertEqual(r.shortcut_time, 0.0)
+                self.assertGreater(r.makespan, 0.0)
+
+    def test_plan_named_states(self):
+        """Start and goal as JointStates with every joint named, in a shuffled order."""
+        p = self.planners['panda_two']
+        a, b = self.poses['panda_two']['ready'], self.poses['panda_two']['twist_left']
+
+        def named(q, seed):
+            pairs = list(zip(p.names, q))
+            random.Random(seed).shuffle(pairs)
+            return JointState(name=[n for n, _ in pairs], position=[v for _, v in pairs])
+        run = p.run_plan(plan_goal(named(a, 1), named(b, 2)), timeout=40.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        self.assert_trajectory(p, run.result.trajectory, a, b)
+
+    def test_plan_cbs(self):
+        for scene, start, goal in (('panda_two', 'ready', 'twist_left'),
+                                   ('panda_four', 'ready', 'front')):
+            with self.subTest(scene=scene):
+                run = self.plan_ok(scene, start, goal, planner='cbs', time_budget=60.0)
+                print('[plan_action] %s cbs: makespan %.1f s, planning %.3f s, %d CT expansions'
+                      % (scene, run.result.makespan, run.result.planning_time,
+                         run.result.iterations))
+
+    def test_plan_default_planner_and_budget(self):
+        """planner '' and time_budget 0 mean ~default_planner and ~default_time_budget."""
+        self.plan_ok('panda_four', 'ready', 'up', planner='', time_budget=0.0)
+
+    def test_plan_deterministic_for_a_seed(self):
+        runs = [self.plan_ok('panda_two', 'ready', 'twist_left', seed=7) for _ in range(2)]
+        a, b = (self.planners['panda_two'].ordered(r.result.trajectory) for r in runs)
+        self.assertEqual(a, b, 'two plans with the same seed differ')
+
+    # --- shortcutting ---------------------------------------------------------------------
+    def test_plan_with_shortcut(self):
+        scene, start, goal = 'panda_two', 'ready', 'twist_left'
+        plain = self.plan_ok(scene, start, goal, seed=3).result
+        run = self.plan_ok(scene, start, goal, seed=3, shortcut_time=1.0)
+        r = run.result
+        print('[plan_action] plan + shortcut: makespan %.1f -> %.1f s (shortcut %.3f s)'
+              % (r.makespan_before_shortcut, r.makespan, r.shortcut_time))
+        self.assertLessEqual(r.makespan, r.makespan_before_shortcut + 1e-9)
+        self.assertAlmostEqual(r.makespan_before_shortcut, plain.makespan, delta=1e-6,
+                               msg='same seed, yet the plan before shortcutting differs')
+        self.assertGreater(r.shortcut_time, 0.0)
+        self.assertLessEqual(r.shortcut_time, 1.0 + 0.5)
+        stages = {fb.stage for _, fb in run.feedback}
+        self.assertIn('shortcutting', stages, 'no shortcutting feedback (got stages %s)' % stages)
+        for _, fb in run.feedback:
+            if fb.stage == 'shortcutting' and fb.makespan > 0:
+                self.assertLessEqual(fb.makespan, r.makespan_before_shortcut + 1e-9)
+
+    def shortcut_ok(self, p, traj, start, goal, **kw):
+        run = p.run_shortcut(ShortcutGoal(trajectory=traj, **kw), timeout=40.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        r = run.result
+        self.assert_trajectory(p, r.trajectory, start, goal)
+        self.assert_makespan(r.trajectory, r.makespan)
+        self.assertLessEqual(r.makespan, r.makespan_before + 1e-9)
+        self.assertAlmostEqual(r.makespan_before,
+                               traj.points[-1].time_from_start.to_sec(), delta=1e-6)
+        return run
+
+    def test_shortcut_action(self):
+        scene = 'panda_two'
+        p = self.planners[scene]
+        a, b = self.poses[scene]['ready'], self.poses[scene]['twist_left']
+        traj = self.plan_ok(scene, 'ready', 'twist_left', seed=5).result.trajectory
+        run = self.shortcut_ok(p, traj, a, b, time_budget=1.0, method='dts', seed=2)
+        r = run.result
+        print('[plan_action] Shortcut dts: makespan %.1f -> %.1f s in %.3f s, %d feedback messages'
+              % (r.makespan_before, r.makespan, r.shortcut_time, len(run.feedback)))
+        self.assertGreater(len(run.feedback), 0, 'no Shortcut feedback')
+        last = math.inf
+        for _, fb in run.feedback:
+            self.assertGreaterEqual(fb.elapsed, 0.0)
+            self.assertLessEqual(fb.makespan, r.makespan_before + 1e-9)
+            self.assertLessEqual(fb.makespan, last + 1e-9, 'feedback makespan went up')
+            last = fb.makespan
+        self.assertLess(r.makespan, r.makespan_before,
+                        'a 16 s twist_left plan should be shortened in 1 s')
+        for method in ('composite', 'prioritized', 'path', 'rr'):
+            with self.subTest(method=method):
+                self.shortcut_ok(p, traj, a, b, time_budget=0.3, method=method)
+
+    def test_shortcut_any_joint_order(self):
+        scene = 'panda_two'
+        p = self.planners[scene]
+        a, b = self.poses[scene]['ready'], self.poses[scene]['twist_left']
+        traj = self.plan_ok(scene, 'ready', 'twist_left', seed=5).result.trajectory
+        order = list(range(len(traj.joint_names)))
+        random.Random(4).shuffle(order)
+        shuffled = JointTrajectory(joint_names=[traj.joint_names[i] for i in order])
+        for pt in traj.points:
+            shuffled.points.append(JointTrajectoryPoint(
+                positions=[pt.positions[i] for i in order], time_from_start=pt.time_from_start))
+        self.shortcut_ok(p, shuffled, a, b, time_budget=0.3)
+
+    # --- the queue ------------------------------------------------------------------------
+    def test_two_clients_both_succeed(self):
+        scene = 'panda_two'
+        p = self.planners[scene]
+        c1, c2 = p.new_plan_client(), p.new_plan_client()
+        # At the same time: both succeed, nobody is preempted.
+        r1 = Run(c1, plan_goal('ready', 'twist_left', shortcut_time=0.5))
+        r2 = Run(c2, plan_goal('ready', 'mirror_down', shortcut_time=0.5))
+        for run, goal in ((r1, 'twist_left'), (r2, 'mirror_down')):
+            run.wait(60.0)
+            self.assert_run(run, OK, ErrorCodes.SUCCESS)
+            self.assert_trajectory(p, run.result.trajectory, self.poses[scene]['ready'],
+                                   self.poses[scene][goal])
+        # One after the other: first in, first out. The second client's short goal waits for
+        # the first one's, so it ends after it.
+        r1 = Run(c1, plan_goal('ready', 'twist_left', shortcut_time=1.0))
+        time.sleep(0.2)
+        r2 = Run(c2, plan_goal('ready', 'mirror_down', shortcut_time=0.1))
+        r1.wait(60.0)
+        r2.wait(60.0)
+        self.assert_run(r1, OK, ErrorCodes.SUCCESS)
+        self.assert_run(r2, OK, ErrorCodes.SUCCESS)
+        print('[plan_action] FIFO: first goal done after %.3f s, second after %.3f s'
+              % (r1.t_done - r1.t_sent, r2.t_done - r1.t_sent))
+        self.assertLessEqual(r1.t_done, r2.t_done, 'the later goal finished first: not FIFO')
+        self.assertGreaterEqual(r1.result.shortcut_time, 0.9,
+                                'the first goal was cut short by the second')
+        # A Shortcut goal from a third client waits in the same queue and also succeeds.
+        traj = r1.result.trajectory
+        r3 = Run(p.new_plan_client(), plan_goal('ready', 'twist_left', shortcut_time=0.5))
+        r4 = Run(p.new_shortcut_client(), ShortcutGoal(trajectory=traj, time_budget=0.2))
+        r3.wait(60.0)
+        r4.wait(60.0)
+        self.assert_run(r3, OK, ErrorCodes.SUCCESS)
+        self.assert_run(r4, OK, ErrorCodes.SUCCESS)
+
+    # --- each error code ------------------------------------------------------------------
+    def test_error_timed_out(self):
+        p = self.planners['panda_single']
+        with walled_off(self, p):
+            t0 = time.monotonic()
+            run = p.run_plan(plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=1.0), timeout=30.0)
+            wall = time.monotonic() - t0
+            self.assert_run(run, ABORTED, ErrorCodes.TIMED_OUT)
+            r = run.result
+            print('[plan_action] TIMED_OUT after %.3f s (planning_time %.3f s, %d iterations, '
+                  '%d feedback): %s' % (wall, r.planning_time, r.iterations, len(run.feedback),
+                                        r.message))
+            self.assertGreaterEqual(r.planning_time, 1.0 - 0.05)
+            self.assertLess(r.planning_time, 1.0 + 0.5)
+            self.assertLess(wall, 1.0 + 2.0)
+            self.assertEqual(len(r.trajectory.points), 0)
+            self.assertGreater(r.iterations, 0)
+            self.assertGreater(len(run.feedback), 0, 'no feedback during 1 s of planning')
+            for _, fb in run.feedback:
+                self.assertEqual(fb.stage, 'planning')
+                self.assertLessEqual(fb.elapsed, 1.0 + 0.5)
+        # Walls gone: the same problem plans (the scene change is seen by the next request).
+        self.plan_ok('panda_single', SINGLE_START, SINGLE_GOAL, time_budget=10.0)
+
+    def test_error_preempted(self):
+        p = self.planners['panda_single']
+        with walled_off(self, p):
+            # A running goal.
+            run = Run(p.plan_client, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
+            self.assertTrue(run.wait_running(10.0), 'no feedback from a running goal')
+            t = time.monotonic()
+            p.plan_client.cancel_goal()
+            run.wait(5.0)
+            print('[plan_action] cancel of a running goal answered in %.3f s'
+                  % (run.t_done - t))
+            self.assert_run(run, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
+            self.assertLess(run.t_done - t, 0.5)
+            # A queued goal: cancelled at once, while the goal ahead of it keeps running.
+            c1, c2 = p.new_plan_client(), p.new_plan_client()
+            first = Run(c1, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
+            self.assertTrue(first.wait_running(10.0))
+            queued = Run(c2, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
+            time.sleep(0.3)
+            self.assertFalse(queued.done.is_set(), 'the queued goal ended before its cancel: '
+                             + queued.describe())
+            self.assertEqual(queued.feedback, [], 'a second goal runs beside the first')
+            t = time.monotonic()
+            c2.cancel_goal()
+            queued.wait(5.0)
+            self.assertIn(queued.state, (GoalStatus.PREEMPTED, GoalStatus.RECALLED),
+                          queued.describe())
+            self.assertIsNotNone(queued.result, queued.describe())
+            self.assert_code(queued.result, ErrorCodes.PREEMPTED)
+            self.assertLess(queued.t_done - t, 0.5)
+            self.assertFalse(first.done.is_set(), 'cancelling a queued goal ended the running '
+                             'one: ' + first.describe())
+            c1.cancel_goal()
+            first.wait(5.0)
+            self.assert_run(first, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
+
+    def test_error_start_in_collision(self):
+        for scene, (bad, free) in IN_COLLISION.items():
+            with self.subTest(scene=scene):
+                p = self.planners[scene]
+                run = self.assert_refused(p, plan_goal(bad, free),
+                                          ErrorCodes.START_STATE_IN_COLLISION, 'start')
+                self.assert_names_contact(p, self.poses[scene][bad], run.result.message)
+
+    def test_error_goal_in_collision(self):
+        for scene, (bad, free) in IN_COLLISION.items():
+            with self.subTest(scene=scene):
+                p = self.planners[scene]
+                run = self.assert_refused(p, plan_goal(free, bad),
+                                          ErrorCodes.GOAL_IN_COLLISION, 'goal')
+                self.assert_names_contact(p, self.poses[scene][bad], run.result.message)
+
+    def test_error_invalid_robot_or_joint(self):
+        p = self.planners['panda_two']
+        ready = self.poses['panda_two']['ready']
+        code = ErrorCodes.INVALID_ROBOT_OR_JOINT
+        self.assert_refused(p, plan_goal('ready', 'no_such_pose'), code, 'no_such_pose')
+        self.assert_refused(p, plan_goal('nowhere', 'ready'), code, 'nowhere')
+        for i, bad in ((0, 'nobody/joint1'), (9, 'panda1/panda_joint9'), (3, 'panda_joint4')):
+            names = list(p.names)
+            names[i] = bad
+            state = JointState(name=names, position=list(ready))
+            self.assert_refused(p, plan_goal(state, 'twist_left'), code, bad)
+            self.assert_refused(p, plan_goal('twist_left', state), code, bad)
+
+    def test_error_invalid_request_plan(self):
+        p = self.planners['panda_two']
+        code = ErrorCodes.INVALID_REQUEST
+        self.assert_refused(p, plan_goal('ready', 'twist_left', planner='prm'), code, 'planner')
+        for bad in (-1.0, math.nan, math.inf, 1e6, 301.0):
+            with self.subTest(time_budget=bad):
+                self.assert_refused(p, plan_goal('ready', 'twist_left', time_budget=bad), code,
+                                    'time_budget')
+            with self.subTest(shortcut_time=bad):
+                self.assert_refused(p, plan_goal('ready', 'twist_left', shortcut_time=bad), code,
+                                    'shortcut_time')
+
+    def test_error_invalid_request_shortcut(self):
+        scene = 'panda_two'
+        p = self.planners[scene]
+        code = ErrorCodes.INVALID_REQUEST
+        traj = self.plan_ok(scene, 'ready', 'twist_left').result.trajectory
+        self.assert_refused(p, ShortcutGoal(trajectory=JointTrajectory()), code, 'trajectory',
+                            action='shortcut')
+        self.assert_refused(p, ShortcutGoal(trajectory=traj, method='magic'), code, 'method',
+                            action='shortcut')
+        for bad in (-1.0, math.nan, 1e6):
+            with self.subTest(time_budget=bad):
+                self.assert_refused(p, ShortcutGoal(trajectory=traj, time_budget=bad), code,
+                                    'time_budget', action='shortcut')
+        # Timing off the 0.1 s grid.
+        off = copy.deepcopy(traj)
+        off.points[1].time_from_start = Duration.from_sec(0.15)
+        run = self.assert_refused(p, ShortcutGoal(trajectory=off), code, action='shortcut')
+        self.assert_names_any(run.result.message, ['time_from_start', 'trajectory'])
+
+    def test_error_invalid_shortcut_trajectory(self):
+        scene = 'panda_two'
+        p = self.planners[scene]
+        traj = self.plan_ok(scene, 'ready', 'twist_left').result.trajectory
+        bad = copy.deepcopy(traj)
+        bad.joint_names[2] = 'nobody/joint1'
+        self.assert_refused(p, ShortcutGoal(trajectory=bad), ErrorCodes.INVALID_ROBOT_OR_JOINT,
+                            'nobody/joint1', action='shortcut')
+        bad = copy.deepcopy(traj)
+        bad.points[2].positions = list(bad.points[2].positions)[:-1]
+        run = self.assert_refused(p, ShortcutGoal(trajectory=bad), ErrorCodes.INVALID_ROBOT_STATE,
+                                  action='shortcut')
+        self.assert_names_any(run.result.message, ['trajectory', 'points'])
+        bad = copy.deepcopy(traj)
+        q = list(bad.points[2].positions)
+        q[4] = math.nan
+        bad.points[2].positions = q
+        run = self.assert_refused(p, ShortcutGoal(trajectory=bad), ErrorCodes.INVALID_ROBOT_STATE,
+                                  action='shortcut')
+        self.assert_names_any(run.result.message, ['trajectory', 'points'])
+
+    def test_error_invalid_robot_state(self):
+        p = self.planners['panda_two']
+        ready = self.poses['panda_two']['ready']
+        code = ErrorCodes.INVALID_ROBOT_STATE
+        for q in (ready[:13], ready + [0.0]):
+            self.assert_refused(p, plan_goal(positional(q), 'twist_left'), code, 'start')
+            self.assert_refused(p, plan_goal('twist_left', positional(q)), code, 'goal')
+        for v in (math.nan, math.inf):
+            q = list(ready)
+            q[9] = v
+            self.assert_refused(p, plan_goal(positional(q), 'twist_left'), code, 'start')
+            self.assert_refused(p, plan_goal('twist_left', positional(q)), code, 'goal')
+        q = list(ready)
+        q[3] = 1.0  # panda0/panda_joint4 must be below 0.0873
+        self.assert_refused(p, plan_goal(positional(q), 'twist_left'), code, 'start',
+                            'panda0/panda_joint4')
+        self.assert_refused(p, plan_goal('twist_left', positional(q)), code, 'goal',
+                            'panda0/panda_joint4')
+        state = JointState(name=list(p.names), position=list(ready))
+        state.name[1] = state.name[0]
+        self.assert_refused(p, plan_goal(state, 'twist_left'), code, 'start')
+
+    def test_zz_nodes_alive(self):
+        for scene in SCENES:
+            p = self.planners[scene]
+            self.assertTrue(p.alive(), '%s is down' % p.node)
+        self.plan_ok('panda_four', 'ready', 'up')
+
+
+if __name__ == '__main__':
+    rospy.init_node('plan_action_test', anonymous=True)
+    rostest.rosrun(PKG, 'plan_action', PlanActionTest)
