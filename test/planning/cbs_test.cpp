@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <string>
 #include <vector>
 
@@ -99,11 +101,21 @@ TEST(CbsConflicts, ConflictingSoloPathsAreResolved) {
       req.start = inst.start;
       req.goal = inst.goal;
       req.time_budget = 20.0;
+      // Progress on every poll: the constraint-tree expansions reported so far.
+      req.progress_interval = 0;
+      std::uint64_t reports = 0, reported_ct = 0;
+      req.progress = [&](double, const PlanStats& stats) {
+        ++reports;
+        reported_ct = std::max(reported_ct, stats.ct_expansions);
+      };
       const PlanOutcome r = cbs.plan(simd, req);
       ++planned;
       ASSERT_EQ(r.status, PlanStatus::kSuccess) << inst.name << ": " << r.message;
       if (r.stats.ct_expansions < 2) continue;  // the root was conflict-free
       ++resolved;
+      EXPECT_GT(reports, 0u);
+      EXPECT_GE(reported_ct, 1u) << "progress did not follow the constraint tree";
+      EXPECT_LE(reported_ct, r.stats.ct_expansions);
       EXPECT_GT(r.stats.tree_nodes, 1u);
       expect_solved(r, inst, simd, fcl);
     }

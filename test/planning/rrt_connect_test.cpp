@@ -261,6 +261,26 @@ TEST_F(Barrier, UnreachableGoalTimesOutWithStatistics) {
   EXPECT_GT(r.stats.state_checks, 0u);
 }
 
+TEST_F(Barrier, ProgressIsReportedWhilePlanning) {
+  auto req = request(start, goal);
+  req.time_budget = 0.3;
+  req.progress_interval = 0.05;
+  std::vector<std::pair<double, std::uint64_t>> reports;
+  req.progress = [&](double elapsed, const PlanStats& stats) {
+    reports.emplace_back(elapsed, stats.iterations);
+  };
+  const PlanOutcome r = RrtConnect().plan(simd, req);
+  EXPECT_EQ(r.status, PlanStatus::kTimedOut);
+  ASSERT_GE(reports.size(), 4u);  // about every 0.05 s of 0.3 s
+  EXPECT_LE(reports.size(), 8u);  // throttled, not every iteration
+  for (std::size_t i = 1; i < reports.size(); ++i) {
+    EXPECT_GE(reports[i].first - reports[i - 1].first, 0.05 - 1e-9);
+    EXPECT_GE(reports[i].second, reports[i - 1].second);
+  }
+  EXPECT_LE(reports.back().second, r.stats.iterations);
+  EXPECT_GT(reports.back().second, 0u);
+}
+
 TEST_F(RrtConnectRequests, StopFlagEndsPlanning) {
   // ready -> twist_left needs more than the straight motion.
   ASSERT_FALSE(simd.motion_valid(ready, twist));
