@@ -2,6 +2,8 @@
 // the constraint tree. The parts are declared in cbs_internal.hpp.
 #include "armada/planning/cbs.hpp"
 
+#include <algorithm>
+
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -38,7 +40,7 @@ std::string describe_failure(CollisionChecker& checker, const Trajectory& trajec
 }  // namespace
 
 PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
-                     const std::atomic<bool>* stop) {
+                      const std::atomic<bool>* stop) {
   const auto started = Clock::now();
   PlanOutcome result;
   auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
@@ -56,14 +58,27 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   // Roadmaps (not planning time): the in-memory copy, else the disk cache, else a build.
   const auto roadmap_started = Clock::now();
   std::vector<Roadmap> maps;
-  for (int r = 0; r < robots; ++r) {
-    const std::string key = roadmap_cache_key(checker, r, options_.roadmap);
-    auto it = roadmaps_.find(key);
-    if (it == roadmaps_.end())
-      it = roadmaps_.emplace(key, load_or_build(checker, r, options_.roadmap, options_.cache_dir))
-               .first;
-    maps.push_back(it->second);  // a copy: start and goal must not pollute the cached one
+  std::vector<std::string> keys;
+  try {
+    for (int r = 0; r < robots; ++r) {
+      keys.push_back(roadmap_cache_key(checker, r, options_.roadmap));
+      auto it = roadmaps_.find(keys.back());
+      if (it == roadmaps_.end())
+        it = roadmaps_
+                 .emplace(keys.back(), load_or_build(checker, r, options_.roadmap,
+                                                     options_.cache_dir, nullptr, stop))
+                 .first;
+      maps.push_back(it->second);  // a copy: start and goal must not pollute the cached one
+    }
+  } catch (const RoadmapInterrupted&) {
+    result.stats.roadmap_time = seconds(Clock::now() - roadmap_started);
+    return finish(PlanStatus::kTimedOut, "stopped while building roadmaps");
   }
+  // Only the current scene's roadmaps stay in memory: a long-running node that sees many scene
+  // changes would otherwise keep one set per change (older ones reload from disk if needed).
+  for (auto it = roadmaps_.begin(); it != roadmaps_.end();)
+    it = std::find(keys.begin(), keys.end(), it->first) == keys.end() ? roadmaps_.erase(it)
+                                                                      : std::next(it);
   result.stats.roadmap_time = seconds(Clock::now() - roadmap_started);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(request.time_budget));

@@ -6,12 +6,18 @@ namespace armada {
 
 const char* plan_status_name(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kSuccess: return "success";
-    case PlanStatus::kTimedOut: return "timed_out";
-    case PlanStatus::kInvalidStart: return "invalid_start";
-    case PlanStatus::kInvalidGoal: return "invalid_goal";
-    case PlanStatus::kInvalidRequest: return "invalid_request";
-    case PlanStatus::kFailed: return "failed";
+    case PlanStatus::kSuccess:
+      return "success";
+    case PlanStatus::kTimedOut:
+      return "timed_out";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
+    case PlanStatus::kInvalidRequest:
+      return "invalid_request";
+    case PlanStatus::kFailed:
+      return "failed";
   }
   return "?";
 }

@@ -51,7 +51,11 @@ std::size_t Roadmap::edge_count() const {
   return twice / 2;
 }
 
-Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions& options) {
+Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions& options,
+                      const std::atomic<bool>* stop) {
+  auto poll = [stop](long long i) {
+    if (stop && (i & 63) == 0 && stop->load(std::memory_order_relaxed)) throw RoadmapInterrupted();
+  };
   const auto started = std::chrono::steady_clock::now();
   check_robot(checker, robot);
   check_options(options);
@@ -69,6 +73,7 @@ Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions
   const long long max_draws = 100LL * options.samples;
   int count = 0;
   for (long long draw = 0; count < options.samples && draw < max_draws; ++draw) {
+    poll(draw);
     for (int j = 0; j < dof; ++j)
       q[j] =
           std::uniform_real_distribution<double>(model.joints[j].lower, model.joints[j].upper)(rng);
@@ -94,11 +99,14 @@ Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
 
   // Edges: kept when the motion is valid (checked from the lower index to the higher).
-  for (const auto& [a, b] : candidates)
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    poll(static_cast<long long>(c));
+    const auto [a, b] = candidates[c];
     if (checker.robot_motion_valid(robot, rm.vertex(a), rm.vertex(b))) {
       rm.adjacency[a].push_back(b);
       rm.adjacency[b].push_back(a);
     }
+  }
   for (auto& adj : rm.adjacency) std::sort(adj.begin(), adj.end());
   rm.build_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return rm;

@@ -368,12 +368,13 @@ bool load_roadmap(const std::string& path, const std::string& key, Roadmap& out,
 }
 
 Roadmap load_or_build(CollisionChecker& checker, int robot, const RoadmapOptions& options,
-                      const std::string& cache_dir, bool* from_cache) {
+                      const std::string& cache_dir, bool* from_cache,
+                      const std::atomic<bool>* stop) {
   if (from_cache) *from_cache = false;
   const std::string key = roadmap_cache_key(checker, robot, options);
   const std::string dir = cache_dir.empty() ? default_roadmap_cache_dir() : cache_dir;
   if (dir.empty()) {
-    Roadmap rm = build_roadmap(checker, robot, options);
+    Roadmap rm = build_roadmap(checker, robot, options, stop);
     rm.cache_message = "no cache directory ($ARMADA_CACHE_DIR and $HOME unset): nothing cached";
     return rm;
   }
@@ -386,7 +387,7 @@ Roadmap load_or_build(CollisionChecker& checker, int robot, const RoadmapOptions
     if (from_cache) *from_cache = true;
     return cached;
   }
-  Roadmap rm = build_roadmap(checker, robot, options);
+  Roadmap rm = build_roadmap(checker, robot, options, stop);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   std::string error;

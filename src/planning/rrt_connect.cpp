@@ -203,7 +203,7 @@ std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, c
 }  // namespace rrt
 
 PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& request,
-                            const std::atomic<bool>* stop) {
+                             const std::atomic<bool>* stop) {
   const auto started = std::chrono::steady_clock::now();
   PlanOutcome result;
   auto elapsed = [&] {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
 
 #include <string>
 #include <vector>
@@ -161,6 +163,23 @@ TEST(CbsRequests, InvalidStartAndGoal) {
   EXPECT_EQ(cbs.plan(simd, req).status, PlanStatus::kInvalidGoal);
   req.goal = with_robot(scene, ready, 1, kFolded);
   EXPECT_EQ(cbs.plan(simd, req).status, PlanStatus::kInvalidGoal);
+}
+
+TEST(CbsRequests, StopFlagEndsARoadmapBuild) {
+  SimdChecker simd(load_scene("panda_two"));
+  armada_test::TempDir empty;  // no cached roadmaps: the request must build them
+  Cbs::Options options = small_options();
+  options.roadmap.samples = 5000;
+  options.cache_dir = empty.path();
+  Cbs cbs(options);
+  PlanRequest req;
+  req.start = named_pose(simd.scene(), "panda_two", "ready");
+  req.goal = named_pose(simd.scene(), "panda_two", "twist_left");
+  std::atomic<bool> stop{true};
+  const PlanOutcome r = cbs.plan(simd, req, &stop);
+  EXPECT_EQ(r.status, PlanStatus::kTimedOut);
+  EXPECT_NE(r.message.find("building roadmaps"), std::string::npos) << r.message;
+  EXPECT_TRUE(std::filesystem::is_empty(empty.path())) << "a stopped build must cache nothing";
 }
 
 TEST(CbsRequests, TinyBudgetTimesOutOrSolves) {

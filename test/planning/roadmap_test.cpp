@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -153,6 +155,17 @@ TEST(Roadmap, RejectsBadArguments) {
   o.radius = -1;
   EXPECT_TRUE(armada_test::throws_error_mentioning([&] { build_roadmap(simd, 0, o); },
                                                    {"roadmap", "radius"}));
+}
+
+TEST(Roadmap, StopFlagInterruptsABuildAndNothingIsCached) {
+  TempDir dir;
+  SimdChecker simd(load_scene("panda_four"));
+  std::atomic<bool> stop{true};
+  EXPECT_THROW(build_roadmap(simd, 0, small(300), &stop), RoadmapInterrupted);
+  EXPECT_THROW(load_or_build(simd, 0, small(300), dir.path(), nullptr, &stop), RoadmapInterrupted);
+  EXPECT_FALSE(std::filesystem::exists(roadmap_cache_path(simd, 0, dir.path())));
+  stop = false;
+  EXPECT_EQ(build_roadmap(simd, 0, small(300), &stop).size(), 300);
 }
 
 TEST(Roadmap, CacheHitOnSecondCall) {

@@ -1,5 +1,6 @@
 """Shared helpers of armada's rostests: one armada_planner node's services and actions, goal
 builders, trajectory checks, marker spheres and the node's resident memory."""
+import contextlib
 import math
 import os
 import threading
@@ -18,7 +19,8 @@ from sensor_msgs.msg import JointState
 from shape_msgs.msg import SolidPrimitive
 from visualization_msgs.msg import Marker
 
-from armada.msg import (ErrorCodes, Obstacle, PlanAction, PlanGoal, ShortcutAction,
+from armada.msg import CollisionObject as Obstacle
+from armada.msg import (ErrorCodes, PlanAction, PlanGoal, ShortcutAction,
                         ShortcutGoal)
 from armada.srv import (AddObstacle, AllowContacts, AttachObject, CheckState,
                         CheckStateRequest, DetachObject, GetScene, GetStateMarkers,
@@ -48,6 +50,8 @@ def code_name(val):
 
 
 def state_name(val):
+    if val is None:
+        return 'none yet'
     return '%s (%d)' % (STATE_NAMES.get(val, '?'), val)
 
 
@@ -283,7 +287,23 @@ def straight_steps(planner, a, b):
 
 
 class Asserts:
-    """unittest.TestCase mixin."""
+    """unittest.TestCase mixin. soft(): a block whose failure is recorded and the test goes on;
+    the test then fails in tearDown with every recorded failure (unlike subTest, whose failures
+    rosunit's XML report drops)."""
+
+    @contextlib.contextmanager
+    def soft(self, **label):
+        try:
+            yield
+        except AssertionError as e:
+            if not hasattr(self, '_soft'):
+                self._soft = []
+            self._soft.append('[%s] %s' % (', '.join('%s=%s' % kv for kv in label.items()), e))
+
+    def tearDown(self):
+        soft, self._soft = getattr(self, '_soft', []), []
+        if soft:
+            self.fail('%d check(s) failed:\n  ' % len(soft) + '\n  '.join(soft))
 
     def assert_code(self, res, code, *substrings):
         """A service response or action result has this code; a refusal comes with a message
@@ -301,7 +321,12 @@ class Asserts:
         self.assert_code(run.result, code, *substrings)
 
     def assert_refused(self, planner, goal, code, *substrings, action='plan'):
-        """A goal refused with ABORTED + code, its message naming the field."""
+        """A goal refused with ABORTED + code, its message naming the field (a subtest: a
+        failure is reported and the test goes on)."""
+        with self.soft(refused=code_name(code), names=substrings):
+            return self._assert_refused(planner, goal, code, *substrings, action=action)
+
+    def _assert_refused(self, planner, goal, code, *substrings, action='plan'):
         if action == 'plan':
             run = planner.run_plan(goal, timeout=30.0)
         else:
@@ -396,6 +421,37 @@ class walled_off:
         return self
 
     def __exit__(self, *exc):
+        # Whatever goals a failed test left running or queued: cancel them all (an empty goal
+        # id cancels every goal of the server), so that they do not hold up the next test.
+        self.planner.plan_client.cancel_all_goals()
+        time.sleep(0.3)
         for name, _, _ in WALLS:
             self.planner.remove_obstacle(name=name)
         return False
+
+
+def pose_key(p, places=6):
+    q = [p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w]
+    # q and -q are the same rotation.
+    lead = next((v for v in reversed(q) if abs(v) > 1e-9), 1.0)
+    if lead < 0:
+        q = [-v for v in q]
+    return tuple(round(v, places) + 0.0 for v in
+                 [p.position.x, p.position.y, p.position.z] + q)
+
+
+def scene_key(scene, places=6):
+    """A GetScene response as a comparable value (floats rounded, quaternion signs made equal)."""
+    def floats(xs):
+        return tuple(round(v, places) + 0.0 for v in xs)
+    return (
+        scene.name,
+        tuple((r.name, r.model, pose_key(r.base, places), tuple(r.joint_names),
+               floats(r.lower_limits), floats(r.upper_limits)) for r in scene.robots),
+        tuple(sorted((o.name, o.shape.type, floats(o.shape.dimensions), pose_key(o.pose, places))
+                     for o in scene.obstacles)),
+        tuple(sorted((a.name, a.robot, a.link, a.shape.type, floats(a.shape.dimensions),
+                      pose_key(a.pose, places), tuple(sorted(a.allowed_contacts)))
+                     for a in scene.attachments)),
+        tuple(sorted(scene.pose_names)),
+    )

@@ -71,7 +71,7 @@ class PlanActionTest(Asserts, unittest.TestCase):
     def test_plan_each_scene(self):
         for scene in SCENES:
             start, goal = PROBLEMS[scene]
-            with self.subTest(scene=scene):
+            with self.soft(scene=scene):
                 t0 = time.monotonic()
                 run = self.plan_ok(scene, start, goal, time_budget=20.0)
                 r = run.result
@@ -105,7 +105,7 @@ class PlanActionTest(Asserts, unittest.TestCase):
     def test_plan_cbs(self):
         for scene, start, goal in (('panda_two', 'ready', 'twist_left'),
                                    ('panda_four', 'ready', 'front')):
-            with self.subTest(scene=scene):
+            with self.soft(scene=scene):
                 run = self.plan_ok(scene, start, goal, planner='cbs', time_budget=60.0)
                 print('[plan_action] %s cbs: makespan %.1f s, planning %.3f s, %d CT expansions'
                       % (scene, run.result.makespan, run.result.planning_time,
@@ -169,7 +169,7 @@ class PlanActionTest(Asserts, unittest.TestCase):
         self.assertLess(r.makespan, r.makespan_before,
                         'a 16 s twist_left plan should be shortened in 1 s')
         for method in ('composite', 'prioritized', 'path', 'rr'):
-            with self.subTest(method=method):
+            with self.soft(method=method):
                 self.shortcut_ok(p, traj, a, b, time_budget=0.3, method=method)
 
     def test_shortcut_any_joint_order(self):
@@ -283,19 +283,21 @@ class PlanActionTest(Asserts, unittest.TestCase):
 
     def test_error_start_in_collision(self):
         for scene, (bad, free) in IN_COLLISION.items():
-            with self.subTest(scene=scene):
+            with self.soft(scene=scene):
                 p = self.planners[scene]
                 run = self.assert_refused(p, plan_goal(bad, free),
                                           ErrorCodes.START_STATE_IN_COLLISION, 'start')
-                self.assert_names_contact(p, self.poses[scene][bad], run.result.message)
+                if run:
+                    self.assert_names_contact(p, self.poses[scene][bad], run.result.message)
 
     def test_error_goal_in_collision(self):
         for scene, (bad, free) in IN_COLLISION.items():
-            with self.subTest(scene=scene):
+            with self.soft(scene=scene):
                 p = self.planners[scene]
                 run = self.assert_refused(p, plan_goal(free, bad),
                                           ErrorCodes.GOAL_IN_COLLISION, 'goal')
-                self.assert_names_contact(p, self.poses[scene][bad], run.result.message)
+                if run:
+                    self.assert_names_contact(p, self.poses[scene][bad], run.result.message)
 
     def test_error_invalid_robot_or_joint(self):
         p = self.planners['panda_two']
@@ -315,10 +317,10 @@ class PlanActionTest(Asserts, unittest.TestCase):
         code = ErrorCodes.INVALID_REQUEST
         self.assert_refused(p, plan_goal('ready', 'twist_left', planner='prm'), code, 'planner')
         for bad in (-1.0, math.nan, math.inf, 1e6, 301.0):
-            with self.subTest(time_budget=bad):
+            with self.soft(time_budget=bad):
                 self.assert_refused(p, plan_goal('ready', 'twist_left', time_budget=bad), code,
                                     'time_budget')
-            with self.subTest(shortcut_time=bad):
+            with self.soft(shortcut_time=bad):
                 self.assert_refused(p, plan_goal('ready', 'twist_left', shortcut_time=bad), code,
                                     'shortcut_time')
 
@@ -332,14 +334,15 @@ class PlanActionTest(Asserts, unittest.TestCase):
         self.assert_refused(p, ShortcutGoal(trajectory=traj, method='magic'), code, 'method',
                             action='shortcut')
         for bad in (-1.0, math.nan, 1e6):
-            with self.subTest(time_budget=bad):
+            with self.soft(time_budget=bad):
                 self.assert_refused(p, ShortcutGoal(trajectory=traj, time_budget=bad), code,
                                     'time_budget', action='shortcut')
         # Timing off the 0.1 s grid.
         off = copy.deepcopy(traj)
         off.points[1].time_from_start = Duration.from_sec(0.15)
         run = self.assert_refused(p, ShortcutGoal(trajectory=off), code, action='shortcut')
-        self.assert_names_any(run.result.message, ['time_from_start', 'trajectory'])
+        if run:
+            self.assert_names_any(run.result.message, ['time_from_start', 'trajectory'])
 
     def test_error_invalid_shortcut_trajectory(self):
         scene = 'panda_two'
@@ -353,14 +356,16 @@ class PlanActionTest(Asserts, unittest.TestCase):
         bad.points[2].positions = list(bad.points[2].positions)[:-1]
         run = self.assert_refused(p, ShortcutGoal(trajectory=bad), ErrorCodes.INVALID_ROBOT_STATE,
                                   action='shortcut')
-        self.assert_names_any(run.result.message, ['trajectory', 'points'])
+        if run:
+            self.assert_names_any(run.result.message, ['trajectory', 'points'])
         bad = copy.deepcopy(traj)
         q = list(bad.points[2].positions)
         q[4] = math.nan
         bad.points[2].positions = q
         run = self.assert_refused(p, ShortcutGoal(trajectory=bad), ErrorCodes.INVALID_ROBOT_STATE,
                                   action='shortcut')
-        self.assert_names_any(run.result.message, ['trajectory', 'points'])
+        if run:
+            self.assert_names_any(run.result.message, ['trajectory', 'points'])
 
     def test_error_invalid_robot_state(self):
         p = self.planners['panda_two']

@@ -37,7 +37,7 @@ class Cbs final : public Planner {
   explicit Cbs(Options options) : options_(std::move(options)) {}
   const char* name() const override { return "cbs"; }
   PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
-                  const std::atomic<bool>* stop = nullptr) override;
+                   const std::atomic<bool>* stop = nullptr) override;
 
  private:
   Options options_;

@@ -14,7 +14,14 @@
 
 namespace armada {
 
-enum class PlanStatus { kSuccess, kTimedOut, kInvalidStart, kInvalidGoal, kInvalidRequest, kFailed };
+enum class PlanStatus {
+  kSuccess,
+  kTimedOut,
+  kInvalidStart,
+  kInvalidGoal,
+  kInvalidRequest,
+  kFailed
+};
 const char* plan_status_name(PlanStatus s);  // "success", "timed_out", "invalid_start", ...
 
 struct PlanStats {
@@ -30,14 +37,13 @@ struct PlanRequest {
   std::vector<double> start, goal;  // composite configurations, scene order
   double time_budget = 10.0;        // seconds of planning
   std::uint64_t seed = 1;
-  double dt = 0.1;                  // trajectory sampling
-  double max_velocity = 1.0;        // rad/s (m/s for prismatic joints), every joint
+  double dt = 0.1;            // trajectory sampling
+  double max_velocity = 1.0;  // rad/s (m/s for prismatic joints), every joint
   // Called from the planning thread about every progress_interval seconds with the seconds
   // spent planning and the statistics so far (the ROS actions turn it into feedback).
   std::function<void(double elapsed, const PlanStats& stats)> progress;
   double progress_interval = 0.1;
 };
-
 
 struct PlanOutcome {
   PlanStatus status = PlanStatus::kFailed;
@@ -69,7 +75,7 @@ class Planner {
   virtual const char* name() const = 0;
   // `stop`, when given, is polled often: setting it ends planning with kTimedOut.
   virtual PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
-                          const std::atomic<bool>* stop = nullptr) = 0;
+                           const std::atomic<bool>* stop = nullptr) = 0;
 };
 
 // Checks a request before planning: sizes, finite values, limits, start and goal collision-free.

@@ -14,8 +14,10 @@
 // filters, the checker's type and resolution, the options) and stores it under one file per
 // scene and robot; a file with another key, a bad checksum or a broken layout is ignored and
 // rebuilt (and overwritten).
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -46,10 +48,16 @@ struct Roadmap {
   std::size_t edge_count() const;  // undirected edges
 };
 
+// Thrown when a build is stopped through its stop flag; nothing is cached then.
+struct RoadmapInterrupted : std::exception {
+  const char* what() const noexcept override { return "roadmap build stopped"; }
+};
+
 // Builds a roadmap from scratch. Throws armada::Error (source "roadmap") on a bad robot index or
 // options. If fewer than `samples` valid vertices turn up within 100 * samples draws, the roadmap
-// is smaller.
-Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions& options);
+// is smaller. `stop`, when given, is polled between checks (RoadmapInterrupted).
+Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions& options,
+                      const std::atomic<bool>* stop = nullptr);
 
 // Adds q (a configuration of the roadmap's robot, e.g. a start or goal) as a vertex connected to
 // its up to max_neighbors nearest vertices within the radius whose edge is motion-valid (nearest
@@ -79,6 +87,7 @@ bool load_roadmap(const std::string& path, const std::string& key, Roadmap& out,
 // stale file). `cache_dir` empty means default_roadmap_cache_dir(). If the directory cannot be
 // created or written, the roadmap is built anyway and cache_message says nothing was cached.
 Roadmap load_or_build(CollisionChecker& checker, int robot, const RoadmapOptions& options,
-                      const std::string& cache_dir = "", bool* from_cache = nullptr);
+                      const std::string& cache_dir = "", bool* from_cache = nullptr,
+                      const std::atomic<bool>* stop = nullptr);
 
 }  // namespace armada

@@ -15,7 +15,7 @@ class RrtConnect final : public Planner {
   explicit RrtConnect(Options options) : options_(options) {}
   const char* name() const override { return "rrt"; }
   PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
-                  const std::atomic<bool>* stop = nullptr) override;
+                   const std::atomic<bool>* stop = nullptr) override;
 
  private:
   Options options_;
