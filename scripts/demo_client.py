@@ -6,7 +6,7 @@ Waits for the planner node, reads its scene (~get_scene) for the named poses, se
 
     scene: panda_four
     start -> goal: ready -> up
-    planning time: 0.012 s
+    planning time: 0.214 ms
     makespan before shortcutting: 3.40 s
     makespan after shortcutting: 2.10 s
     shortcut time: 1.000 s
@@ -59,6 +59,11 @@ def out(line):
 
 def code_name(val):
     return "%s (%d)" % (CODE_NAMES.get(val, "UNKNOWN_CODE"), val)
+
+
+def secs(t):
+    """Seconds for people: milliseconds below 10 ms (a straight-line plan takes microseconds)."""
+    return "%.3f ms" % (t * 1e3) if 0 < t < 0.01 else "%.3f s" % t
 
 
 def param(name, default):
@@ -197,10 +202,10 @@ class Demo:
         out("scene: %s" % scene.name)
         start, goal, result = self.choose_and_plan(scene.pose_names)
         out("start -> goal: %s -> %s" % (start, goal))
-        out("planning time: %.3f s" % result.planning_time)
+        out("planning time: %s" % secs(result.planning_time))
         out("makespan before shortcutting: %.2f s" % result.makespan_before_shortcut)
         out("makespan after shortcutting: %.2f s" % result.makespan)
-        out("shortcut time: %.3f s" % result.shortcut_time)
+        out("shortcut time: %s" % secs(result.shortcut_time))
         if not result.trajectory.points:
             raise DemoError("%s/plan succeeded with an empty trajectory" % self.ns)
         self.planned = True
