@@ -106,6 +106,9 @@ std::vector<double> MotionActions::end_state(const std::string& pose,
                                              const std::string& field, int collision_code) {
   const armada::Scene& scene = checker_.scene();
   std::vector<double> q;
+  if (!pose.empty() && (!state.position.empty() || !state.name.empty()))
+    throw RequestError(Codes::INVALID_REQUEST, "goal", field,
+                       "give " + field + "_pose or " + field + ", not both");
   if (!pose.empty()) {
     for (const auto& p : poses_)
       if (p.name == pose) q = p.config;

@@ -134,6 +134,11 @@ armada::Attachment to_attachment(const armada::AttachedObject& msg, const armada
                        "robot '" + msg.robot + "' has no link '" + msg.link + "'");
   a.shape = to_shape(msg.shape, source, "object.shape");
   a.pose = to_pose(msg.pose, source, "object.pose");
+  for (std::size_t i = 0; i < msg.allowed_contacts.size(); ++i)
+    if (scene.robots()[a.robot].model->link_index(msg.allowed_contacts[i]) < 0)
+      throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, source,
+                         "object.allowed_contacts[" + std::to_string(i) + "]",
+                         "robot '" + msg.robot + "' has no link '" + msg.allowed_contacts[i] + "'");
   a.allowed_contacts = msg.allowed_contacts;
   return a;
 }

@@ -24,7 +24,7 @@ armada::Shape to_shape(const shape_msgs::SolidPrimitive& msg, const std::string&
 shape_msgs::SolidPrimitive to_msg(const armada::Shape& shape);
 
 armada::Obstacle to_obstacle(const armada::CollisionObject& msg, const std::string& source);
-// The robot name is resolved against the scene: an unknown one is INVALID_ROBOT_OR_JOINT.
+// Robot and link names are resolved against the scene: unknown ones are INVALID_ROBOT_OR_JOINT.
 armada::Attachment to_attachment(const armada::AttachedObject& msg, const armada::Scene& scene,
                                  const std::string& source);
 

@@ -1,5 +1,6 @@
 #include "scene_services.hpp"
 
+#include "armada/collision/simd_checker.hpp"
 #include "request_error.hpp"
 #include "scene_conversions.hpp"
 
@@ -7,6 +8,7 @@ namespace armada_ros {
 namespace {
 
 using Codes = armada::ErrorCodes;
+constexpr std::size_t kMaxCoverSpheres = 4096;
 
 int require_robot(const armada::Scene& s, const std::string& name, const std::string& field) {
   const int r = s.robot_index(name);
@@ -125,6 +127,14 @@ bool SceneServices::attach_object(armada::AttachObject::Request& req,
   return apply("attach_object", res, [&](armada::Scene& s) {
     const armada::Attachment a = to_attachment(req.object, s, "");
     require_new_name(s, a.name, "object.name");
+    // The checker stands in a sphere cover for an attached object; one of millions of spheres
+    // (a 10 m plate) would take seconds per check and hundreds of MB.
+    const std::size_t spheres = armada::SimdChecker::cover_shape(a.shape).spheres.size();
+    if (spheres > kMaxCoverSpheres)
+      throw RequestError(Codes::INVALID_REQUEST, "", "object.shape",
+                         "too large for an attached object (its sphere cover would need " +
+                             std::to_string(spheres) + " spheres, at most " +
+                             std::to_string(kMaxCoverSpheres) + ")");
     s.attach(a);
     return "attached '" + a.name + "' to " + req.object.robot + "/" + a.link;
   });

@@ -55,7 +55,7 @@ armada::Trajectory to_trajectory(const trajectory_msgs::JointTrajectory& msg,
     const auto& p = msg.points[k];
     const std::string field = "trajectory.points[" + std::to_string(k) + "]";
     if (p.positions.size() != dof)
-      throw RequestError(Codes::INVALID_REQUEST, source, field + ".positions",
+      throw RequestError(Codes::INVALID_ROBOT_STATE, source, field + ".positions",
                          "expected " + std::to_string(dof) + " positions, got " +
                              std::to_string(p.positions.size()));
     const double expected = static_cast<double>(k) * t.dt;
@@ -70,6 +70,11 @@ armada::Trajectory to_trajectory(const trajectory_msgs::JointTrajectory& msg,
         throw RequestError(Codes::INVALID_ROBOT_STATE, source,
                            field + ".positions[" + std::to_string(i) + "]", "not finite");
       q[column[i]] = p.positions[i];
+    }
+    try {
+      scene.check_config(q.data(), static_cast<int>(dof), field);
+    } catch (const armada::Error& e) {
+      throw RequestError(Codes::INVALID_ROBOT_STATE, source, "", e.what());
     }
     t.points.push_back(std::move(q));
   }

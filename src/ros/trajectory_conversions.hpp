@@ -13,8 +13,9 @@ trajectory_msgs::JointTrajectory to_msg(const armada::Trajectory& trajectory,
                                         const armada::Scene& scene);
 
 // Every joint of the scene named once ("robot/joint", any order; unknown names are
-// INVALID_ROBOT_OR_JOINT), one position per joint in every point, finite, on a uniform time grid
-// from 0; otherwise RequestError (INVALID_REQUEST) naming the field.
+// INVALID_ROBOT_OR_JOINT), points on a uniform time grid from 0 (else INVALID_REQUEST), each
+// with one finite position per joint within its limits (else INVALID_ROBOT_STATE); the
+// RequestError names the field.
 armada::Trajectory to_trajectory(const trajectory_msgs::JointTrajectory& msg,
                                  const armada::Scene& scene, const std::string& source);
 

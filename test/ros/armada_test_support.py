@@ -8,6 +8,7 @@ import time
 import xmlrpc.client
 
 import actionlib
+from actionlib.action_client import CommState
 import rosgraph
 import rosnode
 import rospkg
@@ -20,8 +21,7 @@ from shape_msgs.msg import SolidPrimitive
 from visualization_msgs.msg import Marker
 
 from armada.msg import CollisionObject as Obstacle
-from armada.msg import (ErrorCodes, PlanAction, PlanGoal, ShortcutAction,
-                        ShortcutGoal)
+from armada.msg import ErrorCodes, PlanAction, PlanGoal, ShortcutAction
 from armada.srv import (AddObstacle, AllowContacts, AttachObject, CheckState,
                         CheckStateRequest, DetachObject, GetScene, GetStateMarkers,
                         MoveObstacle, RemoveObstacle, SetBase, SetCollisionPair)
@@ -100,7 +100,12 @@ def plan_goal(start, goal, planner='rrt', time_budget=10.0, seed=1, shortcut_tim
 
 
 class Run:
-    """One goal sent through a SimpleActionClient, with its feedback and timing."""
+    """One goal sent through an actionlib.ActionClient, with its feedback and timing.
+
+    Not SimpleActionClient: it drops the transitions that arrive before send_goal has stored the
+    new goal handle ("Got a transition callback on a goal handle that we're not tracking"), and
+    this node answers fast enough for that to lose a goal's activation or even its result. Here
+    the callbacks are bound to this one goal, so nothing is dropped."""
 
     def __init__(self, client, goal):
         self.client = client
@@ -111,25 +116,30 @@ class Run:
         self.t_done = None
         self.state = None
         self.result = None
-        client.send_goal(goal, done_cb=self._done, active_cb=self._active,
-                         feedback_cb=self._feedback)
+        self.comm_state = None
+        self.gh = client.send_goal(goal, transition_cb=self._transition,
+                                   feedback_cb=self._feedback)
 
-    def _active(self):
-        self.t_active = time.monotonic()
+    def _transition(self, gh):
+        cs = gh.get_comm_state()
+        self.comm_state = cs
+        if cs == CommState.ACTIVE and self.t_active is None:
+            self.t_active = time.monotonic()
+        elif cs == CommState.DONE and not self.done.is_set():
+            self.t_done = time.monotonic()
+            self.state = gh.get_goal_status()
+            self.result = gh.get_result()
+            self.done.set()
 
-    def _feedback(self, fb):
+    def _feedback(self, gh, fb):
         self.feedback.append((time.monotonic(), fb))
 
-    def _done(self, state, result):
-        self.t_done = time.monotonic()
-        self.state = state
-        self.result = result
-        self.done.set()
+    def cancel(self):
+        self.gh.cancel()
 
     def wait(self, timeout):
         if not self.done.wait(timeout):
-            raise AssertionError('no result within %.1f s (client state %s)'
-                                 % (timeout, state_name(self.client.get_state())))
+            raise AssertionError('no result within %.1f s (%s)' % (timeout, self.describe()))
         return self
 
     def wait_running(self, timeout):
@@ -143,7 +153,11 @@ class Run:
 
     def describe(self):
         if self.result is None:
-            return 'state %s, no result' % state_name(self.state)
+            return ('no result after %.1f s (goal status %s, comm state %s, %s, %d feedback '
+                    'messages)' % (time.monotonic() - self.t_sent, state_name(self.state), CommState.to_string(self.comm_state)
+                if self.comm_state is not None else 'none',
+                'active after %.3f s' % (self.t_active - self.t_sent) if self.t_active
+                else 'never active', len(self.feedback)))
         return 'state %s, %s: %s' % (state_name(self.state),
                                     code_name(self.result.error_code.val), self.result.message)
 
@@ -161,13 +175,13 @@ class Planner:
         self.refresh()
 
     def new_plan_client(self, timeout=30.0):
-        c = actionlib.SimpleActionClient(self.node + '/plan', PlanAction)
+        c = actionlib.ActionClient(self.node + '/plan', PlanAction)
         if not c.wait_for_server(rospy.Duration(timeout)):
             raise AssertionError('no action server %s/plan' % self.node)
         return c
 
     def new_shortcut_client(self, timeout=30.0):
-        c = actionlib.SimpleActionClient(self.node + '/shortcut', ShortcutAction)
+        c = actionlib.ActionClient(self.node + '/shortcut', ShortcutAction)
         if not c.wait_for_server(rospy.Duration(timeout)):
             raise AssertionError('no action server %s/shortcut' % self.node)
         return c
@@ -331,7 +345,14 @@ class Asserts:
             run = planner.run_plan(goal, timeout=30.0)
         else:
             run = planner.run_shortcut(goal, timeout=30.0)
-        self.assert_run(run, GoalStatus.ABORTED, code, *substrings)
+        self.assert_run(run, GoalStatus.ABORTED, code)
+        # The field must be named in the message proper, not just in a "goal: " prefix for the
+        # action goal as a whole (else 'goal' would always be found).
+        body = run.result.message
+        if body.startswith('goal: '):
+            body = body[len('goal: '):]
+        for s in substrings:
+            self.assertIn(s, body, 'message %r should name %r' % (run.result.message, s))
         self.assertEqual(len(run.result.trajectory.points), 0, 'a refused goal has no trajectory')
         return run
 
@@ -420,13 +441,19 @@ class walled_off:
         self.test.assertTrue(self.planner.is_free(SINGLE_GOAL), 'goal collides with the walls')
         return self
 
+    def remove(self):
+        for name, _, _ in WALLS:
+            self.test.assert_code(self.planner.remove_obstacle(name=name), ErrorCodes.SUCCESS)
+        self.removed = True
+
     def __exit__(self, *exc):
         # Whatever goals a failed test left running or queued: cancel them all (an empty goal
         # id cancels every goal of the server), so that they do not hold up the next test.
         self.planner.plan_client.cancel_all_goals()
         time.sleep(0.3)
-        for name, _, _ in WALLS:
-            self.planner.remove_obstacle(name=name)
+        if not getattr(self, 'removed', False):
+            for name, _, _ in WALLS:
+                self.planner.remove_obstacle(name=name)
         return False
 
 

@@ -6,6 +6,7 @@ error code."""
 import copy
 import math
 import random
+import threading
 import time
 import unittest
 
@@ -17,8 +18,8 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from armada.msg import ErrorCodes, ShortcutGoal
-from armada_test_support import (DT, SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run,
-                                 load_poses, plan_goal, positional, walled_off)
+from armada_test_support import (SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run,
+                                 interpolate, load_poses, plan_goal, positional, walled_off)
 
 PKG = 'armada'
 SCENES = ['panda_two', 'panda_two_rod', 'panda_four', 'panda_four_bins', 'panda_single']
@@ -27,7 +28,7 @@ PROBLEMS = {
     'panda_two': ('ready', 'twist_left'),
     'panda_two_rod': ('ready_pose', 'left_up'),
     'panda_four': ('ready', 'front'),
-    'panda_four_bins': ('ready_pose', 'four_bins_2'),
+    'panda_four_bins': ('ready_pose', 'purple_yellow_1'),
     'panda_single': (SINGLE_START, SINGLE_GOAL),
 }
 # Named poses in collision, and a free one to pair them with.
@@ -103,8 +104,8 @@ class PlanActionTest(Asserts, unittest.TestCase):
         self.assert_trajectory(p, run.result.trajectory, a, b)
 
     def test_plan_cbs(self):
-        for scene, start, goal in (('panda_two', 'ready', 'twist_left'),
-                                   ('panda_four', 'ready', 'front')):
+        for scene in SCENES:
+            start, goal = PROBLEMS[scene]
             with self.soft(scene=scene):
                 run = self.plan_ok(scene, start, goal, planner='cbs', time_budget=60.0)
                 print('[plan_action] %s cbs: makespan %.1f s, planning %.3f s, %d CT expansions'
@@ -190,14 +191,28 @@ class PlanActionTest(Asserts, unittest.TestCase):
         scene = 'panda_two'
         p = self.planners[scene]
         c1, c2 = p.new_plan_client(), p.new_plan_client()
-        # At the same time: both succeed, nobody is preempted.
-        r1 = Run(c1, plan_goal('ready', 'twist_left', shortcut_time=0.5))
-        r2 = Run(c2, plan_goal('ready', 'mirror_down', shortcut_time=0.5))
-        for run, goal in ((r1, 'twist_left'), (r2, 'mirror_down')):
+        # At the same time (two threads released together): both succeed, nobody is
+        # preempted.
+        runs = {}
+        barrier = threading.Barrier(2)
+
+        def send(key, client, goal):
+            barrier.wait()
+            runs[key] = Run(client, goal)
+        threads = [threading.Thread(target=send, args=(
+                       'twist_left', c1, plan_goal('ready', 'twist_left', shortcut_time=0.5))),
+                   threading.Thread(target=send, args=(
+                       'mirror_down', c2, plan_goal('ready', 'mirror_down', shortcut_time=0.5)))]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join(10.0)
+        for goal, run in runs.items():
             run.wait(60.0)
             self.assert_run(run, OK, ErrorCodes.SUCCESS)
             self.assert_trajectory(p, run.result.trajectory, self.poses[scene]['ready'],
                                    self.poses[scene][goal])
+        self.assertEqual(len(runs), 2)
         # One after the other: first in, first out. The second client's short goal waits for
         # the first one's, so it ends after it.
         r1 = Run(c1, plan_goal('ready', 'twist_left', shortcut_time=1.0))
@@ -252,7 +267,7 @@ class PlanActionTest(Asserts, unittest.TestCase):
             run = Run(p.plan_client, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
             self.assertTrue(run.wait_running(10.0), 'no feedback from a running goal')
             t = time.monotonic()
-            p.plan_client.cancel_goal()
+            run.cancel()
             run.wait(5.0)
             print('[plan_action] cancel of a running goal answered in %.3f s'
                   % (run.t_done - t))
@@ -268,7 +283,7 @@ class PlanActionTest(Asserts, unittest.TestCase):
                              + queued.describe())
             self.assertEqual(queued.feedback, [], 'a second goal runs beside the first')
             t = time.monotonic()
-            c2.cancel_goal()
+            queued.cancel()
             queued.wait(5.0)
             self.assertIn(queued.state, (GoalStatus.PREEMPTED, GoalStatus.RECALLED),
                           queued.describe())
@@ -277,9 +292,22 @@ class PlanActionTest(Asserts, unittest.TestCase):
             self.assertLess(queued.t_done - t, 0.5)
             self.assertFalse(first.done.is_set(), 'cancelling a queued goal ended the running '
                              'one: ' + first.describe())
-            c1.cancel_goal()
+            first.cancel()
             first.wait(5.0)
             self.assert_run(first, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
+
+    def test_running_goal_keeps_its_scene(self):
+        """Walls removed while a goal plans: that goal still sees them (it times out); the
+        next one does not (it succeeds)."""
+        p = self.planners['panda_single']
+        with walled_off(self, p) as walls:
+            run = Run(p.plan_client, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=1.5))
+            self.assertTrue(run.wait_running(10.0), run.describe())
+            walls.remove()
+            self.assertTrue(p.is_free(interpolate(SINGLE_START, SINGLE_GOAL, 0.5)))
+            run.wait(10.0)
+            self.assert_run(run, ABORTED, ErrorCodes.TIMED_OUT)
+        self.plan_ok('panda_single', SINGLE_START, SINGLE_GOAL, time_budget=10.0)
 
     def test_error_start_in_collision(self):
         for scene, (bad, free) in IN_COLLISION.items():
@@ -303,8 +331,9 @@ class PlanActionTest(Asserts, unittest.TestCase):
         p = self.planners['panda_two']
         ready = self.poses['panda_two']['ready']
         code = ErrorCodes.INVALID_ROBOT_OR_JOINT
-        self.assert_refused(p, plan_goal('ready', 'no_such_pose'), code, 'no_such_pose')
-        self.assert_refused(p, plan_goal('nowhere', 'ready'), code, 'nowhere')
+        self.assert_refused(p, plan_goal('ready', 'no_such_pose'), code, 'goal_pose',
+                            'no_such_pose')
+        self.assert_refused(p, plan_goal('nowhere', 'ready'), code, 'start_pose', 'nowhere')
         for i, bad in ((0, 'nobody/joint1'), (9, 'panda1/panda_joint9'), (3, 'panda_joint4')):
             names = list(p.names)
             names[i] = bad
@@ -366,6 +395,16 @@ class PlanActionTest(Asserts, unittest.TestCase):
                                   action='shortcut')
         if run:
             self.assert_names_any(run.result.message, ['trajectory', 'points'])
+        # panda0's wrist (panda_joint7, limits +-2.9671; 0 all along READY -> twist_left) turned
+        # to 3.0 at every point: the motion between points is unchanged, the limits are broken.
+        bad = copy.deepcopy(traj)
+        k = list(bad.joint_names).index('panda0/panda_joint7')
+        for pt in bad.points:
+            q = list(pt.positions)
+            q[k] = 3.0
+            pt.positions = q
+        self.assert_refused(p, ShortcutGoal(trajectory=bad), ErrorCodes.INVALID_ROBOT_STATE,
+                            'panda0/panda_joint7', action='shortcut')
 
     def test_error_invalid_robot_state(self):
         p = self.planners['panda_two']

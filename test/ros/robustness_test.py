@@ -57,7 +57,7 @@ class RobustnessTest(Asserts, unittest.TestCase):
                 time.sleep(0.3)  # well into planning
                 self.assertFalse(run.done.is_set(), 'the unreachable goal ended: ' + run.describe())
                 t = time.monotonic()
-                p.plan_client.cancel_goal()
+                run.cancel()
                 run.wait(10.0)
                 latencies.append(run.t_done - t)
                 self.assert_run(run, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
@@ -82,7 +82,7 @@ class RobustnessTest(Asserts, unittest.TestCase):
                 self.assert_run(run, GoalStatus.SUCCEEDED, ErrorCodes.SUCCESS)
                 continue
             t = time.monotonic()
-            p.shortcut_client.cancel_goal()
+            run.cancel()
             run.wait(10.0)
             latencies.append(run.t_done - t)
             self.assert_run(run, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
@@ -105,6 +105,7 @@ class RobustnessTest(Asserts, unittest.TestCase):
             queued = []
             for _ in range(MAX_QUEUED):
                 queued.append(ac.send_goal(goal))
+                time.sleep(0.02)  # rospy's goal publisher drops messages beyond a queue of 10
             self.wait_until(lambda: all(h.get_comm_state() != CommState.WAITING_FOR_GOAL_ACK
                                         for h in queued), 10.0, 'queued goals acknowledged')
             time.sleep(0.2)
@@ -134,7 +135,6 @@ class RobustnessTest(Asserts, unittest.TestCase):
                 self.assertIn(h.get_goal_status(), (GoalStatus.PREEMPTED, GoalStatus.RECALLED),
                               self.describe(h))
                 self.assert_code(h.get_result(), ErrorCodes.PREEMPTED)
-        del queued, extra
 
     def wait_until(self, cond, timeout, what):
         deadline = time.monotonic() + timeout
@@ -420,7 +420,12 @@ class Burst:
         run = Run(self.plan_client, plan_goal(READY, FRONT, shortcut_time=0.5,
                                               seed=self.rng.randint(1, 99)))
         time.sleep(self.rng.uniform(0.0, 0.1))
-        self.plan_client.cancel_goal()
+        # Cancel only once the server has acknowledged the goal: rospy's actionlib marks a goal
+        # cancelled before that LOST when a status message that predates it arrives.
+        deadline = time.monotonic() + 5.0
+        while run.comm_state is None and time.monotonic() < deadline:
+            time.sleep(0.002)
+        run.cancel()
         self.count()
         self.count()
         if not run.done.wait(10.0):
