@@ -345,6 +345,10 @@ class PlanActionTest(Asserts, unittest.TestCase):
         p = self.planners['panda_two']
         code = ErrorCodes.INVALID_REQUEST
         self.assert_refused(p, plan_goal('ready', 'twist_left', planner='prm'), code, 'planner')
+        # A start given both as a pose name and as a state is ambiguous.
+        both = plan_goal('ready', 'twist_left')
+        both.start = positional([0.0] * 14)
+        self.assert_refused(p, both, code, 'start_pose')
         for bad in (-1.0, math.nan, math.inf, 1e6, 301.0):
             with self.soft(time_budget=bad):
                 self.assert_refused(p, plan_goal('ready', 'twist_left', time_budget=bad), code,

@@ -453,6 +453,10 @@ class SceneServicesTest(Asserts, unittest.TestCase):
                             UNKNOWN, 'panda_link42')
         self.assert_refusal(lambda: attach(object=attached('a', -0.02)), INVALID_REQUEST,
                             'dimensions')
+        # A 3 m x 3 m plate would need a sphere cover of 90,000 spheres.
+        plate = attached('a', 0.02)
+        plate.shape = SolidPrimitive(type=SolidPrimitive.BOX, dimensions=[3.0, 3.0, 0.01])
+        self.assert_refusal(lambda: attach(object=plate), INVALID_REQUEST, 'too large')
         bad = attached('a', 0.02)
         bad.pose.position.x = math.nan
         self.assert_refusal(lambda: attach(object=bad), INVALID_REQUEST,
