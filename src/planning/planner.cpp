@@ -42,13 +42,13 @@ PlanStatus validate_request(CollisionChecker& checker, const PlanRequest& reques
       message = e.what();
       return end.status;
     }
+    if (checker.valid(end.q.data())) continue;  // contacts() is slower: only to explain
     const auto contacts = checker.contacts(end.q.data(), false);
-    if (!contacts.empty()) {
-      const Contact& c = contacts.front();
-      message = std::string(end.field) + " in collision: " + contact_kind_name(c.kind) + " " +
-                c.first + " " + c.second;
-      return end.status;
-    }
+    message = std::string(end.field) + " in collision";
+    if (!contacts.empty())
+      message += std::string(": ") + contact_kind_name(contacts[0].kind) + " " + contacts[0].first +
+                 " " + contacts[0].second;
+    return end.status;
   }
   return PlanStatus::kSuccess;
 }

@@ -25,32 +25,33 @@ std::vector<std::string> joint_names(const armada::Scene& scene) {
 std::vector<double> to_configuration(const sensor_msgs::JointState& state,
                                      const armada::Scene& scene, const std::string& source,
                                      const std::string& field) {
-  using Kind = StateError::Kind;
+  constexpr int kBadState = armada::ErrorCodes::INVALID_ROBOT_STATE;
+  constexpr int kUnknownName = armada::ErrorCodes::INVALID_ROBOT_OR_JOINT;
   const size_t dof = static_cast<size_t>(scene.dof());
   const std::vector<std::string> names = joint_names(scene);
   const std::string position_field = field + ".position";
 
   auto check_finite = [&](size_t i, const std::string& joint) {
     if (!std::isfinite(state.position[i]))
-      throw StateError(Kind::kBadState, source,
-                       position_field + "[" + std::to_string(i) + "] (" + joint + ")",
-                       "not a finite number");
+      throw RequestError(kBadState, source,
+                         position_field + "[" + std::to_string(i) + "] (" + joint + ")",
+                         "not a finite number");
   };
 
   if (state.name.empty()) {
     if (state.position.size() != dof)
-      throw StateError(Kind::kBadState, source, position_field,
-                       "expected " + std::to_string(dof) +
-                           " positions in scene order (or every joint named robot/joint), got " +
-                           std::to_string(state.position.size()));
+      throw RequestError(kBadState, source, position_field,
+                         "expected " + std::to_string(dof) +
+                             " positions in scene order (or every joint named robot/joint), got " +
+                             std::to_string(state.position.size()));
     for (size_t i = 0; i < dof; ++i) check_finite(i, names[i]);
     return std::vector<double>(state.position.begin(), state.position.end());
   }
 
   if (state.position.size() != state.name.size())
-    throw StateError(Kind::kBadState, source, position_field,
-                     std::to_string(state.name.size()) + " names but " +
-                         std::to_string(state.position.size()) + " positions");
+    throw RequestError(kBadState, source, position_field,
+                       std::to_string(state.name.size()) + " names but " +
+                           std::to_string(state.position.size()) + " positions");
 
   std::unordered_map<std::string, size_t> index;
   for (size_t i = 0; i < dof; ++i) index.emplace(names[i], i);
@@ -62,30 +63,42 @@ std::vector<double> to_configuration(const sensor_msgs::JointState& state,
     const std::string name_field = field + ".name[" + std::to_string(i) + "]";
     const auto slash = name.find('/');
     if (slash == std::string::npos)
-      throw StateError(
-          Kind::kUnknownName, source, name_field,
+      throw RequestError(
+          kUnknownName, source, name_field,
           "'" + name + "' is not of the form robot/joint (robots: " + robot_list(scene) + ")");
     const std::string robot = name.substr(0, slash);
     if (scene.robot_index(robot) < 0)
-      throw StateError(
-          Kind::kUnknownName, source, name_field,
+      throw RequestError(
+          kUnknownName, source, name_field,
           "'" + name + "': unknown robot '" + robot + "' (robots: " + robot_list(scene) + ")");
     const auto it = index.find(name);
     if (it == index.end())
-      throw StateError(Kind::kUnknownName, source, name_field,
-                       "'" + name + "': robot '" + robot + "' has no movable joint '" +
-                           name.substr(slash + 1) + "'");
+      throw RequestError(kUnknownName, source, name_field,
+                         "'" + name + "': robot '" + robot + "' has no movable joint '" +
+                             name.substr(slash + 1) + "'");
     if (seen[it->second])
-      throw StateError(Kind::kBadState, source, name_field, "duplicate joint '" + name + "'");
+      throw RequestError(kBadState, source, name_field, "duplicate joint '" + name + "'");
     seen[it->second] = 1;
     check_finite(i, name);
     q[it->second] = state.position[i];
   }
   for (size_t k = 0; k < dof; ++k)
     if (!seen[k])
-      throw StateError(Kind::kBadState, source, field + ".name",
-                       "missing joint '" + names[k] + "' (named states must list all " +
-                           std::to_string(dof) + " joints)");
+      throw RequestError(kBadState, source, field + ".name",
+                         "missing joint '" + names[k] + "' (named states must list all " +
+                             std::to_string(dof) + " joints)");
+  return q;
+}
+
+std::vector<double> to_checked_configuration(const sensor_msgs::JointState& state,
+                                             const armada::Scene& scene, const std::string& source,
+                                             const std::string& field) {
+  std::vector<double> q = to_configuration(state, scene, source, field);
+  try {
+    scene.check_config(q.data(), static_cast<int>(q.size()), source);
+  } catch (const armada::Error& e) {
+    throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, e.source(), e.field(), e.detail());
+  }
   return q;
 }
 

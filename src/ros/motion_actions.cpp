@@ -24,24 +24,13 @@ void finish(GoalHandle& gh, Result& result, int code, const std::string& message
     gh.setAborted(result, message);
 }
 
-// The code and message of whatever a request handler threw.
+// Inside a catch block: answers the goal with the code of whatever its handler threw.
 template <class GoalHandle, class Result>
 void finish_with_current_exception(GoalHandle& gh, Result& result) {
-  try {
-    throw;
-  } catch (const RequestError& e) {
-    finish(gh, result, e.code(), e.what());
-  } catch (const StateError& e) {
-    finish(gh, result,
-           e.kind() == StateError::Kind::kUnknownName ? Codes::INVALID_ROBOT_OR_JOINT
-                                                      : Codes::INVALID_ROBOT_STATE,
-           e.what());
-  } catch (const armada::Error& e) {
-    finish(gh, result, Codes::INVALID_REQUEST, e.what());
-  } catch (const std::exception& e) {
-    ROS_ERROR_STREAM("armada_planner: internal error: " << e.what());
-    finish(gh, result, Codes::FAILURE, std::string("internal error: ") + e.what());
-  }
+  std::string message;
+  const int code = current_error(Codes::INVALID_REQUEST, message);
+  if (code == Codes::FAILURE) ROS_ERROR_STREAM("armada_planner: " << message);
+  finish(gh, result, code, message);
 }
 
 }  // namespace
@@ -119,13 +108,13 @@ std::vector<double> MotionActions::end_state(const std::string& pose,
           Codes::INVALID_ROBOT_OR_JOINT, "goal", field + "_pose",
           "no named pose '" + pose + "' (" + (names.empty() ? "no pose file loaded" : names) + ")");
     }
+    try {
+      scene.check_config(q.data(), static_cast<int>(q.size()), field + "_pose");
+    } catch (const armada::Error& e) {  // a pose file that does not fit this scene's limits
+      throw RequestError(Codes::INVALID_ROBOT_STATE, "goal", "", e.what());
+    }
   } else {
-    q = to_configuration(state, scene, "goal", field);
-  }
-  try {
-    scene.check_config(q.data(), static_cast<int>(q.size()), field);
-  } catch (const armada::Error& e) {
-    throw RequestError(Codes::INVALID_ROBOT_STATE, "goal", "", e.what());
+    q = to_checked_configuration(state, scene, "goal", field);
   }
   const auto contacts = checker_.contacts(q.data(), false);
   if (!contacts.empty())

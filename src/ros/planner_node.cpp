@@ -121,28 +121,18 @@ class PlannerNode {
 
   bool on_state_markers(armada::GetStateMarkers::Request& req,
                         armada::GetStateMarkers::Response& res) {
-    using Codes = armada::ErrorCodes;
     try {
       std::lock_guard<std::mutex> lock(checker_mutex_);
       shared_.sync(checker_, seen_revision_);
       const armada::Scene& scene = checker_.scene();
-      const std::vector<double> q = to_configuration(req.state, scene, "get_state_markers");
-      scene.check_config(q.data(), static_cast<int>(q.size()), "get_state_markers");
+      const auto q = to_checked_configuration(req.state, scene, "get_state_markers");
       res.markers = state_markers(scene, q, req.ns.empty() ? "" : req.ns + "/");
-      res.error_code.val = Codes::SUCCESS;
-    } catch (const StateError& e) {
-      res.error_code.val = e.kind() == StateError::Kind::kUnknownName
-                               ? Codes::INVALID_ROBOT_OR_JOINT
-                               : Codes::INVALID_ROBOT_STATE;
-      res.message = e.what();
-    } catch (const armada::Error& e) {
-      res.error_code.val = Codes::INVALID_ROBOT_STATE;
-      res.message = e.what();
-    } catch (const std::exception& e) {
-      res.error_code.val = Codes::FAILURE;
-      res.message = std::string("get_state_markers: internal error: ") + e.what();
+      res.error_code.val = armada::ErrorCodes::SUCCESS;
+    } catch (...) {
+      res.error_code.val = current_error(armada::ErrorCodes::INVALID_ROBOT_STATE, res.message);
+      res.markers.markers.clear();
     }
-    return true;
+    return true;  // the answer is in error_code; a false return would hide the message
   }
 
   bool on_check_state(armada::CheckState::Request& req, armada::CheckState::Response& res) {
@@ -152,9 +142,7 @@ class PlannerNode {
     try {
       std::lock_guard<std::mutex> lock(checker_mutex_);
       shared_.sync(checker_, seen_revision_);
-      const armada::Scene& scene = checker_.scene();
-      const std::vector<double> q = to_configuration(req.state, scene, "check_state");
-      scene.check_config(q.data(), static_cast<int>(q.size()), "check_state");
+      const auto q = to_checked_configuration(req.state, checker_.scene(), "check_state");
       // Validity from the contact search itself, so the answer and its contacts always agree.
       res.contacts = to_msg(checker_.contacts(q.data(), req.all_contacts));
       res.valid = res.contacts.empty();
@@ -162,24 +150,8 @@ class PlannerNode {
       res.message = res.valid ? "collision-free"
                               : "in collision (" + std::to_string(res.contacts.size()) +
                                     (req.all_contacts ? " contacts)" : " contact shown)");
-    } catch (const StateError& e) {
-      res.error_code.val = e.kind() == StateError::Kind::kUnknownName
-                               ? Codes::INVALID_ROBOT_OR_JOINT
-                               : Codes::INVALID_ROBOT_STATE;
-      res.message = e.what();
-    } catch (const armada::Error& e) {  // Scene::check_config: length, NaN, limits
-      res.error_code.val = Codes::INVALID_ROBOT_STATE;
-      res.message = e.what();
-    } catch (const std::exception& e) {
-      res.error_code.val = Codes::FAILURE;
-      res.message = std::string("check_state: internal error: ") + e.what();
-      ROS_ERROR_STREAM("armada_planner: " << res.message);
     } catch (...) {
-      res.error_code.val = Codes::FAILURE;
-      res.message = "check_state: internal error";
-      ROS_ERROR_STREAM("armada_planner: " << res.message);
-    }
-    if (res.error_code.val != Codes::SUCCESS) {
+      res.error_code.val = current_error(Codes::INVALID_ROBOT_STATE, res.message);
       res.valid = false;
       res.contacts.clear();
       ROS_DEBUG_STREAM("armada_planner: rejected check_state request: " << res.message);

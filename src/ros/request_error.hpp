@@ -3,6 +3,7 @@
 // (source, field, what is wrong) that goes with it.
 #include <armada/ErrorCodes.h>
 
+#include <exception>
 #include <string>
 
 #include "armada/common/error.hpp"
@@ -19,5 +20,25 @@ class RequestError : public armada::Error {
  private:
   int code_;
 };
+
+// Inside a catch block: the code and message for the exception being handled. A RequestError
+// brings its own code; the core's armada::Error (its validation of scenes and states) gets
+// `core_error`; anything else is an internal FAILURE.
+inline int current_error(int core_error, std::string& message) {
+  try {
+    throw;
+  } catch (const RequestError& e) {
+    message = e.what();
+    return e.code();
+  } catch (const armada::Error& e) {
+    message = e.what();
+    return core_error;
+  } catch (const std::exception& e) {
+    message = std::string("internal error: ") + e.what();
+  } catch (...) {
+    message = "internal error";
+  }
+  return armada::ErrorCodes::FAILURE;
+}
 
 }  // namespace armada_ros

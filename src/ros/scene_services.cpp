@@ -72,16 +72,10 @@ bool SceneServices::apply(const char* service, Response& res,
     res.error_code.val = Codes::SUCCESS;
     res.message = done;
     changed_();
-  } catch (const RequestError& e) {
-    res.error_code.val = e.code();
-    res.message = std::string(service) + ": " + e.what();
-  } catch (const armada::Error& e) {  // the scene's own validation
-    res.error_code.val = Codes::INVALID_REQUEST;
-    res.message = std::string(service) + ": " + e.what();
-  } catch (const std::exception& e) {
-    res.error_code.val = Codes::FAILURE;
-    res.message = std::string(service) + ": internal error: " + e.what();
-    ROS_ERROR_STREAM("armada_planner: " << res.message);
+  } catch (...) {  // the scene's own validation is INVALID_REQUEST
+    res.error_code.val = current_error(Codes::INVALID_REQUEST, res.message);
+    res.message = std::string(service) + ": " + res.message;
+    if (res.error_code.val == Codes::FAILURE) ROS_ERROR_STREAM("armada_planner: " << res.message);
   }
   return true;  // the outcome is in error_code; false would hide the message
 }

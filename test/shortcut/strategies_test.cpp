@@ -56,6 +56,24 @@ States trimmed(States s) {
 // later attempts see the shortened trajectory; counts how often each outcome happened.
 struct Outcomes {
   int accepted = 0, rejected_as_colliding = 0, not_shorter = 0, disagreements = 0;
+
+  // One attempt: `saves` whether the change would shorten anything, `free` whether FCL finds its
+  // new states collision-free, `took` what the strategy did. True when the change was taken.
+  bool record(bool saves, bool free, bool took, const States& before, const States& after) {
+    if (!saves) {
+      ++not_shorter;
+      EXPECT_FALSE(took);
+    } else if (took != free) {
+      ++disagreements;
+    }
+    if (!took) {
+      EXPECT_EQ(after, before);
+      rejected_as_colliding += saves;
+      return false;
+    }
+    ++accepted;
+    return true;
+  }
 };
 
 struct StrategyTest : ::testing::TestWithParam<const char*> {
@@ -105,18 +123,7 @@ TEST_P(StrategyTest, CompositeTakesExactlyTheFreeStraightSegmentsThatSaveSteps) 
     const bool free = saves && fcl_states_free(line);
     const bool took = try_composite(simd, w, a, b);
     const States after = w.to_trajectory().points;
-    if (!saves) {
-      ++o.not_shorter;
-      EXPECT_FALSE(took);
-    } else if (took != free) {
-      ++o.disagreements;
-    }
-    if (!took) {
-      EXPECT_EQ(after, before);
-      o.rejected_as_colliding += saves;
-      continue;
-    }
-    ++o.accepted;
+    if (!o.record(saves, free, took, before, after)) continue;
     States want(before.begin(), before.begin() + a + 1);
     want.insert(want.end(), line.begin(), line.end());
     want.insert(want.end(), before.begin() + b + 1, before.end());
@@ -152,18 +159,7 @@ TEST_P(StrategyTest, PrioritizedMovesOneRobotStraightAndTheRestOfItsTrajectoryEa
     const bool free = saves && fcl_states_free(States(want.begin() + a + 1, want.end()));
     const bool took = try_prioritized(simd, w, r, a, b);
     const States after = w.to_trajectory().points;
-    if (!saves) {
-      ++o.not_shorter;
-      EXPECT_FALSE(took);
-    } else if (took != free) {
-      ++o.disagreements;
-    }
-    if (!took) {
-      EXPECT_EQ(after, before);
-      o.rejected_as_colliding += saves;
-      continue;
-    }
-    ++o.accepted;
+    if (!o.record(saves, free, took, before, after)) continue;
     expect_states_near(after, trimmed(want), "prioritized robot " + std::to_string(r));
   }
   expect_exercised(o, attempts);
@@ -194,18 +190,7 @@ TEST_P(StrategyTest, PathStraightensOneRobotKeepingItsTimingThenRetimes) {
                       fcl_states_free(States(want.begin() + a + 1, want.begin() + b));
     const bool took = try_path(simd, w, r, a, b);
     const States after = w.to_trajectory().points;
-    if (!shorter) {
-      ++o.not_shorter;
-      EXPECT_FALSE(took);
-    } else if (took != free) {
-      ++o.disagreements;
-    }
-    if (!took) {
-      EXPECT_EQ(after, before);
-      o.rejected_as_colliding += shorter;
-      continue;
-    }
-    ++o.accepted;
+    if (!o.record(shorter, free, took, before, after)) continue;
     if (after.size() == before.size())
       expect_states_near(after, want, "path robot " + std::to_string(r));
     else

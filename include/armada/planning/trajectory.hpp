@@ -21,7 +21,7 @@ struct Trajectory {
 Trajectory time_parametrize(const std::vector<std::vector<double>>& waypoints, double dt,
                             double max_velocity, const Scene& scene);
 
-// Dense re-validation: every sample and every motion between consecutive samples.
+// Dense re-validation: every sample (full check) and every motion between consecutive samples.
 bool trajectory_valid(CollisionChecker& checker, const Trajectory& trajectory);
 
 // CSV with a header row: t, then one column per joint named robot_joint.
