@@ -95,9 +95,9 @@ std::vector<double> to_checked_configuration(const sensor_msgs::JointState& stat
                                              const std::string& field) {
   std::vector<double> q = to_configuration(state, scene, source, field);
   try {
-    scene.check_config(q.data(), static_cast<int>(q.size()), source);
+    scene.check_config(q.data(), static_cast<int>(q.size()), field);
   } catch (const armada::Error& e) {
-    throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, e.source(), e.field(), e.detail());
+    throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, source, "", e.what());
   }
   return q;
 }
