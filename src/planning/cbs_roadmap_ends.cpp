@@ -1,7 +1,6 @@
 #include "cbs_roadmap_ends.hpp"
 
 #include <algorithm>
-#include <deque>
 #include <utility>
 #include <vector>
 
@@ -9,23 +8,6 @@
 
 namespace armada::cbs {
 namespace {
-
-bool same_component(const Roadmap& map, int a, int b) {
-  std::vector<char> seen(static_cast<std::size_t>(map.size()), 0);
-  std::deque<int> queue{a};
-  seen[a] = 1;
-  while (!queue.empty()) {
-    const int v = queue.front();
-    queue.pop_front();
-    if (v == b) return true;
-    for (int w : map.adjacency[v])
-      if (!seen[w]) {
-        seen[w] = 1;
-        queue.push_back(w);
-      }
-  }
-  return false;
-}
 
 int add_vertex(Roadmap& map, const double* q) {
   map.vertices.insert(map.vertices.end(), q, q + map.dof);
@@ -51,7 +33,7 @@ bool join_roadmap_ends(Roadmap& map, CollisionChecker& checker, const double* st
   ends = RoadmapEnds{};
   ends.start = connect_vertex(map, checker, start);
   ends.goal = connect_vertex(map, checker, goal);
-  if (ends.start >= 0 && ends.goal >= 0 && same_component(map, ends.start, ends.goal)) return true;
+  if (ends.start >= 0 && ends.goal >= 0 && connected(map, ends.start, ends.goal)) return true;
 
   PlanStats rrt_stats;
   const auto path =

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <random>
 #include <utility>
 
@@ -110,6 +111,23 @@ Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions
   for (auto& adj : rm.adjacency) std::sort(adj.begin(), adj.end());
   rm.build_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return rm;
+}
+
+bool connected(const Roadmap& rm, int a, int b) {
+  std::vector<char> seen(static_cast<std::size_t>(rm.size()), 0);
+  std::deque<int> queue{a};
+  seen[a] = 1;
+  while (!queue.empty()) {
+    const int v = queue.front();
+    queue.pop_front();
+    if (v == b) return true;
+    for (int w : rm.adjacency[v])
+      if (!seen[w]) {
+        seen[w] = 1;
+        queue.push_back(w);
+      }
+  }
+  return false;
 }
 
 int connect_vertex(Roadmap& rm, CollisionChecker& checker, const double* q) {

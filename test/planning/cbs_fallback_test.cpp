@@ -4,7 +4,6 @@
 // and ends no search can join time out within the budget.
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -31,29 +30,13 @@ std::ostream& operator<<(std::ostream& out, Ends e) {
   return out << names[static_cast<int>(e)];
 }
 
-bool same_component(const Roadmap& map, int a, int b) {
-  std::vector<char> seen(static_cast<std::size_t>(map.size()), 0);
-  std::deque<int> queue{a};
-  seen[a] = 1;
-  while (!queue.empty()) {
-    const int v = queue.front();
-    queue.pop_front();
-    for (int w : map.adjacency[v])
-      if (!seen[w]) {
-        seen[w] = 1;
-        queue.push_back(w);
-      }
-  }
-  return seen[b] != 0;
-}
-
 Ends ends_on(Roadmap map, CollisionChecker& checker, const std::vector<double>& start,
              const std::vector<double>& goal) {
   const int s = connect_vertex(map, checker, start.data());
   const int g = connect_vertex(map, checker, goal.data());
   if (s < 0) return Ends::kStartUnconnected;
   if (g < 0) return Ends::kGoalUnconnected;
-  return same_component(map, s, g) ? Ends::kJoined : Ends::kApart;
+  return connected(map, s, g) ? Ends::kJoined : Ends::kApart;
 }
 
 Cbs::Options options_with_cache(const std::string& dir) {
@@ -125,12 +108,7 @@ INSTANTIATE_TEST_SUITE_P(Cbs, CbsFallback,
 // them, so the fallback runs until the budget is spent and the plan times out.
 TEST(CbsFallbackLimits, UnjoinableEndsTimeOutWithinTheBudget) {
   SimdChecker simd(load_scene("panda_two"));
-  Obstacle ball;
-  ball.name = "barrier";
-  ball.shape.type = ShapeType::kSphere;
-  ball.shape.radius = 0.08;
-  ball.pose.translation() = Eigen::Vector3d(0.4, 0.2, 0.433);
-  simd.scene().add_obstacle(ball);
+  simd.scene().add_obstacle(shoulder_barrier());
   PlanRequest req;
   req.start = named_pose(simd.scene(), "panda_two", "ready");
   req.goal = req.start;

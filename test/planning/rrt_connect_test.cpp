@@ -213,12 +213,7 @@ TEST_F(RrtConnectRequests, NonPositiveBudgetDtOrVelocity) {
 struct Barrier : Fixture {
   std::vector<double> start, goal;
   void SetUp() override {
-    Obstacle ball;
-    ball.name = "barrier";
-    ball.shape.type = ShapeType::kSphere;
-    ball.shape.radius = 0.08;
-    ball.pose.translation() = Eigen::Vector3d(0.4, 0.2, 0.433);
-    simd.scene().add_obstacle(ball);
+    simd.scene().add_obstacle(shoulder_barrier());
     start = ready;
     goal = ready;
     start[0] = -1.2;

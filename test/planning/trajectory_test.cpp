@@ -177,12 +177,7 @@ TEST_F(TrajectoryTest, DenseValidationRejectsACollidingSampleOrMotion) {
   EXPECT_FALSE(trajectory_valid(simd, t));
   // Two valid samples whose motion passes through collision: a ball beside panda0's shoulder
   // blocks its joint 1 near 0 (see rrt_connect_test.cpp, Barrier).
-  Obstacle ball;
-  ball.name = "barrier";
-  ball.shape.type = ShapeType::kSphere;
-  ball.shape.radius = 0.08;
-  ball.pose.translation() = Eigen::Vector3d(0.4, 0.2, 0.433);
-  simd.scene().add_obstacle(ball);
+  simd.scene().add_obstacle(shoulder_barrier());
   auto one_side = ready, other_side = ready;
   one_side[0] = -1.2;
   other_side[0] = 1.2;

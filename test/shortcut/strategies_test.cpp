@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -97,11 +98,25 @@ struct StrategyTest : ::testing::TestWithParam<const char*> {
       if (!fcl.valid(q)) return false;
     return true;
   }
-  // Near-contact disagreements between the backends are allowed, but rare.
-  void expect_exercised(const Outcomes& o, int attempts) {
+  // 150 attempts at random samples a < b (and a random robot) on a working copy of `initial`,
+  // each change applied when taken; then what every strategy must show: changes taken and
+  // refused, near-contact disagreements with FCL rare, and a valid, not longer result.
+  using Attempt = std::function<void(WorkingTrajectory& w, const States& before, int a, int b,
+                                     int robot, Outcomes& o)>;
+  void attempt_many(const Trajectory& initial, const Attempt& attempt) {
+    constexpr int kAttempts = 150;
+    WorkingTrajectory w(scene, initial, 1.0);
+    Outcomes o;
+    for (int i = 0; i < kAttempts && w.steps() >= 2; ++i) {
+      int a, b;
+      pick(w.steps(), a, b);
+      const int r = robot();
+      attempt(w, w.to_trajectory().points, a, b, r, o);
+    }
     EXPECT_GT(o.accepted, 0);
     EXPECT_GT(o.rejected_as_colliding, 0);
-    EXPECT_LE(o.disagreements, attempts / 100) << "SIMD and FCL disagree too often";
+    EXPECT_LE(o.disagreements, kAttempts / 100) << "SIMD and FCL disagree too often";
+    expect_valid_shortcut(initial, w.to_trajectory(), simd, fcl);
   }
 };
 
@@ -109,13 +124,8 @@ TEST_P(StrategyTest, CompositeTakesExactlyTheFreeStraightSegmentsThatSaveSteps) 
   const Trajectory initial =
       planned_trajectory(simd, scene.name() == "panda_two_rod" ? "left_up" : "up",
                          scene.name() == "panda_two_rod" ? "twist_right" : "four_bins_2", 3);
-  WorkingTrajectory w(scene, initial, 1.0);
-  Outcomes o;
-  const int attempts = 150;
-  for (int i = 0; i < attempts && w.steps() >= 2; ++i) {
-    int a, b;
-    pick(w.steps(), a, b);
-    const States before = w.to_trajectory().points;
+  attempt_many(initial, [&](WorkingTrajectory& w, const States& before, int a, int b, int,
+                            Outcomes& o) {
     const int n = motion_state_count(scene, before[a].data(), before[b].data(), 0.1);
     States line;
     for (int k = 1; k <= n; ++k) line.push_back(lerp(before[a], before[b], double(k) / n));
@@ -123,83 +133,65 @@ TEST_P(StrategyTest, CompositeTakesExactlyTheFreeStraightSegmentsThatSaveSteps) 
     const bool free = saves && fcl_states_free(line);
     const bool took = try_composite(simd, w, a, b);
     const States after = w.to_trajectory().points;
-    if (!o.record(saves, free, took, before, after)) continue;
+    if (!o.record(saves, free, took, before, after)) return;
     States want(before.begin(), before.begin() + a + 1);
     want.insert(want.end(), line.begin(), line.end());
     want.insert(want.end(), before.begin() + b + 1, before.end());
     expect_states_near(after, want, "composite a=" + std::to_string(a) + " b=" + std::to_string(b));
-  }
-  expect_exercised(o, attempts);
-  expect_valid_shortcut(initial, w.to_trajectory(), simd, fcl);
+  });
 }
 
 TEST_P(StrategyTest, PrioritizedMovesOneRobotStraightAndTheRestOfItsTrajectoryEarlier) {
   const Trajectory initial =
       planned_trajectory(simd, scene.name() == "panda_two_rod" ? "twist_left" : "three_bins_1",
                          scene.name() == "panda_two_rod" ? "coop_up" : "red_green", 5);
-  WorkingTrajectory w(scene, initial, 1.0);
-  Outcomes o;
-  const int attempts = 150;
-  for (int i = 0; i < attempts && w.steps() >= 2; ++i) {
-    int a, b;
-    pick(w.steps(), a, b);
-    const int r = robot();
-    const States before = w.to_trajectory().points;
-    const int steps = static_cast<int>(before.size()) - 1;
-    const auto ra = robot_part(scene, before[a], r), rb = robot_part(scene, before[b], r);
-    const int n = std::max(1, static_cast<int>(std::ceil(l1_distance(ra, rb) / 0.1 - 1e-9)));
-    const int saved = b - a - n;
-    States want(before.begin(), before.begin() + a + 1);
-    for (int t = a + 1; t <= steps; ++t) {
-      const auto mine = t <= a + n ? lerp(ra, rb, double(t - a) / n)
-                                   : robot_part(scene, before[std::min(t + saved, steps)], r);
-      want.push_back(with_robot(scene, before[t], r, mine));
-    }
-    const bool saves = saved > 0;
-    const bool free = saves && fcl_states_free(States(want.begin() + a + 1, want.end()));
-    const bool took = try_prioritized(simd, w, r, a, b);
-    const States after = w.to_trajectory().points;
-    if (!o.record(saves, free, took, before, after)) continue;
-    expect_states_near(after, trimmed(want), "prioritized robot " + std::to_string(r));
-  }
-  expect_exercised(o, attempts);
-  expect_valid_shortcut(initial, w.to_trajectory(), simd, fcl);
+  attempt_many(
+      initial, [&](WorkingTrajectory& w, const States& before, int a, int b, int r, Outcomes& o) {
+        const int steps = static_cast<int>(before.size()) - 1;
+        const auto ra = robot_part(scene, before[a], r), rb = robot_part(scene, before[b], r);
+        const int n = std::max(1, static_cast<int>(std::ceil(l1_distance(ra, rb) / 0.1 - 1e-9)));
+        const int saved = b - a - n;
+        States want(before.begin(), before.begin() + a + 1);
+        for (int t = a + 1; t <= steps; ++t) {
+          const auto mine = t <= a + n ? lerp(ra, rb, double(t - a) / n)
+                                       : robot_part(scene, before[std::min(t + saved, steps)], r);
+          want.push_back(with_robot(scene, before[t], r, mine));
+        }
+        const bool saves = saved > 0;
+        const bool free = saves && fcl_states_free(States(want.begin() + a + 1, want.end()));
+        const bool took = try_prioritized(simd, w, r, a, b);
+        const States after = w.to_trajectory().points;
+        if (!o.record(saves, free, took, before, after)) return;
+        expect_states_near(after, trimmed(want), "prioritized robot " + std::to_string(r));
+      });
 }
 
 TEST_P(StrategyTest, PathStraightensOneRobotKeepingItsTimingThenRetimes) {
   const Trajectory initial =
       planned_trajectory(simd, scene.name() == "panda_two_rod" ? "left_push" : "purple_yellow_1",
                          scene.name() == "panda_two_rod" ? "tiled_down" : "blue", 9);
-  WorkingTrajectory w(scene, initial, 1.0);
-  Outcomes o;
   int retimed = 0;
-  const int attempts = 150;
-  for (int i = 0; i < attempts && w.steps() >= 2; ++i) {
-    int a, b;
-    pick(w.steps(), a, b);
-    const int r = robot();
-    const States before = w.to_trajectory().points;
-    double travelled = 0;
-    for (int t = a; t < b; ++t) travelled += robot_l1(scene, r, before[t], before[t + 1]);
-    const auto ra = robot_part(scene, before[a], r), rb = robot_part(scene, before[b], r);
-    States want = before;
-    for (int t = a + 1; t < b; ++t)
-      want[t] = with_robot(scene, before[t], r, lerp(ra, rb, double(t - a) / (b - a)));
-    const bool shorter = l1_distance(ra, rb) < travelled - 1e-9;
-    const bool free = shorter && fcl.robot_motion_valid(r, ra.data(), rb.data()) &&
-                      fcl_states_free(States(want.begin() + a + 1, want.begin() + b));
-    const bool took = try_path(simd, w, r, a, b);
-    const States after = w.to_trajectory().points;
-    if (!o.record(shorter, free, took, before, after)) continue;
-    if (after.size() == before.size())
-      expect_states_near(after, want, "path robot " + std::to_string(r));
-    else
-      ++retimed;
-    EXPECT_LE(after.size(), before.size());
-  }
-  expect_exercised(o, attempts);
+  attempt_many(
+      initial, [&](WorkingTrajectory& w, const States& before, int a, int b, int r, Outcomes& o) {
+        double travelled = 0;
+        for (int t = a; t < b; ++t) travelled += robot_l1(scene, r, before[t], before[t + 1]);
+        const auto ra = robot_part(scene, before[a], r), rb = robot_part(scene, before[b], r);
+        States want = before;
+        for (int t = a + 1; t < b; ++t)
+          want[t] = with_robot(scene, before[t], r, lerp(ra, rb, double(t - a) / (b - a)));
+        const bool shorter = l1_distance(ra, rb) < travelled - 1e-9;
+        const bool free = shorter && fcl.robot_motion_valid(r, ra.data(), rb.data()) &&
+                          fcl_states_free(States(want.begin() + a + 1, want.begin() + b));
+        const bool took = try_path(simd, w, r, a, b);
+        const States after = w.to_trajectory().points;
+        if (!o.record(shorter, free, took, before, after)) return;
+        if (after.size() == before.size())
+          expect_states_near(after, want, "path robot " + std::to_string(r));
+        else
+          ++retimed;
+        EXPECT_LE(after.size(), before.size());
+      });
   EXPECT_GT(retimed, 0) << "no path shortcut led to a shorter retimed trajectory";
-  expect_valid_shortcut(initial, w.to_trajectory(), simd, fcl);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, StrategyTest,

@@ -8,6 +8,15 @@
 
 namespace armada {
 
+Obstacle shoulder_barrier() {
+  Obstacle ball;
+  ball.name = "barrier";
+  ball.shape.type = ShapeType::kSphere;
+  ball.shape.radius = 0.08;
+  ball.pose.translation() = Eigen::Vector3d(0.4, 0.2, 0.433);
+  return ball;
+}
+
 std::vector<double> named_pose(const Scene& scene, const std::string& file,
                                const std::string& name) {
   for (const auto& p : load_poses(file, scene))

@@ -12,6 +12,12 @@ inline const std::vector<double> kReach = {0, 1.0, 0, -0.5, 0, 1.5, 0};
 // A panda configuration folding link5 into link2 (self-collision only).
 inline const std::vector<double> kFolded = {2.03, 0.487, 1.73, -3.0, -1.35, 2.37, 0.575};
 
+// For panda_two: a ball named "barrier" beside panda0's shoulder. panda0's link1 carries spheres
+// 0.08 m off the joint-1 axis that move with joint 1 only, so the ball blocks every configuration
+// with |q1| below about 0.5 whatever the other joints do: q1 = -1.2 and q1 = +1.2 then lie in
+// different components of free space.
+Obstacle shoulder_barrier();
+
 // The named pose of a pose file (a test failure, and zeros, when it is missing).
 std::vector<double> named_pose(const Scene& scene, const std::string& file,
                                const std::string& name);

@@ -65,6 +65,9 @@ Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions
 // q is invalid or no edge is valid.
 int connect_vertex(Roadmap& roadmap, CollisionChecker& checker, const double* q);
 
+// Whether vertices a and b lie in one connected component.
+bool connected(const Roadmap& roadmap, int a, int b);
+
 // The key load_or_build compares: a canonical byte string of everything that affects the roadmap.
 std::string roadmap_cache_key(CollisionChecker& checker, int robot, const RoadmapOptions& options);
 // 16 hex digits of a hash of a key, for messages.
