@@ -11,6 +11,7 @@ namespace armada_ros {
 namespace {
 
 using Codes = armada::ErrorCodes;
+
 // Answers a goal that ended, by outcome: succeeded, cancelled (PREEMPTED) or refused/failed.
 template <class GoalHandle, class Result>
 void finish(GoalHandle& gh, Result& result, int code, const std::string& message) {
@@ -46,7 +47,6 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       plan_server_(nh, "plan", false),
       shortcut_server_(nh, "shortcut", false),
       queue_(settings_.max_queued_goals) {
-  seen_revision_ = 0;
   plan_server_.registerGoalCallback(
       [this](PlanServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan); });
   plan_server_.registerCancelCallback(
