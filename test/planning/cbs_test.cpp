@@ -82,7 +82,28 @@ TEST_P(CbsScenes, SimdPlansAreValidForFcl) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cbs, CbsScenes, ::testing::Values("panda_two", "panda_four"));
+// The same planner on the FCL baseline (smaller roadmaps: FCL builds them slowly), its plans
+// re-checked by the SIMD checker.
+TEST_P(CbsScenes, FclPlansAreValidForSimd) {
+  const std::string env = GetParam();
+  SimdChecker simd(load_scene(env));
+  FclChecker fcl(load_scene(env));
+  const auto list = instances(env, simd, fcl, 2);
+  ASSERT_GE(list.size(), 2u);
+  Cbs cbs(small_options(300));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    PlanRequest req;
+    req.start = list[i].start;
+    req.goal = list[i].goal;
+    req.time_budget = 20.0;
+    req.seed = 1 + i;
+    expect_solved(cbs.plan(fcl, req), list[i], fcl, simd);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cbs, CbsScenes,
+                         ::testing::Values("panda_two", "panda_two_rod", "panda_four",
+                                           "panda_four_bins", "panda_single"));
 
 // Pairs of named poses whose independent roadmap paths collide: CBS must resolve the conflicts
 // (more than one CT expansion) and still return a plan FCL accepts densely.

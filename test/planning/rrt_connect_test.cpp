@@ -20,7 +20,8 @@
 namespace armada {
 namespace {
 
-const char* const kScenes[] = {"panda_two", "panda_two_rod", "panda_four", "panda_four_bins"};
+const char* const kScenes[] = {"panda_two", "panda_two_rod", "panda_four", "panda_four_bins",
+                               "panda_single"};
 
 struct Instance {
   std::string start_name, goal_name;
