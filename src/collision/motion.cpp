@@ -7,8 +7,7 @@ namespace armada {
 
 int robot_motion_state_count(const RobotModel& model, const double* a, const double* b,
                              double resolution) {
-  double l1 = 0;
-  for (int j = 0; j < model.dof(); ++j) l1 += std::abs(b[j] - a[j]);
+  const double l1 = l1_distance(a, b, model.dof());
   return std::max(1, static_cast<int>(std::ceil(l1 / resolution - 1e-9)));
 }
 

@@ -25,7 +25,7 @@ void ConflictDetector::evaluate(CtNode& node) {
     // Solo: each moving robot's own samples against itself and the scene.
     for (int r = 0; r < timeline_.robots(); ++r) {
       const int offset = timeline_.offset(r), dof = timeline_.dof(r);
-      if (l1(a.data() + offset, b.data() + offset, dof) == 0) continue;
+      if (l1_distance(a.data() + offset, b.data() + offset, dof) == 0) continue;
       robot_qs_.resize(static_cast<std::size_t>(n) * dof);
       for (int k = 0; k < n; ++k)
         std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset, dof,

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "armada/collision/motion.hpp"
 #include "armada/planning/planner.hpp"
 #include "armada/planning/roadmap.hpp"
 
@@ -51,8 +52,6 @@ struct CtNode {
 inline int vertex_at(const std::vector<int>& path, int t) {
   return path[std::min<std::size_t>(static_cast<std::size_t>(t), path.size() - 1)];
 }
-
-double l1(const double* a, const double* b, int n);
 
 // The robots' vertex paths as composite configurations, one a timestep, and the samples of a
 // timestep as time_parametrize places them (stretched to its slowest robot at max_velocity,

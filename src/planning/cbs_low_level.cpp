@@ -130,8 +130,8 @@ bool LowLevel::allowed_edge(int r, int v, int w, int t, const ByTime& at) {
     const double* oa = om.vertex(c->from);
     const double* ob = om.vertex(c->to);
     // The samples of the pair's own timestep, and those of the composite one it came from.
-    const double worst =
-        std::max(l1(qv, qw, timeline_.dof(r)), l1(oa, ob, timeline_.dof(c->other)));
+    const double worst = std::max(l1_distance(qv, qw, timeline_.dof(r)),
+                                  l1_distance(oa, ob, timeline_.dof(c->other)));
     const int own = std::max(1, timeline_.samples(worst));
     if (collides(r, qv, qw, c->other, oa, ob, own)) return false;
     if (c->samples != own && collides(r, qv, qw, c->other, oa, ob, c->samples)) return false;

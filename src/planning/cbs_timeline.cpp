@@ -4,12 +4,6 @@
 
 namespace armada::cbs {
 
-double l1(const double* a, const double* b, int n) {
-  double d = 0;
-  for (int j = 0; j < n; ++j) d += std::abs(b[j] - a[j]);
-  return d;
-}
-
 Timeline::Timeline(const Scene& scene, const PlanRequest& request,
                    const std::vector<Roadmap>& roadmaps)
     : request_(request), roadmaps_(roadmaps) {
@@ -44,7 +38,7 @@ int Timeline::samples(double worst) const {
 int Timeline::samples(const std::vector<double>& a, const std::vector<double>& b) const {
   double worst = 0;
   for (int r = 0; r < robots(); ++r)
-    worst = std::max(worst, l1(a.data() + offset_[r], b.data() + offset_[r], dof_[r]));
+    worst = std::max(worst, l1_distance(a.data() + offset_[r], b.data() + offset_[r], dof_[r]));
   return samples(worst);
 }
 

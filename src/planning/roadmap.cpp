@@ -7,16 +7,11 @@
 #include <random>
 #include <utility>
 
+#include "armada/collision/motion.hpp"
 #include "armada/common/error.hpp"
 
 namespace armada {
 namespace {
-
-double l1(const double* a, const double* b, int dof) {
-  double d = 0;
-  for (int j = 0; j < dof; ++j) d += std::abs(a[j] - b[j]);
-  return d;
-}
 
 void check_robot(const CollisionChecker& checker, int robot) {
   const int n = checker.scene().robot_count();
@@ -38,7 +33,7 @@ std::vector<std::pair<double, int>> within_radius(const Roadmap& rm, const doubl
   std::vector<std::pair<double, int>> out;
   for (int j = 0; j < rm.size(); ++j) {
     if (j == self) continue;
-    const double d = l1(rm.vertex(j), q, rm.dof);
+    const double d = l1_distance(rm.vertex(j), q, rm.dof);
     if (d <= radius) out.emplace_back(d, j);
   }
   return out;

@@ -7,6 +7,7 @@
 #include <random>
 #include <utility>
 
+#include "armada/collision/motion.hpp"
 #include "rrt_connect_search.hpp"
 
 namespace armada {
@@ -40,11 +41,8 @@ class Space {
   // The largest L1 distance of any one robot.
   double distance(const double* a, const double* b) const {
     double worst = 0;
-    for (const auto& [first, n] : ranges_) {
-      double l1 = 0;
-      for (int j = first; j < first + n; ++j) l1 += std::abs(a[j] - b[j]);
-      worst = std::max(worst, l1);
-    }
+    for (const auto& [first, n] : ranges_)
+      worst = std::max(worst, l1_distance(a + first, b + first, n));
     return worst;
   }
   bool valid(const double* q) {

@@ -9,12 +9,6 @@
 namespace armada {
 namespace {
 
-double l1(const double* a, const double* b, int n) {
-  double d = 0;
-  for (int j = 0; j < n; ++j) d += std::abs(b[j] - a[j]);
-  return d;
-}
-
 // New states first..first+count-1 of a candidate, between the unchanged samples `prev` and (when
 // given) `next`: every state with the full check, and a motion check wherever consecutive states
 // are further apart than the checker's resolution (otherwise the state checks cover the motion).
@@ -39,8 +33,8 @@ bool states_valid(CollisionChecker& checker, WorkingTrajectory& w, const double*
 
 bool robot_line_valid(CollisionChecker& checker, WorkingTrajectory& w, int robot, const double* a,
                       const double* b) {
-  w.count_checked(robot_motion_state_count(*checker.scene().robots()[robot].model, a, b,
-                                           checker.resolution()));
+  w.count_checked(
+      robot_motion_state_count(*checker.scene().robots()[robot].model, a, b, checker.resolution()));
   return checker.robot_motion_valid(robot, a, b);
 }
 
@@ -69,7 +63,7 @@ Trajectory WorkingTrajectory::to_trajectory() const {
 
 double WorkingTrajectory::path_length() const {
   double d = 0;
-  for (int k = 0; k < steps(); ++k) d += l1(state(k), state(k + 1), dof_);
+  for (int k = 0; k < steps(); ++k) d += l1_distance(state(k), state(k + 1), dof_);
   return d;
 }
 
@@ -153,8 +147,9 @@ bool try_path(CollisionChecker& checker, WorkingTrajectory& w, int robot, int a,
   const int dof = w.dof(), off = info.offset, rdof = info.model->dof();
   const double *ra = w.state(a) + off, *rb = w.state(b) + off;
   double travelled = 0;
-  for (int t = a; t < b; ++t) travelled += l1(w.state(t) + off, w.state(t + 1) + off, rdof);
-  if (l1(ra, rb, rdof) >= travelled - 1e-9) return false;
+  for (int t = a; t < b; ++t)
+    travelled += l1_distance(w.state(t) + off, w.state(t + 1) + off, rdof);
+  if (l1_distance(ra, rb, rdof) >= travelled - 1e-9) return false;
   if (!robot_line_valid(checker, w, robot, ra, rb)) return false;
   const int count = b - a - 1;
   auto& buf = w.scratch();
@@ -179,7 +174,8 @@ bool retime(CollisionChecker& checker, WorkingTrajectory& w) {
   for (int k = 0; k < steps; ++k) {
     double d = 0;
     for (const auto& r : scene.robots())
-      d = std::max(d, l1(w.state(k) + r.offset, w.state(k + 1) + r.offset, r.model->dof()));
+      d = std::max(d,
+                   l1_distance(w.state(k) + r.offset, w.state(k + 1) + r.offset, r.model->dof()));
     arc[k + 1] = arc[k] + d;
   }
   const int n = static_cast<int>(std::ceil(arc[steps] / w.step_limit() - 1e-9));

@@ -127,8 +127,8 @@ double path_length(const Trajectory& trajectory) {
 }
 
 ShortcutOutcome shortcut_trajectory(CollisionChecker& checker, const Trajectory& input,
-                                   const ShortcutOptions& options, const std::atomic<bool>* stop,
-                                   const ShortcutCallback& progress) {
+                                    const ShortcutOptions& options, const std::atomic<bool>* stop,
+                                    const ShortcutCallback& progress) {
   ShortcutOutcome result;
   result.trajectory = input;
   result.message = input_problem(checker, input, options);

@@ -9,15 +9,13 @@
 #include <map>
 #include <memory>
 
-#include "armada/baseline/fcl_checker.hpp"
-#include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
-#include "armada/planning/cbs.hpp"
-#include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "backends.hpp"
 #include "cli.hpp"
 #include "configuration_args.hpp"
 #include "paper_instances.hpp"
+#include "run_groups.hpp"
 
 namespace {
 
@@ -106,12 +104,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   const bool quick = args.has("--quick");
-  const double budget = std::stod(args.get("--time", quick ? "5" : "60"));
-  if (!(budget > 0)) args.fail("--time needs a positive number of seconds");
+  const double budget = armada::cli::seconds(args, "--time", quick ? "5" : "60");
   const long limit = args.integer("--limit", quick ? 3 : 1000000);
   const auto planners = armada::cli::split(args.get("--planner", "rrt,cbs"), ',');
-  for (const auto& p : planners)
-    if (p != "rrt" && p != "cbs") args.fail("unknown planner '" + p + "' (available: rrt, cbs)");
+  for (const auto& p : planners) armada::cli::make_planner(args, p);  // fails on unknown names
   const auto backends = armada::cli::split(args.get("--backend", "simd,fcl"), ',');
   for (const auto& b : backends)
     if (b != "simd" && b != "fcl") args.fail("unknown backend '" + b + "' (simd, fcl)");
@@ -138,11 +134,7 @@ int main(int argc, char** argv) {
         for (const auto& backend : backends) {
           armada::CollisionChecker& checker =
               backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
-          std::unique_ptr<armada::Planner> planner;
-          if (planner_name == "cbs")
-            planner = std::make_unique<armada::Cbs>();
-          else
-            planner = std::make_unique<armada::RrtConnect>();
+          const auto planner = armada::cli::make_planner(args, planner_name);
           for (size_t i = 0; i < set.problems.size(); ++i) {
             const Problem& p = set.problems[i];
             armada::PlanRequest request;
@@ -168,13 +160,9 @@ int main(int argc, char** argv) {
             << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"
             << std::setw(14) << "mean_s" << std::setw(12) << "fcl/ours"
             << "\n";
-  std::map<std::pair<std::string, std::string>, std::map<std::string, std::vector<const Run*>>> by;
-  std::vector<std::pair<std::string, std::string>> order;
-  for (const auto& r : runs) {
-    const auto key = std::make_pair(r.scene, r.planner);
-    if (!by.count(key)) order.push_back(key);
-    by[key][r.backend].push_back(&r);
-  }
+  auto groups = armada::cli::group_runs(runs);
+  auto& by = groups.by;
+  const auto& order = groups.order;
   for (const auto& key : order) {
     std::map<std::string, double> medians;
     for (const auto& backend : backends) {

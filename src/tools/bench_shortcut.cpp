@@ -15,6 +15,7 @@
 #include "backends.hpp"
 #include "cli.hpp"
 #include "paper_instances.hpp"
+#include "run_groups.hpp"
 
 namespace {
 
@@ -177,14 +178,10 @@ int main(int argc, char** argv) {
     args.fail(e.what());
   }
 
-  std::map<std::pair<std::string, std::string>, std::map<std::string, std::vector<const Run*>>> by;
-  std::vector<std::pair<std::string, std::string>> order;
-  for (const auto& r : runs) {
-    const auto key = std::make_pair(r.scene, r.planner);
-    if (!by.count(key)) order.push_back(key);
-    by[key][r.backend].push_back(&r);
-  }
-  std::cout << "\nShortcutting (DTS method " << armada::shortcut_method_name(method) << "), ours "
+  auto groups = armada::cli::group_runs(runs);
+  auto& by = groups.by;
+  const auto& order = groups.order;
+  std::cout << "\nShortcutting (method " << armada::shortcut_method_name(method) << "), ours "
             << ours_budget << " s, FCL " << fcl_budget
             << " s, same initial trajectories and seeds\n"
             << "Improvement = fraction of the initial makespan removed, averaged over instances.\n"

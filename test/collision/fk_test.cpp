@@ -9,17 +9,10 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "support/reference_checker.hpp"
+#include "support/scene_helpers.hpp"
 
 namespace armada {
 namespace {
-
-std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng) {
-  std::vector<double> q(model.dof());
-  for (int j = 0; j < model.dof(); ++j)
-    q[j] =
-        std::uniform_real_distribution<double>(model.joints[j].lower, model.joints[j].upper)(rng);
-  return q;
-}
 
 // The reference's own FK (urdfdom chain) agrees with RobotModel's folded double FK: a check on
 // the reference itself, so the SIMD comparison below measures the SIMD kernel only.

@@ -387,6 +387,20 @@ TEST(PrimitiveCylinder, TiltedAxisRegionsWithMargin) {
   expect_lanes(ps, [&](const SphereBatch& s, size_t) { return sphere_vs_cylinder(s, lanes(cyl)); });
 }
 
+// Lane l holds obstacle (first + l) of `obs`, cycling.
+AxisLanes per_lane(const std::vector<AxisObstacle>& obs, size_t first) {
+  std::vector<float> v[8];
+  for (int l = 0; l < kLanes; ++l) {
+    const AxisObstacle& o = obs[(first + l) % obs.size()];
+    const float f[8] = {o.cx, o.cy, o.cz, o.ax, o.ay, o.az, o.half_length, o.r};
+    for (int k = 0; k < 8; ++k) v[k].push_back(f[k]);
+  }
+  return AxisLanes{{lane_values(v[0]), lane_values(v[1]), lane_values(v[2])},
+                   {lane_values(v[3]), lane_values(v[4]), lane_values(v[5])},
+                   lane_values(v[6]),
+                   lane_values(v[7])};
+}
+
 TEST(PrimitiveCylinder, PerLaneCylinders) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -402,17 +416,7 @@ TEST(PrimitiveCylinder, PerLaneCylinders) {
     }
   }
   expect_lanes(ps, [&](const SphereBatch& s, size_t first) {
-    std::vector<float> v[8];
-    for (int l = 0; l < kLanes; ++l) {
-      const AxisObstacle& o = obs[(first + l) % obs.size()];
-      const float f[8] = {o.cx, o.cy, o.cz, o.ax, o.ay, o.az, o.half_length, o.r};
-      for (int k = 0; k < 8; ++k) v[k].push_back(f[k]);
-    }
-    const AxisLanes al{{lane_values(v[0]), lane_values(v[1]), lane_values(v[2])},
-                       {lane_values(v[3]), lane_values(v[4]), lane_values(v[5])},
-                       lane_values(v[6]),
-                       lane_values(v[7])};
-    return sphere_vs_cylinder(s, al);
+    return sphere_vs_cylinder(s, per_lane(obs, first));
   });
 }
 
@@ -473,17 +477,7 @@ TEST(PrimitiveCapsule, PerLaneCapsules) {
     }
   }
   expect_lanes(ps, [&](const SphereBatch& s, size_t first) {
-    std::vector<float> v[8];
-    for (int l = 0; l < kLanes; ++l) {
-      const AxisObstacle& o = obs[(first + l) % obs.size()];
-      const float f[8] = {o.cx, o.cy, o.cz, o.ax, o.ay, o.az, o.half_length, o.r};
-      for (int k = 0; k < 8; ++k) v[k].push_back(f[k]);
-    }
-    const AxisLanes al{{lane_values(v[0]), lane_values(v[1]), lane_values(v[2])},
-                       {lane_values(v[3]), lane_values(v[4]), lane_values(v[5])},
-                       lane_values(v[6]),
-                       lane_values(v[7])};
-    return sphere_vs_capsule(s, al);
+    return sphere_vs_capsule(s, per_lane(obs, first));
   });
 }
 

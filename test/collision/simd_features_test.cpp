@@ -129,14 +129,6 @@ void expect_robot_valid(SimdChecker& c, int r, const std::vector<double>& q_robo
   EXPECT_EQ(c.robot_valid_batch(r, q_robot.data(), 1), expected) << "robot_valid_batch";
 }
 
-std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng) {
-  std::vector<double> q(model.dof());
-  for (int j = 0; j < model.dof(); ++j)
-    q[j] =
-        std::uniform_real_distribution<double>(model.joints[j].lower, model.joints[j].upper)(rng);
-  return q;
-}
-
 std::vector<double> random_config(const Scene& scene, std::mt19937_64& rng) {
   std::vector<double> q;
   for (const auto& r : scene.robots()) {

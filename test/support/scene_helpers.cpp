@@ -8,6 +8,14 @@
 
 namespace armada {
 
+std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng) {
+  std::vector<double> q(model.dof());
+  for (int j = 0; j < model.dof(); ++j)
+    q[j] =
+        std::uniform_real_distribution<double>(model.joints[j].lower, model.joints[j].upper)(rng);
+  return q;
+}
+
 Obstacle shoulder_barrier() {
   Obstacle ball;
   ball.name = "barrier";

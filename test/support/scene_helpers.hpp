@@ -1,5 +1,6 @@
 #pragma once
 // Configurations the checker tests share: named poses and per-robot edits of composite ones.
+#include <random>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ Obstacle shoulder_barrier();
 // The named pose of a pose file (a test failure, and zeros, when it is missing).
 std::vector<double> named_pose(const Scene& scene, const std::string& file,
                                const std::string& name);
+// A configuration of one robot, uniform within its joint limits.
+std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng);
+
 // Composite configuration q with robot r's joints replaced by q_robot.
 std::vector<double> with_robot(const Scene& scene, std::vector<double> q, int r,
                                const std::vector<double>& q_robot);

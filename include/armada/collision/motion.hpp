@@ -1,11 +1,19 @@
 #pragma once
 // Where the states of an edge go: shared by every backend so they check the same states.
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
 #include "armada/scene/scene.hpp"
 
 namespace armada {
+
+// The motion metric of one robot: the L1 distance between two of its configurations (n joints).
+inline double l1_distance(const double* a, const double* b, int n) {
+  double d = 0;
+  for (int j = 0; j < n; ++j) d += std::abs(b[j] - a[j]);
+  return d;
+}
 
 // Number of states after the start so that no robot moves more than `resolution` (L1) between
 // consecutive ones; at least 1 (the end state).

@@ -1,0 +1,29 @@
+#pragma once
+// Benchmark runs grouped for the summary tables: by (scene, planner) in the order first seen,
+// each group split by backend.
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace armada::cli {
+
+template <class Run>
+struct RunGroups {
+  using Key = std::pair<std::string, std::string>;  // scene, planner
+  std::vector<Key> order;
+  std::map<Key, std::map<std::string, std::vector<const Run*>>> by;
+};
+
+template <class Run>
+RunGroups<Run> group_runs(const std::vector<Run>& runs) {
+  RunGroups<Run> g;
+  for (const auto& r : runs) {
+    const auto key = std::make_pair(r.scene, r.planner);
+    if (!g.by.count(key)) g.order.push_back(key);
+    g.by[key][r.backend].push_back(&r);
+  }
+  return g;
+}
+
+}  // namespace armada::cli
