@@ -183,18 +183,27 @@ struct SimdChecker::Impl {
     return found;
   }
 
-  // Obstacles outer, so that one no lane's arm box reaches costs a single test.
-  template <class Obstacle, class Test>
+  // Obstacles outer, so that one no lane's arm box reaches costs a single test. Link parts
+  // meet an obstacle sphere by sphere, attachments shape to shape (`shape` gives the
+  // obstacle's convex form).
+  template <class Obstacle, class Test, class Shape>
   bool obstacles_collide(int r, const std::vector<Obstacle>& obs, const std::vector<int>& ids,
                          const std::vector<collision::Aabb>& boxes, const collision::LaneBox& arm,
-                         Test test, const Report* rep, bool& found) {
+                         Test test, Shape shape, const Report* rep, bool& found) {
     const CompiledRobot& cr = robots[r];
     for (size_t o = 0; o < obs.size(); ++o) {
       if (!collision::overlaps(arm, boxes[o])) continue;
       for (const int p : cr.moving_parts) {
-        if (!any(test(collision::bound_at(cr, local[r], p), obs[o]))) continue;
-        need_local(r, p);
-        if (!collision::part_obstacle_hit(cr, local[r], p, obs[o], test, kAllLanes)) continue;
+        const simd::Mask near = test(collision::bound_at(cr, local[r], p), obs[o]);
+        if (!any(near)) continue;
+        if (cr.parts[p].exact >= 0) {
+          if (!collision::convex_overlap(collision::convex_of(cr, local[r], p), shape(obs[o]),
+                                         collision::kConvexSlack, simd::bits(near)))
+            continue;
+        } else {
+          need_local(r, p);
+          if (!collision::part_obstacle_hit(cr, local[r], p, obs[o], test, kAllLanes)) continue;
+        }
         found = true;
         if (!rep ||
             rep->add(ContactKind::kEnvironment, cr.parts[p].name, scene.obstacles()[ids[o]].name))
@@ -226,12 +235,20 @@ struct SimdChecker::Impl {
     auto capsule = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) {
       return collision::sphere_vs_capsule(s, o);
     };
-    return obstacles_collide(r, c.boxes, c.box_ids, c.box_aabbs, arm, box, rep, found) ||
-           obstacles_collide(r, c.spheres, c.sphere_ids, c.sphere_aabbs, arm, sphere, rep, found) ||
-           obstacles_collide(r, c.cylinders, c.cylinder_ids, c.cylinder_aabbs, arm, cylinder, rep,
+    auto solid = [](const auto& o) { return collision::convex_of(o); };
+    auto solid_cylinder = [](const collision::AxisObstacle& o) {
+      return collision::convex_of(o, true);
+    };
+    auto solid_capsule = [](const collision::AxisObstacle& o) {
+      return collision::convex_of(o, false);
+    };
+    return obstacles_collide(r, c.boxes, c.box_ids, c.box_aabbs, arm, box, solid, rep, found) ||
+           obstacles_collide(r, c.spheres, c.sphere_ids, c.sphere_aabbs, arm, sphere, solid, rep,
                              found) ||
-           obstacles_collide(r, c.capsules, c.capsule_ids, c.capsule_aabbs, arm, capsule, rep,
-                             found) ||
+           obstacles_collide(r, c.cylinders, c.cylinder_ids, c.cylinder_aabbs, arm, cylinder,
+                             solid_cylinder, rep, found) ||
+           obstacles_collide(r, c.capsules, c.capsule_ids, c.capsule_aabbs, arm, capsule,
+                             solid_capsule, rep, found) ||
            found;
   }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "armada/collision/simd_checker.hpp"
+#include "attachment_shapes.hpp"
 
 namespace armada::collision {
 void to_rows(const Pose& p, float* m) {
@@ -73,13 +74,21 @@ Aabb obstacle_aabb(const Shape& shape, const Pose& p) {
   return box;
 }
 
-// Base-fixed parts against one obstacle, once, with the kernels' own primitive.
+// Base-fixed parts against one obstacle, once, with the kernels' own tests: sphere by sphere,
+// or shape to shape for attachments (`solid`: the obstacle's convex form).
 template <class Obstacle, class Test>
 void add_static_hits(const CompiledRobot& cr, const Obstacle& o, int id, ObstacleCache& cache,
-                     Test test) {
+                     Test test, const ConvexLanes& solid) {
   for (size_t p = 0; p < cr.parts.size(); ++p) {
     const Part& part = cr.parts[p];
     if (part.frame != 0) continue;
+    if (part.exact >= 0) {
+      // Frame 0 is the base frame itself, so the shape's pose in it is its FK-frame pose.
+      const ExactShape& e = cr.exact[part.exact];
+      if (convex_overlap(convex_of(e, e.m), solid, kConvexSlack, 1))
+        cache.static_hits.emplace_back(static_cast<int>(p), id);
+      continue;
+    }
     for (int s = part.first; s < part.first + part.count; ++s) {
       const SphereBatch sphere{Vf(cr.sx[s]), Vf(cr.sy[s]), Vf(cr.sz[s]), Vf(cr.sr[s])};
       if (any(test(sphere, o))) {
@@ -217,7 +226,8 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
         cache.sphere_aabbs.push_back(box);
         add_static_hits(
             cr, cache.spheres.back(), static_cast<int>(i), cache,
-            [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); });
+            [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); },
+            convex_of(cache.spheres.back()));
         break;
       case ShapeType::kBox: {
         BoxObstacle b{};
@@ -231,8 +241,10 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
         cache.boxes.push_back(b);
         cache.box_ids.push_back(static_cast<int>(i));
         cache.box_aabbs.push_back(box);
-        add_static_hits(cr, b, static_cast<int>(i), cache,
-                        [](const SphereBatch& s, const BoxObstacle& o) { return sphere_vs(s, o); });
+        add_static_hits(
+            cr, b, static_cast<int>(i), cache,
+            [](const SphereBatch& s, const BoxObstacle& o) { return sphere_vs(s, o); },
+            convex_of(b));
         break;
       }
       case ShapeType::kCylinder:
@@ -251,14 +263,16 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
           cache.cylinder_aabbs.push_back(box);
           add_static_hits(
               cr, a, static_cast<int>(i), cache,
-              [](const SphereBatch& s, const AxisObstacle& o) { return sphere_vs_cylinder(s, o); });
+              [](const SphereBatch& s, const AxisObstacle& o) { return sphere_vs_cylinder(s, o); },
+              convex_of(a, true));
         } else {
           cache.capsules.push_back(a);
           cache.capsule_ids.push_back(static_cast<int>(i));
           cache.capsule_aabbs.push_back(box);
           add_static_hits(
               cr, a, static_cast<int>(i), cache,
-              [](const SphereBatch& s, const AxisObstacle& o) { return sphere_vs_capsule(s, o); });
+              [](const SphereBatch& s, const AxisObstacle& o) { return sphere_vs_capsule(s, o); },
+              convex_of(a, false));
         }
         break;
       }

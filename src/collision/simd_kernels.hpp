@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "armada/simd/trig.hpp"
+#include "attachment_shapes.hpp"
 #include "simd_robot.hpp"
 
 namespace armada::collision {
@@ -136,6 +137,11 @@ inline simd::LaneBits spheres_hit(const CompiledRobot& ra, const SphereBuffer& a
   return simd::bits(hit) & active;
 }
 
+inline ConvexLanes convex_of(const CompiledRobot& cr, const SphereBuffer& b, int part) {
+  const int e = cr.parts[part].exact;
+  return convex_of(cr.exact[e], b.shapes[e].c, b.shapes[e].axes);
+}
+
 // The spheres of part `pa` against the exact shape of attachment part `pb`.
 inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuffer& a, int pa,
                                        const CompiledRobot& rb, const SphereBuffer& b, int pb,
@@ -180,13 +186,17 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
 
 // Lanes in which two parts touch. Stops as soon as any lane hits, unless `all_lanes`, in which
 // case it stops only once every lane in `active` hits. Link spheres meet an attachment's exact
-// shape; two attachments meet as one's sphere cover against the other's exact shape.
+// shape; two attachments meet shape to shape (convex_overlap).
 inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, int pa,
                                 const CompiledRobot& rb, const SphereBuffer& b, int pb,
                                 bool all_lanes, simd::LaneBits active) {
   const SphereBatch bound_b = bound_at(rb, b, pb);
   const SphereBatch bound_a = bound_at(ra, a, pa);
-  if (!any(sphere_sphere(bound_a, bound_b.x, bound_b.y, bound_b.z, bound_b.r))) return 0;
+  const Mask bounds = sphere_sphere(bound_a, bound_b.x, bound_b.y, bound_b.z, bound_b.r);
+  if (!any(bounds)) return 0;
+  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0)
+    return convex_overlap(convex_of(ra, a, pa), convex_of(rb, b, pb), kConvexSlack,
+                          active & simd::bits(bounds));
   if (rb.parts[pb].exact >= 0)
     return spheres_vs_exact(ra, a, pa, rb, b, pb, bound_b, all_lanes, active);
   if (ra.parts[pa].exact >= 0)

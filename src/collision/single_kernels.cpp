@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "attachment_shapes.hpp"
+
 namespace armada::collision {
 namespace {
 
@@ -56,8 +58,18 @@ bool spheres_vs_exact(const CompiledRobot& ra, const SingleLayout& la, const Sin
   return false;
 }
 
+// Two attachments, shape to shape; the one configuration is broadcast, lane 0 answers.
+bool shapes_touch(const CompiledRobot& ra, const SingleBuffer& a, int pa, const CompiledRobot& rb,
+                  const SingleBuffer& b, int pb) {
+  const int ea = ra.parts[pa].exact, eb = rb.parts[pb].exact;
+  return convex_overlap(convex_of(ra.exact[ea], &a.shapes[12 * ea]),
+                        convex_of(rb.exact[eb], &b.shapes[12 * eb]), kConvexSlack, 1) != 0;
+}
+
 bool parts_touch(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a, int pa,
                  const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b, int pb) {
+  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0)
+    return shapes_touch(ra, a, pa, rb, b, pb);
   if (rb.parts[pb].exact >= 0) return spheres_vs_exact(ra, la, a, pa, rb, b, pb);
   if (ra.parts[pa].exact >= 0) return spheres_vs_exact(rb, lb, b, pb, ra, a, pa);
   // The part with fewer spheres is broadcast, the other in lanes.
@@ -257,8 +269,9 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
            o.hi[1] < arm.lo[1] || o.lo[2] > arm.hi[2] || o.hi[2] < arm.lo[2];
   };
   const int parts = static_cast<int>(cr.parts.size());
-  // Per obstacle: the moving parts' bounds in lanes first, then the spheres of those that touch.
-  auto against = [&](const auto& list, const std::vector<Aabb>& boxes, auto test) {
+  // Per obstacle: the moving parts' bounds in lanes first, then the spheres of those that touch;
+  // attachments shape to shape (`solid` gives the obstacle's convex form).
+  auto against = [&](const auto& list, const std::vector<Aabb>& boxes, auto test, auto solid) {
     for (size_t o = 0; o < list.size(); ++o) {
       if (outside(boxes[o])) continue;
       const auto shape = lanes_of(list[o]);
@@ -269,6 +282,12 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
         while (bits) {
           const Part& part = cr.parts[g + __builtin_ctzll(bits)];
           bits &= bits - 1;
+          if (part.exact >= 0) {
+            if (convex_overlap(convex_of(cr.exact[part.exact], &b.shapes[12 * part.exact]),
+                               solid(list[o]), kConvexSlack, 1))
+              return true;
+            continue;
+          }
           for (int k = 0; k < part.count; k += kLanes)
             if (any(test(load_spheres(b, layout, part.first + k), shape) &
                     first_lanes(part.count - k)))
@@ -278,15 +297,24 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
     }
     return false;
   };
-  return against(c.boxes, c.box_aabbs,
-                 [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }) ||
-         against(c.spheres, c.sphere_aabbs,
-                 [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); }) ||
+  auto solid = [](const auto& o) { return convex_of(o); };
+  auto solid_cylinder = [](const AxisObstacle& o) { return convex_of(o, true); };
+  auto solid_capsule = [](const AxisObstacle& o) { return convex_of(o, false); };
+  return against(
+             c.boxes, c.box_aabbs,
+             [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }, solid) ||
+         against(
+             c.spheres, c.sphere_aabbs,
+             [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); },
+             solid) ||
          against(
              c.cylinders, c.cylinder_aabbs,
-             [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); }) ||
-         against(c.capsules, c.capsule_aabbs,
-                 [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
+             [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); },
+             solid_cylinder) ||
+         against(
+             c.capsules, c.capsule_aabbs,
+             [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); },
+             solid_capsule);
 }
 
 bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,

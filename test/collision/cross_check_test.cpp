@@ -4,8 +4,9 @@
 // is allowed only within tolerance of contact:
 //   SIMD vs reference: |reference signed clearance| <= kTol.
 //   SIMD free, FCL colliding: reference signed clearance >= -kTol.
-//   SIMD colliding, FCL free: FCL clearance <= cover excess + kTol (the sphere covers of
-//     attachments stand in for the exact shapes against obstacles and other attachments).
+//   SIMD colliding, FCL free: FCL clearance <= convex slack + kTol (attachments meet obstacles
+//     and each other through SimdChecker's separating-axis test, which may call contact up to
+//     SimdChecker::kConvexSlack early).
 // Motions: a disagreement needs a state of the edge within tolerance of contact.
 // Configurations mix uniform samples, named poses perturbed by noise of several sizes, and
 // points bisected onto the SIMD checker's own contact boundary, so that many are close to
@@ -188,8 +189,8 @@ void check_full(const Scene& scene, const std::string& label, const Budget& budg
   SimdChecker simd(scene);
   test::ReferenceChecker ref(scene);
   FclChecker fcl(scene);
-  const double excess = ref.cover_excess();
-  const double fcl_slack = (scene.attachments().empty() ? 0.0 : excess) + kTol;
+  const double convex_slack = scene.attachments().empty() ? 0.0 : SimdChecker::kConvexSlack;
+  const double fcl_slack = convex_slack + kTol;
   Sampler sampler(scene, seed_of(label));
 
   std::vector<double> qs(configs * dof);
@@ -307,10 +308,10 @@ void check_full(const Scene& scene, const std::string& label, const Budget& budg
     std::printf(
         "[cross] %s: SIMD vs FCL on %zu of %zu configs (%.0f us/FCL check): %zu SIMD-free/FCL-"
         "colliding (min reference clearance %.3g m, %zu beyond -%.0e), %zu SIMD-colliding/FCL-"
-        "free (max FCL clearance %.3g m, %zu beyond %.3g = cover excess %.3g + %.0e)\n",
+        "free (max FCL clearance %.3g m, %zu beyond %.3g = convex slack %.3g + %.0e)\n",
         label.c_str(), fcl_count, configs, 1e6 * t_fcl / std::max<std::size_t>(1, fcl_count),
         free_coll, worst_free_coll, bad_free_coll, kTol, coll_free, worst_coll_free, bad_coll_free,
-        fcl_slack, excess, kTol);
+        fcl_slack, convex_slack, kTol);
     EXPECT_EQ(bad_free_coll, 0u);
     EXPECT_EQ(bad_coll_free, 0u);
   }

@@ -1,10 +1,18 @@
 #include "support/reference_checker.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <random>
 
 #include "armada/collision/motion.hpp"
 #include "armada/collision/simd_checker.hpp"
@@ -161,6 +169,116 @@ double point_distance(const WorldShape& o, const Eigen::Vector3d& p) {
     }
   }
   return kInf;
+}
+
+// Signed distance between two exact shapes (negative: penetration depth), where no closed form
+// is at hand. Apart: FCL's GJK distance in double. Overlapping (FCL's collide): the largest
+// gap along any direction, |n.(cB - cA)| - rhoA(n) - rhoB(n), which for overlapping convex
+// shapes is minus the penetration depth; found by scanning directions and refining the best.
+// (FCL's own signed distance runs EPA, which asserts on some of these pairs.) Independent of
+// the SIMD kernel's separating-axis search, which it is the yardstick for.
+std::shared_ptr<fcl::CollisionGeometryd> fcl_shape(const WorldShape& w) {
+  switch (w.type) {
+    case ShapeType::kSphere:
+      return std::make_shared<fcl::Sphered>(w.radius);
+    case ShapeType::kBox:
+      return std::make_shared<fcl::Boxd>(2 * w.half);
+    case ShapeType::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(w.radius, 2 * w.half_length);
+    case ShapeType::kCapsule:
+      return std::make_shared<fcl::Capsuled>(w.radius, 2 * w.half_length);
+  }
+  return nullptr;
+}
+// Half the width of the shape's extent along unit n (world frame).
+double support_radius(const WorldShape& w, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d l = w.to_local.linear() * n;
+  switch (w.type) {
+    case ShapeType::kSphere:
+      return w.radius;
+    case ShapeType::kBox:
+      return w.half.dot(l.cwiseAbs());
+    case ShapeType::kCylinder:
+      return w.half_length * std::abs(l.z()) + w.radius * std::hypot(l.x(), l.y());
+    case ShapeType::kCapsule:
+      return w.half_length * std::abs(l.z()) + w.radius;
+  }
+  return 0;
+}
+double deepest_gap(const WorldShape& a, const WorldShape& b) {
+  const Eigen::Vector3d d = b.to_local.inverse().translation() - a.to_local.inverse().translation();
+  auto gap = [&](Eigen::Vector3d n) {
+    n.normalize();
+    return std::abs(n.dot(d)) - support_radius(a, n) - support_radius(b, n);
+  };
+  Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
+  double best_gap = gap(best);
+  auto consider = [&](const Eigen::Vector3d& n) {
+    if (n.norm() < 1e-12) return;
+    const double g = gap(n);
+    if (g > best_gap) best_gap = g, best = n.normalized();
+  };
+  // The shapes' axes and their cross products (face normals, edge-edge and side-side
+  // contacts), then a scan of the half sphere (the gap is even in n).
+  const Eigen::Matrix3d ra = a.to_local.linear().transpose(), rb = b.to_local.linear().transpose();
+  for (int i = 0; i < 3; ++i) {
+    consider(ra.col(i));
+    consider(rb.col(i));
+    for (int j = 0; j < 3; ++j) consider(ra.col(i).cross(rb.col(j)));
+  }
+  constexpr int kDirections = 4000;
+  for (int i = 0; i < kDirections; ++i) {
+    const double z = 1 - (i + 0.5) / kDirections, r = std::sqrt(1 - z * z), phi = 2.39996323 * i;
+    consider(Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z));
+  }
+  // Contacts on an edge (box edge, cylinder side) have their best direction perpendicular to
+  // it, on a ridge of the gap where local steps stall: search each such circle of directions
+  // on its own, a scan and a golden-section refinement around the best sample.
+  for (const Eigen::Matrix3d* axes : {&ra, &rb})
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d u = axes->col(i);
+      const Eigen::Vector3d p = u.unitOrthogonal(), q = u.cross(p);
+      auto at = [&](double phi) { return Eigen::Vector3d(std::cos(phi) * p + std::sin(phi) * q); };
+      constexpr int kSteps = 720;
+      const double step = 3.14159265358979 / kSteps;
+      double best_phi = 0, best_here = -kInf;
+      for (int k = 0; k < kSteps; ++k) {
+        const double g = gap(at(k * step));
+        if (g > best_here) best_here = g, best_phi = k * step;
+      }
+      double lo = best_phi - step, hi = best_phi + step;
+      for (int it = 0; it < 60; ++it) {
+        const double m1 = hi - 0.618034 * (hi - lo), m2 = lo + 0.618034 * (hi - lo);
+        (gap(at(m1)) > gap(at(m2)) ? hi : lo) = (gap(at(m1)) > gap(at(m2)) ? m2 : m1);
+      }
+      consider(at(0.5 * (lo + hi)));
+    }
+  // Random local search with a shrinking step for the rest (vertex and rim contacts).
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> normal(0, 1);
+  for (double step = 0.05; step > 1e-10; step *= 0.5)
+    for (int miss = 0; miss < 40;) {
+      const Eigen::Vector3d n =
+          best + step * Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+      const double before = best_gap;
+      consider(n);
+      miss = best_gap > before ? 0 : miss + 1;
+    }
+  return std::min(best_gap, 0.0);
+}
+double shape_distance(const WorldShape& a, const WorldShape& b) {
+  const fcl::CollisionObjectd oa(fcl_shape(a), fcl::Transform3d(a.to_local.inverse().matrix()));
+  const fcl::CollisionObjectd ob(fcl_shape(b), fcl::Transform3d(b.to_local.inverse().matrix()));
+  fcl::CollisionRequestd collision;
+  fcl::CollisionResultd touching;
+  if (fcl::collide(&oa, &ob, collision, touching) > 0) return deepest_gap(a, b);
+  fcl::DistanceRequestd request;
+  request.distance_tolerance = 1e-9;
+  fcl::DistanceResultd result;
+  fcl::distance(&oa, &ob, request, result);
+  // Near touching, GJK's distance sometimes answers "overlapping" (-1) where its collide did
+  // not; the direction search settles those.
+  return result.min_distance >= 0 ? result.min_distance : deepest_gap(a, b);
 }
 
 // A set of spheres in the world with a bounding sphere, for exact culling. Attachments also
@@ -357,13 +475,19 @@ struct ReferenceChecker::Impl {
       if (mode == Mode::kFirst) stopped = true;
     }
 
-    // Two bodies. Link spheres meet an attachment's exact shape; two attachments meet as the
-    // first one's cover against the second one's exact shape (callers order them).
+    // Two bodies. Link spheres meet an attachment's exact shape; two attachments meet shape to
+    // shape.
     void body_body(const Body& a, const Body& b, ContactKind kind) {
       if (stopped) return;
       if ((a.centre - b.centre).norm() - a.radius - b.radius > cut()) return;
       double d = kInf;
-      if (b.attachment >= 0) {
+      if (a.attachment >= 0 && b.attachment >= 0) {
+        // As against obstacles: the covers first, the exact shapes only within the cut.
+        for (const auto& s : a.spheres)
+          for (const auto& t : b.spheres)
+            d = std::min(d, (s.head<3>() - t.head<3>()).norm() - s.w() - t.w());
+        if (d <= cut()) d = shape_distance(a.exact, b.exact);
+      } else if (b.attachment >= 0) {
         for (const auto& s : a.spheres)
           d = std::min(d, point_distance(b.exact, s.head<3>()) - s.w());
       } else if (a.attachment >= 0) {
@@ -377,12 +501,15 @@ struct ReferenceChecker::Impl {
       record(d, kind, a, &b, -1);
     }
 
-    // Link spheres, or an attachment's cover, against an obstacle's exact shape.
+    // Link spheres, or an attachment's exact shape, against an obstacle's exact shape.
     void body_obstacle(const Body& a, const WorldShape& o) {
       if (stopped) return;
       if (point_distance(o, a.centre) - a.radius > cut()) return;
       double d = kInf;
       for (const auto& s : a.spheres) d = std::min(d, point_distance(o, s.head<3>()) - s.w());
+      // An attachment's cover contains its shape, so the shape is no closer than the cover:
+      // only a cover within the cut needs the exact distance.
+      if (a.attachment >= 0 && d <= cut()) d = shape_distance(a.exact, o);
       record(d, ContactKind::kEnvironment, a, nullptr, o.index);
     }
 
@@ -406,7 +533,7 @@ struct ReferenceChecker::Impl {
     }
 
     void robot_robot(const RobotState& sa, int a, const RobotState& sb, int b) {
-      if (a > b) return robot_robot(sb, b, sa, a);  // the lower robot's covers meet exact shapes
+      if (a > b) return robot_robot(sb, b, sa, a);
       if (!impl.robot_on[a * impl.scene().robot_count() + b]) return;
       for (const auto& la : sa.links)
         for (const auto& lb : sb.links)
@@ -593,13 +720,6 @@ std::vector<Eigen::Vector4d> ReferenceChecker::robot_spheres(int robot, const do
 
 std::vector<Pose> ReferenceChecker::link_poses(int robot, const double* q) {
   return impl_->link_poses(robot, q);
-}
-
-double ReferenceChecker::cover_excess() {
-  impl_->refresh_covers();
-  double e = 0;
-  for (const auto& c : impl_->covers) e = std::max(e, c.excess);
-  return e;
 }
 
 }  // namespace armada::test

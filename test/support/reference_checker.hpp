@@ -6,9 +6,9 @@
 // the URDF with urdfdom (joint origin * rotation about the joint axis, fixed joints included),
 // not through RobotModel's folded steps, and every sphere-versus-primitive test is an exact
 // signed distance in double. What it shares with the others is the specification: the Scene's
-// filters, motion_state_count / rake_order for edges, RobotModel's joint and link order (to
-// index configurations and to list spheres in the same order), and the attachments' sphere
-// cover (SimdChecker::cover_shape).
+// filters, motion_state_count / rake_order for edges, and RobotModel's joint and link order (to
+// index configurations and to list spheres in the same order). An attachment's cover
+// (SimdChecker::cover_shape) only gives its bounding sphere for culling.
 //
 // Semantics (touching counts as collision, i.e. a pair collides when its signed distance <= 0):
 //   self      link-link pairs of one robot with Scene::link_pair_enabled; an attachment against
@@ -18,11 +18,9 @@
 //             Scene::robot_obstacle_enabled.
 //   robot     two robots with Scene::robot_pair_enabled: link-link pairs with
 //             Scene::link_pair_enabled, attachments against the other's links and attachments.
-// Attachments (as SimdChecker documents): link spheres are tested against an attachment's exact
-// shape; against obstacles an attachment is its sphere cover; of two attachments, the one of
-// the lower robot index (or the lower attachment index on one robot) is its cover, tested
-// against the other's exact shape. Only those last two kinds of pair can differ from an
-// exact-shape backend, by at most cover_excess().
+// Attachments are their exact shapes throughout: against link spheres by exact point distance,
+// against obstacles and other attachments by FCL's GJK/EPA signed distance in double. The SIMD
+// checker may report contact up to SimdChecker::kConvexSlack early on those last two kinds.
 #include <Eigen/Core>
 #include <map>
 #include <memory>
@@ -76,10 +74,6 @@ class ReferenceChecker final : public CollisionChecker {
   std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q);
   // World poses of every link of one robot, indexed like RobotModel::links.
   std::vector<Pose> link_poses(int robot, const double* q);
-
-  // Largest excess of the attachments' sphere covers over their exact shapes (0 without
-  // attachments).
-  double cover_excess();
 
   // The interpolated states motion_valid checks, in checking order (start excluded).
   std::vector<std::vector<double>> motion_states(const double* a, const double* b) const;

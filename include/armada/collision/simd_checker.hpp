@@ -33,11 +33,15 @@ class SimdChecker final : public CollisionChecker {
   std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q);
 
   // Attached objects: robot spheres (own links and other robots') are tested against the
-  // attachment's exact shape. Against obstacles, and against another attachment's exact shape,
-  // an attachment stands in as this conservative sphere cover (for two attachments, the one
-  // of the lower robot index, or the lower attachment index on one robot, uses its cover).
-  // Returns the cover's spheres (centre in the shape frame, radius) and its excess, the largest
-  // distance from a cover point to the exact shape.
+  // attachment's exact shape, and so are obstacles and other attachments, shape to shape
+  // (collision/convex.hpp). That last test is conservative: it reports contact when the shapes
+  // overlap or are less than kConvexSlack (metres) apart, never when they are further apart,
+  // except in the unmeasured case of a pair its iteration cap leaves undecided (then contact).
+  static constexpr double kConvexSlack = 5e-5;
+  // The attachment's sphere cover: its spheres give the part's bounding sphere and stand in
+  // for the shape against obstacles only when the attachment is fixed to the base. Returns the
+  // cover's spheres (centre in the shape frame, radius) and its excess, the largest distance
+  // from a cover point to the exact shape.
   struct Cover {
     std::vector<Eigen::Vector4d> spheres;
     double excess = 0;

@@ -33,6 +33,9 @@ inline Vf operator-(Vf a, Vf b) {
 inline Vf operator*(Vf a, Vf b) {
   return _mm512_mul_ps(a.v, b.v);
 }
+inline Vf operator/(Vf a, Vf b) {
+  return _mm512_div_ps(a.v, b.v);
+}
 inline Vf fma(Vf a, Vf b, Vf c) {
   return _mm512_fmadd_ps(a.v, b.v, c.v);
 }  // a*b + c
@@ -108,6 +111,9 @@ inline Vf operator-(Vf a, Vf b) {
 }
 inline Vf operator*(Vf a, Vf b) {
   return _mm256_mul_ps(a.v, b.v);
+}
+inline Vf operator/(Vf a, Vf b) {
+  return _mm256_div_ps(a.v, b.v);
 }
 inline Vf fma(Vf a, Vf b, Vf c) {
   return _mm256_fmadd_ps(a.v, b.v, c.v);
