@@ -173,8 +173,9 @@ struct SimdChecker::Impl {
     bool found = false;
     for (const auto& [a, b] : cr.self_pairs) {
       if (!bounds_touch(cr, local[r], a, cr, local[r], b)) continue;
-      need_local(r, a);
-      need_local(r, b);
+      // An attachment is tested by its shape, placed with the bounds; links need their spheres.
+      if (cr.parts[a].exact < 0) need_local(r, a);
+      if (cr.parts[b].exact < 0) need_local(r, b);
       if (collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
         found = true;
         if (!rep || rep->add(ContactKind::kSelf, cr.parts[a].name, cr.parts[b].name)) return true;
@@ -274,8 +275,8 @@ struct SimdChecker::Impl {
       if (!near_a[i] || !near_b[j]) continue;
       // The bound test inline: most part pairs are far apart.
       if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
-      need_world(a, i, wa);
-      need_world(b, j, wb);
+      if (ra.parts[i].exact < 0) need_world(a, i, wa);
+      if (rb.parts[j].exact < 0) need_world(b, j, wb);
       const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
       if (!h) continue;
       hit |= h;

@@ -16,7 +16,8 @@ struct FkStepF {
   float m[12];
 };
 
-// A rigid collision body: a model link with spheres, or an attached object's sphere cover.
+// A rigid collision body: a model link with spheres, or an attached object (its exact shape,
+// with its sphere cover for the bound).
 struct Part {
   std::string name;  // "robot/link" or "attachment:NAME"
   int frame = 0;
@@ -28,7 +29,7 @@ struct Part {
 };
 
 // An attached object's exact shape, posed in its part's FK frame. Robot spheres are tested
-// against it exactly; its sphere cover stands in only against obstacles and other attachments.
+// against it exactly, obstacles and other attachments shape to shape (convex_overlap).
 struct ExactShape {
   ShapeType type = ShapeType::kSphere;
   float m[12];    // shape frame in the FK frame, row-major 3x4

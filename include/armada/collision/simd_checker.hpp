@@ -35,13 +35,13 @@ class SimdChecker final : public CollisionChecker {
   // Attached objects: robot spheres (own links and other robots') are tested against the
   // attachment's exact shape, and so are obstacles and other attachments, shape to shape
   // (collision/convex.hpp). That last test is conservative: it reports contact when the shapes
-  // overlap or are less than kConvexSlack (metres) apart, never when they are further apart,
-  // except in the unmeasured case of a pair its iteration cap leaves undecided (then contact).
+  // overlap or come within kConvexSlack (metres), and otherwise only for the rare pair its
+  // search leaves undecided at its iteration cap (README: the measured rate).
   static constexpr double kConvexSlack = 5e-5;
-  // The attachment's sphere cover: its spheres give the part's bounding sphere and stand in
-  // for the shape against obstacles only when the attachment is fixed to the base. Returns the
-  // cover's spheres (centre in the shape frame, radius) and its excess, the largest distance
-  // from a cover point to the exact shape.
+  // The attachment's sphere cover, which contains the shape: its spheres give the part's
+  // bounding sphere (and the reference checker's culling). Returns the cover's spheres (centre
+  // in the shape frame, radius) and its excess, the largest distance from a cover point to the
+  // exact shape.
   struct Cover {
     std::vector<Eigen::Vector4d> spheres;
     double excess = 0;
