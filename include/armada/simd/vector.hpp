@@ -51,11 +51,13 @@ inline Vf max(Vf a, Vf b) {
 inline Vf abs(Vf a) {
   return _mm512_abs_ps(a.v);
 }
+// The zero-masked forms: GCC 12 reports the plain ones' _mm512_undefined_* source operand as
+// used uninitialized (-Werror) once they are inlined deep enough.
 inline Vf sqrt(Vf a) {
-  return _mm512_sqrt_ps(a.v);
+  return _mm512_maskz_sqrt_ps(0xFFFF, a.v);
 }
 inline Vf round(Vf a) {
-  return _mm512_roundscale_ps(a.v, _MM_FROUND_TO_NEAREST_INT);
+  return _mm512_maskz_roundscale_ps(0xFFFF, a.v, _MM_FROUND_TO_NEAREST_INT);
 }
 inline Mask operator<=(Vf a, Vf b) {
   return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OQ)};
@@ -83,7 +85,7 @@ inline Vf select(Mask m, Vf if_true, Vf if_false) {
 }
 // Tests bit `bit` of each lane's integer value (the quadrant bits of the trigonometry).
 inline Mask quadrant_bit(Vf integral, int bit) {
-  __m512i q = _mm512_cvtps_epi32(integral.v);
+  __m512i q = _mm512_maskz_cvtps_epi32(0xFFFF, integral.v);
   return {_mm512_test_epi32_mask(q, _mm512_set1_epi32(bit))};
 }
 
