@@ -121,8 +121,8 @@ bool SceneServices::attach_object(armada::AttachObject::Request& req,
   return apply("attach_object", res, [&](armada::Scene& s) {
     const armada::Attachment a = to_attachment(req.object, s, "");
     require_new_name(s, a.name, "object.name");
-    // The checker stands in a sphere cover for an attached object; one of millions of spheres
-    // (a 10 m plate) would take seconds per check and hundreds of MB.
+    // The checker builds a sphere cover for an attached object (its bound) and places it with
+    // the arm; one of millions of spheres (a 10 m plate) would cost seconds and hundreds of MB.
     const std::size_t spheres = armada::SimdChecker::cover_shape(a.shape).spheres.size();
     if (spheres > kMaxCoverSpheres)
       throw RequestError(Codes::INVALID_REQUEST, "", "object.shape",
