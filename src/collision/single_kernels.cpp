@@ -68,8 +68,7 @@ bool shapes_touch(const CompiledRobot& ra, const SingleBuffer& a, int pa, const 
 
 bool parts_touch(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a, int pa,
                  const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b, int pb) {
-  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0)
-    return shapes_touch(ra, a, pa, rb, b, pb);
+  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0) return shapes_touch(ra, a, pa, rb, b, pb);
   if (rb.parts[pb].exact >= 0) return spheres_vs_exact(ra, la, a, pa, rb, b, pb);
   if (ra.parts[pa].exact >= 0) return spheres_vs_exact(rb, lb, b, pb, ra, a, pa);
   // The part with fewer spheres is broadcast, the other in lanes.

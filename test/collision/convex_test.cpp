@@ -191,7 +191,8 @@ TEST_P(ConvexOverlap, ConservativeAndTightAgainstFcl) {
     for (int l = 0; l < kLanes && ok; ++l) {
       as[l] = random_shape(ta, rng);
       bs[l] = random_shape(tb, rng);
-      as[l].pose.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng)) - Eigen::Vector3d(0.5, 0.5, 0);
+      as[l].pose.translation() =
+          Eigen::Vector3d(u(rng), u(rng), u(rng)) - Eigen::Vector3d(0.5, 0.5, 0);
       const Eigen::Vector3d dir = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
       // A quarter exactly at the slack's edges and at touching, the rest spread over +-2 mm.
       const double pick = u(rng);
@@ -229,9 +230,10 @@ TEST_P(ConvexOverlap, ConservativeAndTightAgainstFcl) {
       }
     }
   }
-  std::printf("[convex] %s-%s: %d overlapping (%d called free), %d apart beyond the slack (%d "
-              "called contact, worst %.3g m)\n",
-              name(ta), name(tb), overlapping, missed, apart, loose, worst_loose);
+  std::printf(
+      "[convex] %s-%s: %d overlapping (%d called free), %d apart beyond the slack (%d "
+      "called contact, worst %.3g m)\n",
+      name(ta), name(tb), overlapping, missed, apart, loose, worst_loose);
   EXPECT_EQ(missed, 0) << "an overlapping pair was called free";
   // Tight: contact beyond the slack only where the search runs out of iterations, which in
   // 36,000 such pairs (600 batches per kind of pair) happened once, 0.07 mm apart.
