@@ -173,8 +173,9 @@ struct SimdChecker::Impl {
     bool found = false;
     for (const auto& [a, b] : cr.self_pairs) {
       if (!bounds_touch(cr, local[r], a, cr, local[r], b)) continue;
-      // An attachment is tested by its shape, placed with the bounds; links need their spheres.
-      if (cr.parts[a].exact < 0) need_local(r, a);
+      // Spheres where parts_hit reads them: links, and the cover of the first of two
+      // attachments; an attachment's shape is placed with the bounds.
+      if (cr.parts[a].exact < 0 || cr.parts[b].exact >= 0) need_local(r, a);
       if (cr.parts[b].exact < 0) need_local(r, b);
       if (collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
         found = true;
@@ -198,8 +199,13 @@ struct SimdChecker::Impl {
         const simd::Mask near = test(collision::bound_at(cr, local[r], p), obs[o]);
         if (!any(near)) continue;
         if (cr.parts[p].exact >= 0) {
-          if (!collision::convex_overlap(collision::convex_of(cr, local[r], p), shape(obs[o]),
-                                         collision::kConvexSlack, simd::bits(near)))
+          // The cover contains the shape: lanes it keeps clear of the obstacle are clear, and
+          // only the rest need the shape-to-shape test.
+          need_local(r, p);
+          const LaneBits covered = collision::cover_lanes(cr, local[r], p, obs[o], test, near);
+          if (!covered ||
+              !collision::convex_overlap(collision::convex_of(cr, local[r], p), shape(obs[o]),
+                                         collision::kConvexSlack, covered))
             continue;
         } else {
           need_local(r, p);
@@ -275,7 +281,7 @@ struct SimdChecker::Impl {
       if (!near_a[i] || !near_b[j]) continue;
       // The bound test inline: most part pairs are far apart.
       if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
-      if (ra.parts[i].exact < 0) need_world(a, i, wa);
+      if (ra.parts[i].exact < 0 || rb.parts[j].exact >= 0) need_world(a, i, wa);
       if (rb.parts[j].exact < 0) need_world(b, j, wb);
       const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
       if (!h) continue;

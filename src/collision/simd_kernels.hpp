@@ -194,9 +194,14 @@ inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, 
   const SphereBatch bound_a = bound_at(ra, a, pa);
   const Mask bounds = sphere_sphere(bound_a, bound_b.x, bound_b.y, bound_b.z, bound_b.r);
   if (!any(bounds)) return 0;
-  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0)
-    return convex_overlap(convex_of(ra, a, pa), convex_of(rb, b, pb), kConvexSlack,
-                          active & simd::bits(bounds));
+  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0) {
+    // a's cover against b's shape first: the lanes it clears are clear.
+    const simd::LaneBits covered =
+        spheres_vs_exact(ra, a, pa, rb, b, pb, bound_b, true, active & simd::bits(bounds));
+    return covered
+               ? convex_overlap(convex_of(ra, a, pa), convex_of(rb, b, pb), kConvexSlack, covered)
+               : 0;
+  }
   if (rb.parts[pb].exact >= 0)
     return spheres_vs_exact(ra, a, pa, rb, b, pb, bound_b, all_lanes, active);
   if (ra.parts[pa].exact >= 0)
@@ -270,6 +275,21 @@ inline simd::LaneBits part_obstacle_hit(const CompiledRobot& cr, const SphereBuf
     if (simd::bits(hit) & active) break;
   }
   return simd::bits(hit) & active;
+}
+
+// Lanes of `near` in which some sphere of the part (an attachment's cover) touches the obstacle:
+// every such lane, not just the first, since the others are taken as clear.
+template <class Obstacle, class Test>
+inline simd::LaneBits cover_lanes(const CompiledRobot& cr, const SphereBuffer& buf, int part,
+                                  const Obstacle& o, Test test, Mask near) {
+  const simd::LaneBits want = simd::bits(near);
+  const Part& p = cr.parts[part];
+  Mask hit = simd::none_mask();
+  for (int s = p.first; s < p.first + p.count; ++s) {
+    hit = hit | test(sphere_at(cr, buf, s), o);
+    if ((simd::bits(hit) & want) == want) break;
+  }
+  return simd::bits(hit) & want;
 }
 
 }  // namespace armada::collision

@@ -58,9 +58,11 @@ bool spheres_vs_exact(const CompiledRobot& ra, const SingleLayout& la, const Sin
   return false;
 }
 
-// Two attachments, shape to shape; the one configuration is broadcast, lane 0 answers.
-bool shapes_touch(const CompiledRobot& ra, const SingleBuffer& a, int pa, const CompiledRobot& rb,
-                  const SingleBuffer& b, int pb) {
+// Two attachments, shape to shape; the one configuration is broadcast, lane 0 answers. a's
+// cover against b's shape first: if the cover is clear, so is the shape inside it.
+bool shapes_touch(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a, int pa,
+                  const CompiledRobot& rb, const SingleBuffer& b, int pb) {
+  if (!spheres_vs_exact(ra, la, a, pa, rb, b, pb)) return false;
   const int ea = ra.parts[pa].exact, eb = rb.parts[pb].exact;
   return convex_overlap(convex_of(ra.exact[ea], &a.shapes[12 * ea]),
                         convex_of(rb.exact[eb], &b.shapes[12 * eb]), kConvexSlack, 1) != 0;
@@ -68,7 +70,8 @@ bool shapes_touch(const CompiledRobot& ra, const SingleBuffer& a, int pa, const 
 
 bool parts_touch(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a, int pa,
                  const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b, int pb) {
-  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0) return shapes_touch(ra, a, pa, rb, b, pb);
+  if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0)
+    return shapes_touch(ra, la, a, pa, rb, b, pb);
   if (rb.parts[pb].exact >= 0) return spheres_vs_exact(ra, la, a, pa, rb, b, pb);
   if (ra.parts[pa].exact >= 0) return spheres_vs_exact(rb, lb, b, pb, ra, a, pa);
   // The part with fewer spheres is broadcast, the other in lanes.
@@ -281,16 +284,16 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
         while (bits) {
           const Part& part = cr.parts[g + __builtin_ctzll(bits)];
           bits &= bits - 1;
-          if (part.exact >= 0) {
-            if (convex_overlap(convex_of(cr.exact[part.exact], &b.shapes[12 * part.exact]),
-                               solid(list[o]), kConvexSlack, 1))
-              return true;
-            continue;
-          }
-          for (int k = 0; k < part.count; k += kLanes)
-            if (any(test(load_spheres(b, layout, part.first + k), shape) &
-                    first_lanes(part.count - k)))
-              return true;
+          bool touches = false;  // the link's spheres, or the attachment's cover
+          for (int k = 0; k < part.count && !touches; k += kLanes)
+            touches = any(test(load_spheres(b, layout, part.first + k), shape) &
+                          first_lanes(part.count - k));
+          if (!touches) continue;
+          // A cover contains its shape; only a touching cover needs the shape itself.
+          if (part.exact < 0 ||
+              convex_overlap(convex_of(cr.exact[part.exact], &b.shapes[12 * part.exact]),
+                             solid(list[o]), kConvexSlack, 1))
+            return true;
         }
       }
     }
