@@ -26,12 +26,14 @@ inline ConvexLanes convex_of(const ExactShape& e, const Vf* c, const Vf (*axes)[
       break;
     case ShapeType::kSphere:
       s.ball = Vf(e.r);
+      s.has_ball = true;
       break;
     case ShapeType::kCylinder:
     case ShapeType::kCapsule:
       s.axis_bits = 4;
       s.e[2] = Vf(e.half[2]);
       s.has_disk = e.type == ShapeType::kCylinder;
+      s.has_ball = !s.has_disk;
       (s.has_disk ? s.disk : s.ball) = Vf(e.r);
       break;
   }

@@ -27,7 +27,7 @@ Vf support_radius(const ConvexLanes& s, const Vf* n) {
     const Vf along = dot3(s.u[2], n);
     rho = fma(s.disk, sqrt(max(fnma(along, along, n2), Vf(0.0f))), rho);
   }
-  return fma(s.ball, sqrt(n2), rho);
+  return s.has_ball ? fma(s.ball, sqrt(n2), rho) : rho;
 }
 
 // Lanes in which n separates a and b (d = b.c - a.c).

@@ -150,6 +150,7 @@ void set_lane(ConvexLanes& s, int l, const ShapeCase& c, float (&buf)[20][kLanes
   buf[16][l] = static_cast<float>(c.type == ShapeType::kCylinder ? 0.0 : c.r);
   s.axis_bits = c.type == ShapeType::kBox ? 7 : axis ? 4 : 0;
   s.has_disk = c.type == ShapeType::kCylinder;
+  s.has_ball = c.type == ShapeType::kSphere || c.type == ShapeType::kCapsule;
 }
 void load_lanes(ConvexLanes& s, const float (&buf)[20][kLanes]) {
   for (int k = 0; k < 3; ++k) s.c[k] = Vf::load(buf[k]);

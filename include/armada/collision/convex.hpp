@@ -28,9 +28,9 @@ struct ConvexLanes {
   Vf e[3];     // core half extents along u
   Vf disk;     // disk radius, perpendicular to u[2]
   Vf ball;     // ball radius
-  // Uniform over the lanes: which axes carry extent, whether the disk term exists.
+  // Uniform over the lanes: which axes carry extent, whether the disk and ball terms exist.
   int axis_bits = 0;
-  bool has_disk = false;
+  bool has_disk = false, has_ball = false;
 };
 
 // Lanes of `active` in which a and b touch or come within `slack` of touching; every other
@@ -64,6 +64,7 @@ inline ConvexLanes convex_of(const SphereObstacle& o) {
   }
   s.disk = Vf(0.0f);
   s.ball = Vf(o.r);
+  s.has_ball = true;
   return s;
 }
 // Cylinders (disk) and capsules (ball) share the axis layout.
@@ -82,6 +83,7 @@ inline ConvexLanes convex_of(const AxisObstacle& o, bool cylinder) {
   s.e[2] = Vf(o.half_length);
   s.axis_bits = 4;
   s.has_disk = cylinder;
+  s.has_ball = !cylinder;
   s.disk = Vf(cylinder ? o.r : 0.0f);
   s.ball = Vf(cylinder ? 0.0f : o.r);
   return s;
