@@ -171,12 +171,7 @@ double point_distance(const WorldShape& o, const Eigen::Vector3d& p) {
   return kInf;
 }
 
-// Signed distance between two exact shapes (negative: penetration depth), where no closed form
-// is at hand. Apart: FCL's GJK distance in double. Overlapping (FCL's collide): the largest
-// gap along any direction, |n.(cB - cA)| - rhoA(n) - rhoB(n), which for overlapping convex
-// shapes is minus the penetration depth; found by scanning directions and refining the best.
-// (FCL's own signed distance runs EPA, which asserts on some of these pairs.) Independent of
-// the SIMD kernel's separating-axis search, which it is the yardstick for.
+// The exact shape as FCL holds it (the baseline's own choice of primitives).
 std::shared_ptr<fcl::CollisionGeometryd> fcl_shape(const WorldShape& w) {
   switch (w.type) {
     case ShapeType::kSphere:
@@ -205,6 +200,9 @@ double support_radius(const WorldShape& w, const Eigen::Vector3d& n) {
   }
   return 0;
 }
+// The largest gap between the shapes along any direction, |n.(cB - cA)| - rhoA(n) - rhoB(n):
+// their distance when apart, minus the penetration depth when they overlap. Found by trying the
+// directions contacts favour and refining the best; any direction gives a lower bound.
 double deepest_gap(const WorldShape& a, const WorldShape& b) {
   const Eigen::Vector3d d = b.to_local.inverse().translation() - a.to_local.inverse().translation();
   auto gap = [&](Eigen::Vector3d n) {
@@ -249,7 +247,10 @@ double deepest_gap(const WorldShape& a, const WorldShape& b) {
       double lo = best_phi - step, hi = best_phi + step;
       for (int it = 0; it < 60; ++it) {
         const double m1 = hi - 0.618034 * (hi - lo), m2 = lo + 0.618034 * (hi - lo);
-        (gap(at(m1)) > gap(at(m2)) ? hi : lo) = (gap(at(m1)) > gap(at(m2)) ? m2 : m1);
+        if (gap(at(m1)) > gap(at(m2)))
+          hi = m2;
+        else
+          lo = m1;
       }
       consider(at(0.5 * (lo + hi)));
     }
@@ -264,14 +265,20 @@ double deepest_gap(const WorldShape& a, const WorldShape& b) {
       consider(n);
       miss = best_gap > before ? 0 : miss + 1;
     }
-  return std::min(best_gap, 0.0);
+  return best_gap;
 }
+
+// Signed distance between two exact shapes (negative: penetration depth), where no closed form
+// is at hand. Apart: FCL's GJK distance in double. Overlapping (FCL's collide): deepest_gap,
+// clamped to contact. FCL's own signed distance runs EPA, which asserts on some of these pairs.
+// Both are independent of the SIMD kernel's separating-axis search, which this is the
+// yardstick for.
 double shape_distance(const WorldShape& a, const WorldShape& b) {
   const fcl::CollisionObjectd oa(fcl_shape(a), fcl::Transform3d(a.to_local.inverse().matrix()));
   const fcl::CollisionObjectd ob(fcl_shape(b), fcl::Transform3d(b.to_local.inverse().matrix()));
   fcl::CollisionRequestd collision;
   fcl::CollisionResultd touching;
-  if (fcl::collide(&oa, &ob, collision, touching) > 0) return deepest_gap(a, b);
+  if (fcl::collide(&oa, &ob, collision, touching) > 0) return std::min(deepest_gap(a, b), 0.0);
   fcl::DistanceRequestd request;
   request.distance_tolerance = 1e-9;
   fcl::DistanceResultd result;
