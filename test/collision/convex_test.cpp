@@ -195,7 +195,8 @@ TEST_P(ConvexOverlap, ConservativeAndTightAgainstFcl) {
       as[l].pose.translation() =
           Eigen::Vector3d(u(rng), u(rng), u(rng)) - Eigen::Vector3d(0.5, 0.5, 0);
       const Eigen::Vector3d dir = Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized();
-      // A quarter exactly at the slack's edges and at touching, the rest spread over +-2 mm.
+      // A quarter at the edges: just beyond the slack, just overlapping, within the slack
+      // (either answer is right there); the rest spread over +-2 mm.
       const double pick = u(rng);
       targets[l] = pick < 0.1    ? slack + 10 * kFloatTol
                    : pick < 0.2  ? -10 * kFloatTol
