@@ -2,6 +2,7 @@
 // is built once and refreshed only when the scene's version counters move; a query only sets
 // transforms, refits the robot trees and lets FCL's broadphase and narrowphase do the rest.
 #include "armada/baseline/fcl_checker.hpp"
+#include "armada/baseline/fcl_geometry.hpp"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
@@ -28,22 +29,6 @@ constexpr int kRakeLanes = 8;  // same visiting order as the 8-lane SIMD checker
 // Distance traversal prunes node pairs whose AABB distance is not below the running minimum;
 // keeping that bound positive keeps overlapping AABBs (possible penetrations) in the search.
 constexpr double kPruneFloor = 1e-9;
-
-// Exact FCL shapes. Shape::length is FCL's lz for both: a cylinder's full height, a capsule's
-// segment between its cap centres (as the SIMD kernels read it too).
-std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s) {
-  switch (s.type) {
-    case ShapeType::kBox:
-      return std::make_shared<fcl::Boxd>(s.size);
-    case ShapeType::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case ShapeType::kCapsule:
-      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
-    case ShapeType::kSphere:
-      break;
-  }
-  return std::make_shared<fcl::Sphered>(s.radius);
-}
 
 // What a collision object stands for; FCL hands it back through the object's user data.
 struct Part {
@@ -325,7 +310,7 @@ void FclChecker::Impl::build_attachments() {
     const RobotModel& model = *scene.robots()[a.robot].model;
     const int link = model.link_index(a.link);
     AttachedBody body;
-    body.object = std::make_unique<Object>(make_geometry(a.shape));
+    body.object = std::make_unique<Object>(fcl_geometry(a.shape));
     body.frame = model.links[link].frame;
     body.local = model.links[link].frame_to_link * a.pose;
     body.part.kind = Part::kAttachment;
@@ -353,7 +338,7 @@ void FclChecker::Impl::build_obstacles() {
     part.index = static_cast<int>(i);
     part.name = obstacles[i].name;
     obstacle_objects.push_back(
-        std::make_unique<Object>(make_geometry(obstacles[i].shape), obstacles[i].pose));
+        std::make_unique<Object>(fcl_geometry(obstacles[i].shape), obstacles[i].pose));
     obstacle_objects.back()->setUserData(&part);
     objects.push_back(obstacle_objects.back().get());
   }
@@ -553,6 +538,20 @@ double FclChecker::clearance(const double* q) {
       if (scene().robot_pair_enabled(a, b))
         im.robots[a]->manager.distance(&im.robots[b]->manager, &p, on_distance);
   return p.min_distance;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry(const Shape& s) {
+  switch (s.type) {
+    case ShapeType::kBox:
+      return std::make_shared<fcl::Boxd>(s.size);
+    case ShapeType::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+    case ShapeType::kCapsule:
+      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
+    case ShapeType::kSphere:
+      break;
+  }
+  return std::make_shared<fcl::Sphered>(s.radius);
 }
 
 }  // namespace armada

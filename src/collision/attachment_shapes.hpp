@@ -16,9 +16,7 @@ inline ConvexLanes convex_of(const ExactShape& e, const Vf* c, const Vf (*axes)[
   for (int k = 0; k < 3; ++k) {
     s.c[k] = c[k];
     for (int i = 0; i < 3; ++i) s.u[i][k] = axes[i][k];
-    s.e[k] = Vf(0.0f);
   }
-  s.disk = s.ball = Vf(0.0f);
   switch (e.type) {
     case ShapeType::kBox:
       s.axis_bits = 7;

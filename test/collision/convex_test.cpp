@@ -5,10 +5,6 @@
 // and pairs further apart than its slack free (it is tight; see the bound below).
 #include "armada/collision/convex.hpp"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
@@ -23,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "armada/baseline/fcl_geometry.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene.hpp"
 
@@ -41,18 +38,13 @@ struct ShapeCase {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
-std::shared_ptr<fcl::CollisionGeometryd> fcl_shape(const ShapeCase& s) {
-  switch (s.type) {
-    case ShapeType::kSphere:
-      return std::make_shared<fcl::Sphered>(s.r);
-    case ShapeType::kBox:
-      return std::make_shared<fcl::Boxd>(2 * s.half);
-    case ShapeType::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(s.r, 2 * s.half[2]);
-    case ShapeType::kCapsule:
-      return std::make_shared<fcl::Capsuled>(s.r, 2 * s.half[2]);
-  }
-  return nullptr;
+std::shared_ptr<fcl::CollisionGeometryd> fcl_shape(const ShapeCase& c) {
+  Shape s;
+  s.type = c.type;
+  s.size = 2 * c.half;
+  s.radius = c.r;
+  s.length = 2 * c.half[2];
+  return fcl_geometry(s);
 }
 
 // Unsigned (FCL's signed distance runs EPA, which asserts on some of these pairs).
@@ -161,20 +153,6 @@ void load_lanes(ConvexLanes& s, const float (&buf)[20][kLanes]) {
   s.ball = Vf::load(buf[16]);
 }
 
-const char* name(ShapeType t) {
-  switch (t) {
-    case ShapeType::kSphere:
-      return "sphere";
-    case ShapeType::kBox:
-      return "box";
-    case ShapeType::kCylinder:
-      return "cylinder";
-    case ShapeType::kCapsule:
-      return "capsule";
-  }
-  return "?";
-}
-
 class ConvexOverlap : public ::testing::TestWithParam<std::pair<ShapeType, ShapeType>> {};
 
 TEST_P(ConvexOverlap, ConservativeAndTightAgainstFcl) {
@@ -235,7 +213,7 @@ TEST_P(ConvexOverlap, ConservativeAndTightAgainstFcl) {
   std::printf(
       "[convex] %s-%s: %d overlapping (%d called free), %d apart beyond the slack (%d "
       "called contact, worst %.3g m)\n",
-      name(ta), name(tb), overlapping, missed, apart, loose, worst_loose);
+      shape_name(ta), shape_name(tb), overlapping, missed, apart, loose, worst_loose);
   EXPECT_EQ(missed, 0) << "an overlapping pair was called free";
   // Tight: contact beyond the slack only where the search runs out of iterations, which in
   // 36,000 such pairs (600 batches per kind of pair) happened once, 0.07 mm apart.
@@ -256,8 +234,8 @@ std::vector<std::pair<ShapeType, ShapeType>> all_pairs() {
 
 INSTANTIATE_TEST_SUITE_P(EveryShapePair, ConvexOverlap, ::testing::ValuesIn(all_pairs()),
                          [](const auto& info) {
-                           return std::string(name(info.param.first)) + "_" +
-                                  name(info.param.second);
+                           return std::string(shape_name(info.param.first)) + "_" +
+                                  shape_name(info.param.second);
                          });
 
 }  // namespace

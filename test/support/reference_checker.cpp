@@ -1,9 +1,5 @@
 #include "support/reference_checker.hpp"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <urdf_parser/urdf_parser.h>
@@ -14,6 +10,7 @@
 #include <memory>
 #include <random>
 
+#include "armada/baseline/fcl_geometry.hpp"
 #include "armada/collision/motion.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
@@ -136,6 +133,7 @@ struct WorldShape {
   Pose to_local = Pose::Identity();
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
   double radius = 0, half_length = 0;
+  Shape shape;  // as the scene gives it, for FCL's distance
 };
 
 WorldShape world_shape(const Shape& shape, const Pose& pose) {
@@ -145,6 +143,7 @@ WorldShape world_shape(const Shape& shape, const Pose& pose) {
   w.half = shape.size / 2;
   w.radius = shape.radius;
   w.half_length = shape.length / 2;
+  w.shape = shape;
   return w;
 }
 
@@ -171,20 +170,6 @@ double point_distance(const WorldShape& o, const Eigen::Vector3d& p) {
   return kInf;
 }
 
-// The exact shape as FCL holds it (the baseline's own choice of primitives).
-std::shared_ptr<fcl::CollisionGeometryd> fcl_shape(const WorldShape& w) {
-  switch (w.type) {
-    case ShapeType::kSphere:
-      return std::make_shared<fcl::Sphered>(w.radius);
-    case ShapeType::kBox:
-      return std::make_shared<fcl::Boxd>(2 * w.half);
-    case ShapeType::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(w.radius, 2 * w.half_length);
-    case ShapeType::kCapsule:
-      return std::make_shared<fcl::Capsuled>(w.radius, 2 * w.half_length);
-  }
-  return nullptr;
-}
 // Half the width of the shape's extent along unit n (world frame).
 double support_radius(const WorldShape& w, const Eigen::Vector3d& n) {
   const Eigen::Vector3d l = w.to_local.linear() * n;
@@ -274,8 +259,10 @@ double deepest_gap(const WorldShape& a, const WorldShape& b) {
 // Both are independent of the SIMD kernel's separating-axis search, which this is the
 // yardstick for.
 double shape_distance(const WorldShape& a, const WorldShape& b) {
-  const fcl::CollisionObjectd oa(fcl_shape(a), fcl::Transform3d(a.to_local.inverse().matrix()));
-  const fcl::CollisionObjectd ob(fcl_shape(b), fcl::Transform3d(b.to_local.inverse().matrix()));
+  const fcl::CollisionObjectd oa(fcl_geometry(a.shape),
+                                 fcl::Transform3d(a.to_local.inverse().matrix()));
+  const fcl::CollisionObjectd ob(fcl_geometry(b.shape),
+                                 fcl::Transform3d(b.to_local.inverse().matrix()));
   fcl::CollisionRequestd collision;
   fcl::CollisionResultd touching;
   if (fcl::collide(&oa, &ob, collision, touching) > 0) return std::min(deepest_gap(a, b), 0.0);

@@ -24,10 +24,10 @@ namespace armada::collision {
 
 struct ConvexLanes {
   Vf c[3];
-  Vf u[3][3];  // u[i]: local axis i (unit; axes without extent may be zero)
-  Vf e[3];     // core half extents along u
-  Vf disk;     // disk radius, perpendicular to u[2]
-  Vf ball;     // ball radius
+  Vf u[3][3];          // u[i]: local axis i, unit; read only where axis_bits has bit i
+  Vf e[3];             // core half extents along u (the same)
+  Vf disk = Vf(0.0f);  // disk radius, perpendicular to u[2]
+  Vf ball = Vf(0.0f);  // ball radius
   // Uniform over the lanes: which axes carry extent, whether the disk and ball terms exist.
   int axis_bits = 0;
   bool has_disk = false, has_ball = false;
@@ -49,7 +49,6 @@ inline ConvexLanes convex_of(const BoxObstacle& o) {
     for (int k = 0; k < 3; ++k) s.u[i][k] = Vf(o.axes[i][k]);
     s.e[i] = Vf(o.half[i]);
   }
-  s.disk = s.ball = Vf(0.0f);
   s.axis_bits = 7;
   return s;
 }
@@ -58,11 +57,6 @@ inline ConvexLanes convex_of(const SphereObstacle& o) {
   s.c[0] = Vf(o.x);
   s.c[1] = Vf(o.y);
   s.c[2] = Vf(o.z);
-  for (int i = 0; i < 3; ++i) {
-    for (int k = 0; k < 3; ++k) s.u[i][k] = Vf(0.0f);
-    s.e[i] = Vf(0.0f);
-  }
-  s.disk = Vf(0.0f);
   s.ball = Vf(o.r);
   s.has_ball = true;
   return s;
@@ -73,10 +67,6 @@ inline ConvexLanes convex_of(const AxisObstacle& o, bool cylinder) {
   s.c[0] = Vf(o.cx);
   s.c[1] = Vf(o.cy);
   s.c[2] = Vf(o.cz);
-  for (int i = 0; i < 2; ++i) {
-    for (int k = 0; k < 3; ++k) s.u[i][k] = Vf(0.0f);
-    s.e[i] = Vf(0.0f);
-  }
   s.u[2][0] = Vf(o.ax);
   s.u[2][1] = Vf(o.ay);
   s.u[2][2] = Vf(o.az);
@@ -84,8 +74,7 @@ inline ConvexLanes convex_of(const AxisObstacle& o, bool cylinder) {
   s.axis_bits = 4;
   s.has_disk = cylinder;
   s.has_ball = !cylinder;
-  s.disk = Vf(cylinder ? o.r : 0.0f);
-  s.ball = Vf(cylinder ? 0.0f : o.r);
+  (cylinder ? s.disk : s.ball) = Vf(o.r);
   return s;
 }
 
