@@ -42,11 +42,11 @@ struct SimdChecker::Impl {
   bool compiled = false;
   std::vector<CompiledRobot> robots;
   // Checked part pairs of robots a < b, at [a * N + b].
-  std::vector<std::vector<std::pair<int, int>>> part_pairs;
+  std::vector<collision::PartnerBits> part_pairs;
   std::vector<SphereBuffer> local, world;
   std::vector<std::vector<Frame>> frames;  // per robot, kept while its spheres may be needed
   std::vector<Vf> q;                       // composite configuration batch, one Vf per joint
-  std::vector<char> near_scratch[2];
+  std::vector<std::uint64_t> near_scratch;
   // Single configurations: spheres in lanes (single_kernels.hpp), when every robot has at
   // most 64 parts (the partner bit masks).
   bool single_ok = false;
@@ -120,8 +120,10 @@ struct SimdChecker::Impl {
     for (int a = 0; a < count; ++a)
       for (int b = a + 1; b < count; ++b) {
         auto& bits = single_partners[a * count + b];
+        const collision::PartnerBits& rows = part_pairs[a * count + b];
         bits.assign(robots[a].parts.size(), 0);
-        for (const auto& [i, j] : part_pairs[a * count + b]) bits[i] |= std::uint64_t{1} << j;
+        if (rows.words == 1)
+          for (size_t i = 0; i < bits.size(); ++i) bits[i] = rows.row(static_cast<int>(i))[0];
       }
     frozen_ready.assign(count, 0);
     compiled = true;
@@ -195,21 +197,23 @@ struct SimdChecker::Impl {
     const CompiledRobot& cr = robots[r];
     for (size_t o = 0; o < obs.size(); ++o) {
       if (!collision::overlaps(arm, boxes[o])) continue;
+      // Broadcast once: the part loop tests many bounds and spheres against it.
+      const auto ob = collision::lanes_of(obs[o]);
       for (const int p : cr.moving_parts) {
-        const simd::Mask near = test(collision::bound_at(cr, local[r], p), obs[o]);
+        const simd::Mask near = test(collision::bound_at(cr, local[r], p), ob);
         if (!any(near)) continue;
         if (cr.parts[p].exact >= 0) {
           // The cover contains the shape: lanes it keeps clear of the obstacle are clear, and
           // only the rest need the shape-to-shape test.
           need_local(r, p);
-          const LaneBits covered = collision::cover_lanes(cr, local[r], p, obs[o], test, near);
+          const LaneBits covered = collision::cover_lanes(cr, local[r], p, ob, test, near);
           if (!covered ||
               !collision::convex_overlap(collision::convex_of(cr, local[r], p), shape(obs[o]),
                                          collision::kConvexSlack, covered))
             continue;
         } else {
           need_local(r, p);
-          if (!collision::part_obstacle_hit(cr, local[r], p, obs[o], test, kAllLanes)) continue;
+          if (!collision::part_obstacle_hit(cr, local[r], p, ob, test, kAllLanes)) continue;
         }
         found = true;
         if (!rep ||
@@ -233,13 +237,13 @@ struct SimdChecker::Impl {
     auto sphere = [](const collision::SphereBatch& s, const collision::SphereObstacle& o) {
       return collision::sphere_vs(s, o);
     };
-    auto box = [](const collision::SphereBatch& s, const collision::BoxObstacle& o) {
-      return collision::sphere_vs(s, o);
+    auto box = [](const collision::SphereBatch& s, const collision::BoxLanes& o) {
+      return collision::sphere_vs_box(s, o);
     };
-    auto cylinder = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) {
+    auto cylinder = [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
       return collision::sphere_vs_cylinder(s, o);
     };
-    auto capsule = [](const collision::SphereBatch& s, const collision::AxisObstacle& o) {
+    auto capsule = [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
       return collision::sphere_vs_capsule(s, o);
     };
     auto solid = [](const auto& o) { return collision::convex_of(o); };
@@ -265,32 +269,37 @@ struct SimdChecker::Impl {
     if (a > b) return pair_hit(b, wb, a, wa, all_lanes, active, rep);
     const CompiledRobot &ra = robots[a], &rb = robots[b];
     // Parts of one robot outside the other's box (over its part bounds, per lane) meet
-    // nothing of it; pairs come grouped by the part of a.
-    const collision::LaneBox box_a = collision::parts_box(ra, wa),
-                             box_b = collision::parts_box(rb, wb);
-    std::vector<char>& near_a = near_scratch[0];
-    std::vector<char>& near_b = near_scratch[1];
-    near_a.resize(ra.parts.size());
-    near_b.resize(rb.parts.size());
-    for (size_t i = 0; i < ra.parts.size(); ++i)
-      near_a[i] = collision::touches(collision::bound_at(ra, wa, static_cast<int>(i)), box_b);
+    // nothing of it: only pairs of near parts are visited, distal parts (high indices) first,
+    // so that a colliding batch exits early.
+    const collision::LaneBox &box_a = wa.box, &box_b = wb.box;
+    const collision::PartnerBits& partners = part_pairs[a * n() + b];
+    std::vector<std::uint64_t>& near_b = near_scratch;
+    near_b.assign(partners.words, 0);
     for (size_t j = 0; j < rb.parts.size(); ++j)
-      near_b[j] = collision::touches(collision::bound_at(rb, wb, static_cast<int>(j)), box_a);
+      if (collision::touches(collision::bound_at(rb, wb, static_cast<int>(j)), box_a))
+        near_b[j / 64] |= std::uint64_t{1} << (j % 64);
     LaneBits hit = 0;
-    for (const auto& [i, j] : part_pairs[a * n() + b]) {
-      if (!near_a[i] || !near_b[j]) continue;
-      // The bound test inline: most part pairs are far apart.
-      if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
-      if (ra.parts[i].exact < 0 || rb.parts[j].exact >= 0) need_world(a, i, wa);
-      if (rb.parts[j].exact < 0) need_world(b, j, wb);
-      const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
-      if (!h) continue;
-      hit |= h;
-      if (rep) {
-        if (rep->add(ContactKind::kRobot, ra.parts[i].name, rb.parts[j].name)) return hit;
-      } else if (!all_lanes || hit == active) {
-        return hit;
-      }
+    for (int i = static_cast<int>(ra.parts.size()) - 1; i >= 0; --i) {
+      if (!collision::touches(collision::bound_at(ra, wa, i), box_b)) continue;
+      const std::uint64_t* row = partners.row(i);
+      for (int w = partners.words - 1; w >= 0; --w)
+        for (std::uint64_t m = row[w] & near_b[w]; m;) {
+          const int top = 63 - __builtin_clzll(m);
+          m ^= std::uint64_t{1} << top;
+          const int j = w * 64 + top;
+          // The bound test inline: most part pairs are far apart.
+          if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
+          if (ra.parts[i].exact < 0 || rb.parts[j].exact >= 0) need_world(a, i, wa);
+          if (rb.parts[j].exact < 0) need_world(b, j, wb);
+          const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
+          if (!h) continue;
+          hit |= h;
+          if (rep) {
+            if (rep->add(ContactKind::kRobot, ra.parts[i].name, rb.parts[j].name)) return hit;
+          } else if (!all_lanes || hit == active) {
+            return hit;
+          }
+        }
     }
     return hit;
   }

@@ -171,6 +171,8 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
 
   for (size_t p = 0; p < cr.parts.size(); ++p)
     if (cr.parts[p].frame != 0) cr.moving_parts.push_back(static_cast<int>(p));
+  cr.bound_first = static_cast<int>(cr.sx.size());
+  for (const Part& p : cr.parts) cr.bound_r.emplace_back(p.bound[3]);
 
   // Reach: a frame origin is at most the summed joint offsets (plus prismatic travel) away
   // from the base; a part reaches its frame origin's distance plus its bound.
@@ -281,22 +283,18 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
   cr.obstacles = std::move(cache);
 }
 
-std::vector<std::pair<int, int>> checked_part_pairs(const Scene& scene, int a,
-                                                    const CompiledRobot& ra, int b,
-                                                    const CompiledRobot& rb) {
-  std::vector<std::pair<int, int>> pairs;
+PartnerBits checked_part_pairs(const Scene& scene, int a, const CompiledRobot& ra, int b,
+                               const CompiledRobot& rb) {
+  PartnerBits out;
+  out.words = static_cast<int>((rb.parts.size() + 63) / 64);
+  out.bits.assign(ra.parts.size() * out.words, 0);
   for (size_t i = 0; i < ra.parts.size(); ++i)
     for (size_t j = 0; j < rb.parts.size(); ++j) {
       const int li = ra.parts[i].link, lj = rb.parts[j].link;
       if (li < 0 || lj < 0 || scene.link_pair_enabled(a, li, b, lj))
-        pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+        out.bits[i * out.words + j / 64] |= std::uint64_t{1} << (j % 64);
     }
-  // Distal parts (late frames) meet first: a colliding batch then exits early.
-  std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& x, const auto& y) {
-    return ra.parts[x.first].frame + rb.parts[x.second].frame >
-           ra.parts[y.first].frame + rb.parts[y.second].frame;
-  });
-  return pairs;
+  return out;
 }
 
 }  // namespace armada::collision

@@ -13,8 +13,7 @@ CompiledRobot compile_robot(const Scene& scene, int r);
 // (Re)build robot r's obstacle cache: enabled obstacles within reach, in its base frame.
 void cache_obstacles(const Scene& scene, int r, CompiledRobot& robot);
 // For robots a < b: the part pairs (part of a, part of b) that are checked.
-std::vector<std::pair<int, int>> checked_part_pairs(const Scene& scene, int a,
-                                                    const CompiledRobot& ra, int b,
-                                                    const CompiledRobot& rb);
+PartnerBits checked_part_pairs(const Scene& scene, int a, const CompiledRobot& ra, int b,
+                               const CompiledRobot& rb);
 
 }  // namespace armada::collision

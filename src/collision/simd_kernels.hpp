@@ -89,9 +89,48 @@ inline void point_to_world(const float* m, const SphereBuffer& in, SphereBuffer&
   out.z[i] = fma(Vf(m[8]), x, fma(Vf(m[9]), y, fma(Vf(m[10]), z, Vf(m[11]))));
 }
 
+[[gnu::always_inline]] inline SphereBatch sphere_at(const CompiledRobot& cr, const SphereBuffer& b,
+                                                    int s) {
+  return {b.x[s], b.y[s], b.z[s], Vf(cr.sr[s])};
+}
+[[gnu::always_inline]] inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b,
+                                                   int part) {
+  const int i = cr.bound_first + part;
+  return {b.x[i], b.y[i], b.z[i], cr.bound_r[part]};
+}
+
+// Per lane, the box around a robot's moving parts (their bounds), in the buffer's frame.
+inline void grow(LaneBox& box, const SphereBatch& s) {
+  box.lo[0] = min(box.lo[0], s.x - s.r);
+  box.lo[1] = min(box.lo[1], s.y - s.r);
+  box.lo[2] = min(box.lo[2], s.z - s.r);
+  box.hi[0] = max(box.hi[0], s.x + s.r);
+  box.hi[1] = max(box.hi[1], s.y + s.r);
+  box.hi[2] = max(box.hi[2], s.z + s.r);
+}
+inline LaneBox empty_box() {
+  LaneBox box;
+  for (int i = 0; i < 3; ++i) {
+    box.lo[i] = Vf(SingleFar);
+    box.hi[i] = Vf(-SingleFar);
+  }
+  return box;
+}
+inline LaneBox moving_parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
+  LaneBox box = empty_box();
+  for (const int p : cr.moving_parts) grow(box, bound_at(cr, b, p));
+  return box;
+}
+// The same over every part (robot-robot checks, world frame).
+inline LaneBox parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
+  LaneBox box = empty_box();
+  for (size_t p = 0; p < cr.parts.size(); ++p) grow(box, bound_at(cr, b, static_cast<int>(p)));
+  return box;
+}
 inline void bounds_to_world(const CompiledRobot& cr, const SphereBuffer& in, SphereBuffer& out) {
   const float* m = cr.base;
   for (size_t p = 0; p < cr.parts.size(); ++p) point_to_world(m, in, out, cr.sx.size() + p);
+  out.box = parts_box(cr, out);
   for (size_t e = 0; e < in.shapes.size(); ++e) {
     const ShapePose& a = in.shapes[e];
     ShapePose& b = out.shapes[e];
@@ -108,16 +147,6 @@ inline void part_to_world(const CompiledRobot& cr, const SphereBuffer& in, Spher
                           int p) {
   const Part& part = cr.parts[p];
   for (int s = part.first; s < part.first + part.count; ++s) point_to_world(cr.base, in, out, s);
-}
-
-[[gnu::always_inline]] inline SphereBatch sphere_at(const CompiledRobot& cr, const SphereBuffer& b,
-                                                    int s) {
-  return {b.x[s], b.y[s], b.z[s], Vf(cr.sr[s])};
-}
-[[gnu::always_inline]] inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b,
-                                                   int part) {
-  const size_t i = cr.sx.size() + part;
-  return {b.x[i], b.y[i], b.z[i], Vf(cr.parts[part].bound[3])};
 }
 
 // The spheres of part `pa` against a per-lane test; see parts_hit for the stopping rule.
@@ -218,37 +247,6 @@ inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, 
       all_lanes, active);
 }
 
-// Per lane, the box around a robot's moving parts (their bounds), in the buffer's frame.
-struct LaneBox {
-  Vf lo[3], hi[3];
-};
-inline void grow(LaneBox& box, const SphereBatch& s) {
-  box.lo[0] = min(box.lo[0], s.x - s.r);
-  box.lo[1] = min(box.lo[1], s.y - s.r);
-  box.lo[2] = min(box.lo[2], s.z - s.r);
-  box.hi[0] = max(box.hi[0], s.x + s.r);
-  box.hi[1] = max(box.hi[1], s.y + s.r);
-  box.hi[2] = max(box.hi[2], s.z + s.r);
-}
-inline LaneBox empty_box() {
-  LaneBox box;
-  for (int i = 0; i < 3; ++i) {
-    box.lo[i] = Vf(SingleFar);
-    box.hi[i] = Vf(-SingleFar);
-  }
-  return box;
-}
-inline LaneBox moving_parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
-  LaneBox box = empty_box();
-  for (const int p : cr.moving_parts) grow(box, bound_at(cr, b, p));
-  return box;
-}
-// The same over every part (robot-robot checks, world frame).
-inline LaneBox parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
-  LaneBox box = empty_box();
-  for (size_t p = 0; p < cr.parts.size(); ++p) grow(box, bound_at(cr, b, static_cast<int>(p)));
-  return box;
-}
 // Does the sphere reach the box, in any lane?
 inline bool touches(const SphereBatch& s, const LaneBox& box) {
   const Vf dx = max(max(box.lo[0] - s.x, s.x - box.hi[0]), Vf(0.0f));

@@ -1,6 +1,7 @@
 #pragma once
 // Internal: one scene robot compiled for the SIMD kernels, and the per-robot working buffers.
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -72,9 +73,27 @@ struct CompiledRobot {
   std::vector<ExactShape> exact;
   std::vector<std::pair<int, int>> self_pairs;  // part indices
   std::vector<int> moving_parts;                // parts not fixed to the base (frame > 0)
-  float reach = 0;                              // bound on |sphere point| in the base frame
-  float base[12];                               // base pose, row-major 3x4
+  // Where the part bounds start in a SphereBuffer, and their radii ready to use: the bound
+  // tests are the kernels' most frequent.
+  int bound_first = 0;
+  std::vector<Vf> bound_r;
+  float reach = 0;  // bound on |sphere point| in the base frame
+  float base[12];   // base pose, row-major 3x4
   ObstacleCache obstacles;
+};
+
+// The part pairs checked between robots a < b, as one bit row per part of a over the parts of
+// b (`words` 64-bit words a row), so that a loop visits only the pairs both of whose parts
+// are near the other robot.
+struct PartnerBits {
+  int words = 0;
+  std::vector<std::uint64_t> bits;
+  const std::uint64_t* row(int i) const { return bits.data() + static_cast<size_t>(i) * words; }
+};
+
+// Per lane, an axis-aligned box (over a robot's part bounds).
+struct LaneBox {
+  Vf lo[3], hi[3];
 };
 
 // Sphere centres of one robot for one batch, in SoA: spheres first, then part bounds.
@@ -84,6 +103,7 @@ struct SphereBuffer {
   std::vector<Vf> x, y, z;
   std::vector<ShapePose> shapes;  // one per exact shape
   std::vector<char> ready;        // per part: spheres filled for the current batch
+  LaneBox box;                    // world buffers: the box over all part bounds
   void resize(size_t n, size_t exact, size_t parts) {
     x.resize(n);
     y.resize(n);
