@@ -113,6 +113,7 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
     f.parent = st.parent_frame;
     f.prismatic = st.type == JointType::kPrismatic;
     to_rows(st.fixed, f.m);
+    for (int i = 0; i < 12; ++i) f.lanes[i] = Vf(f.m[i]);
     cr.steps.push_back(f);
   }
   for (size_t l = 0; l < model.links.size(); ++l) {
@@ -173,6 +174,7 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
     if (cr.parts[p].frame != 0) cr.moving_parts.push_back(static_cast<int>(p));
   cr.bound_first = static_cast<int>(cr.sx.size());
   for (const Part& p : cr.parts) cr.bound_r.emplace_back(p.bound[3]);
+  for (const float r : cr.sr) cr.sphere_r.emplace_back(r);
 
   // Reach: a frame origin is at most the summed joint offsets (plus prismatic travel) away
   // from the base; a part reaches its frame origin's distance plus its bound.

@@ -27,12 +27,12 @@ inline void compute_frames(const CompiledRobot& cr, const Vf* q, Frame* frames) 
     const FkStepF& st = cr.steps[j];
     const Frame& p = frames[st.parent];
     Frame& f = frames[j + 1];
-    const float* m = st.m;
+    const Vf* m = st.lanes;
     for (int row = 0; row < 3; ++row) {
       const Vf a = p.r[row * 3], b = p.r[row * 3 + 1], c = p.r[row * 3 + 2];
       for (int col = 0; col < 3; ++col)
-        f.r[row * 3 + col] = fma(a, Vf(m[col]), fma(b, Vf(m[4 + col]), c * Vf(m[8 + col])));
-      f.t[row] = fma(a, Vf(m[3]), fma(b, Vf(m[7]), fma(c, Vf(m[11]), p.t[row])));
+        f.r[row * 3 + col] = fma(a, m[col], fma(b, m[4 + col], c * m[8 + col]));
+      f.t[row] = fma(a, m[3], fma(b, m[7], fma(c, m[11], p.t[row])));
     }
     if (st.prismatic) {
       for (int row = 0; row < 3; ++row) f.t[row] = fma(q[j], f.r[row * 3 + 2], f.t[row]);
@@ -91,7 +91,7 @@ inline void point_to_world(const float* m, const SphereBuffer& in, SphereBuffer&
 
 [[gnu::always_inline]] inline SphereBatch sphere_at(const CompiledRobot& cr, const SphereBuffer& b,
                                                     int s) {
-  return {b.x[s], b.y[s], b.z[s], Vf(cr.sr[s])};
+  return {b.x[s], b.y[s], b.z[s], cr.sphere_r[s]};
 }
 [[gnu::always_inline]] inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b,
                                                    int part) {
@@ -241,7 +241,7 @@ inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, 
       [&](const SphereBatch& s) {
         Mask hit = simd::none_mask();
         for (int j = part_b.first; j < part_b.first + part_b.count; ++j)
-          hit = hit | sphere_sphere(s, b.x[j], b.y[j], b.z[j], Vf(rb.sr[j]));
+          hit = hit | sphere_sphere(s, b.x[j], b.y[j], b.z[j], rb.sphere_r[j]);
         return hit;
       },
       all_lanes, active);

@@ -15,6 +15,7 @@ struct FkStepF {
   int parent = 0;
   bool prismatic = false;
   float m[12];
+  Vf lanes[12];  // m broadcast, ready to use as operands
 };
 
 // A rigid collision body: a model link with spheres, or an attached object (its exact shape,
@@ -77,8 +78,9 @@ struct CompiledRobot {
   // tests are the kernels' most frequent.
   int bound_first = 0;
   std::vector<Vf> bound_r;
-  float reach = 0;  // bound on |sphere point| in the base frame
-  float base[12];   // base pose, row-major 3x4
+  std::vector<Vf> sphere_r;  // sr broadcast
+  float reach = 0;           // bound on |sphere point| in the base frame
+  float base[12];            // base pose, row-major 3x4
   ObstacleCache obstacles;
 };
 
