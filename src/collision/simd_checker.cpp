@@ -174,12 +174,13 @@ struct SimdChecker::Impl {
     const CompiledRobot& cr = robots[r];
     bool found = false;
     for (const auto& [a, b] : cr.self_pairs) {
-      if (!bounds_touch(cr, local[r], a, cr, local[r], b)) continue;
+      const simd::Mask bounds = collision::bounds_meet(cr, local[r], a, cr, local[r], b);
+      if (!any(bounds)) continue;
       // Spheres where parts_hit reads them: links, and the cover of the first of two
       // attachments; an attachment's shape is placed with the bounds.
       if (cr.parts[a].exact < 0 || cr.parts[b].exact >= 0) need_local(r, a);
       if (cr.parts[b].exact < 0) need_local(r, b);
-      if (collision::parts_hit(cr, local[r], a, cr, local[r], b, false, kAllLanes)) {
+      if (collision::parts_hit(cr, local[r], a, cr, local[r], b, bounds, false, kAllLanes)) {
         found = true;
         if (!rep || rep->add(ContactKind::kSelf, cr.parts[a].name, cr.parts[b].name)) return true;
       }
@@ -288,10 +289,11 @@ struct SimdChecker::Impl {
           m ^= std::uint64_t{1} << top;
           const int j = w * 64 + top;
           // The bound test inline: most part pairs are far apart.
-          if (!bounds_touch(ra, wa, i, rb, wb, j)) continue;
+          const simd::Mask bounds = collision::bounds_meet(ra, wa, i, rb, wb, j);
+          if (!any(bounds)) continue;
           if (ra.parts[i].exact < 0 || rb.parts[j].exact >= 0) need_world(a, i, wa);
           if (rb.parts[j].exact < 0) need_world(b, j, wb);
-          const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, all_lanes, active);
+          const LaneBits h = collision::parts_hit(ra, wa, i, rb, wb, j, bounds, all_lanes, active);
           if (!h) continue;
           hit |= h;
           if (rep) {
@@ -302,13 +304,6 @@ struct SimdChecker::Impl {
         }
     }
     return hit;
-  }
-
-  static bool bounds_touch(const CompiledRobot& ra, const SphereBuffer& a, int pa,
-                           const CompiledRobot& rb, const SphereBuffer& b, int pb) {
-    const collision::SphereBatch ba = collision::bound_at(ra, a, pa);
-    const collision::SphereBatch bb = collision::bound_at(rb, b, pb);
-    return any(collision::sphere_sphere(ba, bb.x, bb.y, bb.z, bb.r));
   }
 
   // The full check of the loaded batch.

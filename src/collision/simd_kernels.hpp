@@ -178,12 +178,16 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
                                        simd::LaneBits active) {
   const ExactShape& e = rb.exact[rb.parts[pb].exact];
   const ShapePose& p = b.shapes[rb.parts[pb].exact];
+  // The part's bound against the shape first: a thin rod's own bound is far bigger than the
+  // rod, so this settles most parts with one test.
+  auto run = [&](auto test) -> simd::LaneBits {
+    if (!(simd::bits(test(bound_at(ra, a, pa))) & active)) return 0;
+    return spheres_hit(ra, a, pa, bound_b, test, all_lanes, active);
+  };
   switch (e.type) {
     case ShapeType::kSphere:
-      return spheres_hit(
-          ra, a, pa, bound_b,
-          [&](const SphereBatch& s) { return sphere_sphere(s, p.c[0], p.c[1], p.c[2], Vf(e.r)); },
-          all_lanes, active);
+      return run(
+          [&](const SphereBatch& s) { return sphere_sphere(s, p.c[0], p.c[1], p.c[2], Vf(e.r)); });
     case ShapeType::kBox: {
       BoxLanes box;
       for (int i = 0; i < 3; ++i) {
@@ -191,9 +195,7 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
         box.half[i] = Vf(e.half[i]);
         for (int d = 0; d < 3; ++d) box.axes[i][d] = p.axes[i][d];
       }
-      return spheres_hit(
-          ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_box(s, box); },
-          all_lanes, active);
+      return run([&](const SphereBatch& s) { return sphere_vs_box(s, box); });
     }
     case ShapeType::kCylinder:
     case ShapeType::kCapsule: {
@@ -202,12 +204,8 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
                          Vf(e.half[2]),
                          Vf(e.r)};
       if (e.type == ShapeType::kCylinder)
-        return spheres_hit(
-            ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_cylinder(s, ax); },
-            all_lanes, active);
-      return spheres_hit(
-          ra, a, pa, bound_b, [&](const SphereBatch& s) { return sphere_vs_capsule(s, ax); },
-          all_lanes, active);
+        return run([&](const SphereBatch& s) { return sphere_vs_cylinder(s, ax); });
+      return run([&](const SphereBatch& s) { return sphere_vs_capsule(s, ax); });
     }
   }
   return 0;
@@ -216,17 +214,23 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
 // Lanes in which two parts touch. Stops as soon as any lane hits, unless `all_lanes`, in which
 // case it stops only once every lane in `active` hits. Link spheres meet an attachment's exact
 // shape; two attachments meet shape to shape (convex_overlap).
+// `bounds` holds the lanes in which the two part bounds touch (bounds_meet), found by the
+// caller before it placed the parts' spheres; only those lanes can hit.
+inline Mask bounds_meet(const CompiledRobot& ra, const SphereBuffer& a, int pa,
+                        const CompiledRobot& rb, const SphereBuffer& b, int pb) {
+  const SphereBatch ba = bound_at(ra, a, pa), bb = bound_at(rb, b, pb);
+  return sphere_sphere(ba, bb.x, bb.y, bb.z, bb.r);
+}
 inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, int pa,
-                                const CompiledRobot& rb, const SphereBuffer& b, int pb,
+                                const CompiledRobot& rb, const SphereBuffer& b, int pb, Mask bounds,
                                 bool all_lanes, simd::LaneBits active) {
   const SphereBatch bound_b = bound_at(rb, b, pb);
   const SphereBatch bound_a = bound_at(ra, a, pa);
-  const Mask bounds = sphere_sphere(bound_a, bound_b.x, bound_b.y, bound_b.z, bound_b.r);
-  if (!any(bounds)) return 0;
+  active &= simd::bits(bounds);
+  if (!active) return 0;
   if (ra.parts[pa].exact >= 0 && rb.parts[pb].exact >= 0) {
     // a's cover against b's shape first: the lanes it clears are clear.
-    const simd::LaneBits covered =
-        spheres_vs_exact(ra, a, pa, rb, b, pb, bound_b, true, active & simd::bits(bounds));
+    const simd::LaneBits covered = spheres_vs_exact(ra, a, pa, rb, b, pb, bound_b, true, active);
     return covered
                ? convex_overlap(convex_of(ra, a, pa), convex_of(rb, b, pb), kConvexSlack, covered)
                : 0;
