@@ -63,6 +63,10 @@ struct SimdChecker::Impl {
 
   void sync() {
     const SceneVersions& v = scene.versions();
+    // Every query syncs; nearly always nothing has changed since the last one.
+    if (compiled && v.lineage == seen.lineage && v.obstacles == seen.obstacles &&
+        v.attachments == seen.attachments && v.filters == seen.filters && v.bases == seen.bases)
+      return;
     if (!compiled || v.lineage != seen.lineage || v.attachments != seen.attachments ||
         v.filters != seen.filters) {
       rebuild();
