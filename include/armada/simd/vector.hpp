@@ -42,17 +42,17 @@ inline Vf fma(Vf a, Vf b, Vf c) {
 inline Vf fnma(Vf a, Vf b, Vf c) {
   return _mm512_fnmadd_ps(a.v, b.v, c.v);
 }  // c - a*b
-inline Vf min(Vf a, Vf b) {
-  return _mm512_min_ps(a.v, b.v);
-}
-inline Vf max(Vf a, Vf b) {
-  return _mm512_max_ps(a.v, b.v);
-}
 inline Vf abs(Vf a) {
   return _mm512_abs_ps(a.v);
 }
 // The zero-masked forms: GCC 12 reports the plain ones' _mm512_undefined_* source operand as
 // used uninitialized (-Werror) once they are inlined deep enough.
+inline Vf min(Vf a, Vf b) {
+  return _mm512_maskz_min_ps(0xFFFF, a.v, b.v);
+}
+inline Vf max(Vf a, Vf b) {
+  return _mm512_maskz_max_ps(0xFFFF, a.v, b.v);
+}
 inline Vf sqrt(Vf a) {
   return _mm512_maskz_sqrt_ps(0xFFFF, a.v);
 }
