@@ -277,6 +277,8 @@ struct SimdChecker::Impl {
     // nothing of it: only pairs of near parts are visited, distal parts (high indices) first,
     // so that a colliding batch exits early.
     const collision::LaneBox &box_a = wa.box, &box_b = wb.box;
+    // Arms whose boxes are apart in every lane cannot touch.
+    if (!(collision::overlap_lanes(box_a, box_b) & active)) return 0;
     const collision::PartnerBits& partners = part_pairs[a * n() + b];
     std::vector<std::uint64_t>& near_b = near_scratch;
     near_b.assign(partners.words, 0);

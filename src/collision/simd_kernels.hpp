@@ -99,7 +99,6 @@ inline void point_to_world(const float* m, const SphereBuffer& in, SphereBuffer&
   return {b.x[i], b.y[i], b.z[i], cr.bound_r[part]};
 }
 
-// Per lane, the box around a robot's moving parts (their bounds), in the buffer's frame.
 inline void grow(LaneBox& box, const SphereBatch& s) {
   box.lo[0] = min(box.lo[0], s.x - s.r);
   box.lo[1] = min(box.lo[1], s.y - s.r);
@@ -116,6 +115,7 @@ inline LaneBox empty_box() {
   }
   return box;
 }
+// Per lane, the box around a robot's moving parts (their bounds), in the buffer's frame.
 inline LaneBox moving_parts_box(const CompiledRobot& cr, const SphereBuffer& b) {
   LaneBox box = empty_box();
   for (const int p : cr.moving_parts) grow(box, bound_at(cr, b, p));
@@ -211,16 +211,18 @@ inline simd::LaneBits spheres_vs_exact(const CompiledRobot& ra, const SphereBuff
   return 0;
 }
 
-// Lanes in which two parts touch. Stops as soon as any lane hits, unless `all_lanes`, in which
-// case it stops only once every lane in `active` hits. Link spheres meet an attachment's exact
-// shape; two attachments meet shape to shape (convex_overlap).
-// `bounds` holds the lanes in which the two part bounds touch (bounds_meet), found by the
-// caller before it placed the parts' spheres; only those lanes can hit.
+// Lanes in which the bounds of two parts touch: the callers' first test of a part pair, made
+// before they place the parts' spheres.
 inline Mask bounds_meet(const CompiledRobot& ra, const SphereBuffer& a, int pa,
                         const CompiledRobot& rb, const SphereBuffer& b, int pb) {
   const SphereBatch ba = bound_at(ra, a, pa), bb = bound_at(rb, b, pb);
   return sphere_sphere(ba, bb.x, bb.y, bb.z, bb.r);
 }
+
+// Lanes in which two parts touch, given the lanes where their bounds do (`bounds`). Stops as
+// soon as any lane hits, unless `all_lanes`, in which case it stops only once every lane in
+// `active` hits. Link spheres meet an attachment's exact shape; two attachments meet shape to
+// shape (convex_overlap).
 inline simd::LaneBits parts_hit(const CompiledRobot& ra, const SphereBuffer& a, int pa,
                                 const CompiledRobot& rb, const SphereBuffer& b, int pb, Mask bounds,
                                 bool all_lanes, simd::LaneBits active) {
@@ -263,6 +265,14 @@ inline bool overlaps(const LaneBox& a, const Aabb& b) {
   m = m & (Vf(b.lo[1]) <= a.hi[1]) & (a.lo[1] <= Vf(b.hi[1]));
   m = m & (Vf(b.lo[2]) <= a.hi[2]) & (a.lo[2] <= Vf(b.hi[2]));
   return any(m);
+}
+
+// Lanes in which two per-lane boxes overlap.
+inline simd::LaneBits overlap_lanes(const LaneBox& a, const LaneBox& b) {
+  Mask m = (b.lo[0] <= a.hi[0]) & (a.lo[0] <= b.hi[0]);
+  m = m & (b.lo[1] <= a.hi[1]) & (a.lo[1] <= b.hi[1]);
+  m = m & (b.lo[2] <= a.hi[2]) & (a.lo[2] <= b.hi[2]);
+  return simd::bits(m);
 }
 
 // Lanes in which a part touches one obstacle of the cache.
