@@ -52,7 +52,6 @@ struct SimdChecker::Impl {
   bool single_ok = false;
   std::vector<collision::SingleLayout> layouts;
   std::vector<collision::SingleBuffer> single_base, single_world;
-  std::vector<std::vector<std::uint64_t>> single_partners;  // [a * N + b], a < b
   std::vector<float> single_frames, single_q;
   // (d): the other robots' world spheres for the last frozen configuration seen.
   std::vector<double> frozen_q;
@@ -120,15 +119,6 @@ struct SimdChecker::Impl {
       single_base[r].resize(robots[r].sx.size(), robots[r].parts.size(), robots[r].exact.size());
       single_world[r] = single_base[r];
     }
-    single_partners.assign(count * count, {});
-    for (int a = 0; a < count; ++a)
-      for (int b = a + 1; b < count; ++b) {
-        auto& bits = single_partners[a * count + b];
-        const collision::PartnerBits& rows = part_pairs[a * count + b];
-        bits.assign(robots[a].parts.size(), 0);
-        if (rows.words == 1)
-          for (size_t i = 0; i < bits.size(); ++i) bits[i] = rows.row(static_cast<int>(i))[0];
-      }
     frozen_ready.assign(count, 0);
     compiled = true;
   }
@@ -362,7 +352,7 @@ struct SimdChecker::Impl {
         if (scene.robot_pair_enabled(a, b) &&
             collision::single_pair_collides(robots[a], layouts[a], single_world[a], robots[b],
                                             layouts[b], single_world[b],
-                                            single_partners[a * n() + b]))
+                                            part_pairs[a * n() + b].bits))
           return true;
     return false;
   }

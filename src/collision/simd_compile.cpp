@@ -172,7 +172,6 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
 
   for (size_t p = 0; p < cr.parts.size(); ++p)
     if (cr.parts[p].frame != 0) cr.moving_parts.push_back(static_cast<int>(p));
-  cr.bound_first = static_cast<int>(cr.sx.size());
   for (const Part& p : cr.parts) cr.bound_r.emplace_back(p.bound[3]);
   for (const float r : cr.sr) cr.sphere_r.emplace_back(r);
 
@@ -288,7 +287,8 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
 PartnerBits checked_part_pairs(const Scene& scene, int a, const CompiledRobot& ra, int b,
                                const CompiledRobot& rb) {
   PartnerBits out;
-  out.words = static_cast<int>((rb.parts.size() + 63) / 64);
+  // At least one word, so that with up to 64 parts `bits` is the single kernel's mask per part.
+  out.words = static_cast<int>(std::max<size_t>(1, (rb.parts.size() + 63) / 64));
   out.bits.assign(ra.parts.size() * out.words, 0);
   for (size_t i = 0; i < ra.parts.size(); ++i)
     for (size_t j = 0; j < rb.parts.size(); ++j) {

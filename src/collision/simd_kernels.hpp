@@ -95,7 +95,7 @@ inline void point_to_world(const float* m, const SphereBuffer& in, SphereBuffer&
 }
 [[gnu::always_inline]] inline SphereBatch bound_at(const CompiledRobot& cr, const SphereBuffer& b,
                                                    int part) {
-  const int i = cr.bound_first + part;
+  const size_t i = cr.sx.size() + part;
   return {b.x[i], b.y[i], b.z[i], cr.bound_r[part]};
 }
 

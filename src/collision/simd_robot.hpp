@@ -74,10 +74,7 @@ struct CompiledRobot {
   std::vector<ExactShape> exact;
   std::vector<std::pair<int, int>> self_pairs;  // part indices
   std::vector<int> moving_parts;                // parts not fixed to the base (frame > 0)
-  // Where the part bounds start in a SphereBuffer, and their radii ready to use: the bound
-  // tests are the kernels' most frequent.
-  int bound_first = 0;
-  std::vector<Vf> bound_r;
+  std::vector<Vf> bound_r;   // part bound radii, broadcast: the kernels' most frequent test
   std::vector<Vf> sphere_r;  // sr broadcast
   float reach = 0;           // bound on |sphere point| in the base frame
   float base[12];            // base pose, row-major 3x4
