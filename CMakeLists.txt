@@ -82,7 +82,8 @@ if(CATKIN_ENABLE_TESTING)
     if(layer_tests)
       catkin_add_gtest(test_${layer} ${layer_tests} ${test_support}
         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-      target_include_directories(test_${layer} PRIVATE test)
+      # src too: some tests read a layer's internals (the obstacle cache order).
+      target_include_directories(test_${layer} PRIVATE test src)
       target_compile_options(test_${layer} PRIVATE ${ARMADA_WARNINGS})
       target_link_libraries(test_${layer} armada_core)
     endif()

@@ -1,5 +1,6 @@
-// FK_CC_Multi (the paper's Alg. 1) over the compiled scene: per robot FK, self, environment;
-// then robot-robot pairs in the world frame. Early exit at the first colliding lane.
+// FK_CC_Multi (the paper's Alg. 1) over the compiled scene: per robot FK, environment and self
+// (reports: self first, as in Alg. 1); then robot-robot pairs in the world frame. Early exit at
+// the first colliding lane.
 #include "armada/collision/simd_checker.hpp"
 
 #include <algorithm>
@@ -302,18 +303,28 @@ struct SimdChecker::Impl {
     return hit;
   }
 
+  // Self and environment of robot r, after fk(r). The environment goes first: either order
+  // gives the same answer, but in a cluttered cell the environment is hit far more often, so
+  // a colliding batch exits sooner (see README, "What keeps the batch cheap").
+  bool own_collides(int r) { return env_collides(r, nullptr) || self_collides(r, nullptr); }
+
   // The full check of the loaded batch.
   bool batch_collides(const Report* rep) {
     bool found = false;
     for (int r = 0; r < n(); ++r) {
       fk(r);
+      if (!rep) {
+        if (own_collides(r)) return true;
+        continue;
+      }
+      // Reports in Alg. 1's order: self, then environment.
       if (self_collides(r, rep)) {
         found = true;
-        if (!rep || !rep->all) return true;
+        if (!rep->all) return true;
       }
       if (env_collides(r, rep)) {
         found = true;
-        if (!rep || !rep->all) return true;
+        if (!rep->all) return true;
       }
     }
     for (int r = 0; r < n(); ++r) collision::bounds_to_world(robots[r], local[r], world[r]);
@@ -335,10 +346,11 @@ struct SimdChecker::Impl {
     collision::single_place(cr, layouts[r], single_frames, single_base[r]);
   }
 
+  // Environment first, as in own_collides.
   bool single_robot_collides(int r, const double* q) {
     single_fk(r, q);
-    return collision::single_self_collides(robots[r], layouts[r], single_base[r]) ||
-           collision::single_env_collides(robots[r], layouts[r], single_base[r]);
+    return collision::single_env_collides(robots[r], layouts[r], single_base[r]) ||
+           collision::single_self_collides(robots[r], layouts[r], single_base[r]);
   }
 
   // The full check of one composite configuration, same order as batch_collides.
@@ -359,7 +371,7 @@ struct SimdChecker::Impl {
 
   bool robot_collides(int r) {
     fk(r);
-    return self_collides(r, nullptr) || env_collides(r, nullptr);
+    return own_collides(r);
   }
 
   // Interpolated states of a -> b for `first..first+size` joints, rake order, lane by lane.
@@ -486,9 +498,7 @@ bool SimdChecker::robot_valid_against(int robot, const double* qs, std::size_t c
   for (size_t i = 0; i < count; i += kLanes) {
     impl_->load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
     impl_->fk(robot);
-    if (with_self_and_env &&
-        (impl_->self_collides(robot, nullptr) || impl_->env_collides(robot, nullptr)))
-      return false;
+    if (with_self_and_env && impl_->own_collides(robot)) return false;
     collision::bounds_to_world(impl_->robots[robot], impl_->local[robot], impl_->world[robot]);
     for (int r = 0; r < impl_->n(); ++r) {
       if (r == robot || !scene().robot_pair_enabled(robot, r)) continue;

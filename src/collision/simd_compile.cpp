@@ -5,6 +5,7 @@
 
 #include "armada/collision/simd_checker.hpp"
 #include "attachment_shapes.hpp"
+#include "obstacle_order.hpp"
 
 namespace armada::collision {
 void to_rows(const Pose& p, float* m) {
@@ -197,7 +198,22 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
 void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
   ObstacleCache cache;
   const Pose to_base = scene.robots()[r].base.inverse();
+  // Nearest to the base first: the order obstacles keep where sampling cannot tell them
+  // apart (order_obstacles_by_hits below).
+  std::vector<std::pair<float, size_t>> by_distance;
   for (size_t i = 0; i < scene.obstacles().size(); ++i) {
+    const Obstacle& o = scene.obstacles()[i];
+    const Aabb b = obstacle_aabb(o.shape, to_base * o.pose);
+    float d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const float gap = std::max({0.0f, b.lo[k], -b.hi[k]});
+      d2 += gap * gap;
+    }
+    by_distance.emplace_back(d2, i);
+  }
+  std::stable_sort(by_distance.begin(), by_distance.end());
+  for (const auto& entry : by_distance) {
+    const size_t i = entry.second;
     if (!scene.robot_obstacle_enabled(r, static_cast<int>(i))) continue;
     const Obstacle& o = scene.obstacles()[i];
     const Pose p = to_base * o.pose;
@@ -282,6 +298,7 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
     }
   }
   cr.obstacles = std::move(cache);
+  order_obstacles_by_hits(*scene.robots()[r].model, cr);
 }
 
 PartnerBits checked_part_pairs(const Scene& scene, int a, const CompiledRobot& ra, int b,
