@@ -7,16 +7,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# AVX2 (8 float lanes) is the baseline target; ARMADA_AVX512 builds 16-lane kernels instead.
-option(ARMADA_AVX512 "Build the SIMD kernels for AVX-512 (16 float lanes)" OFF)
+# AVX2 (8 float lanes) is the baseline target: everything is built for it. The collision
+# kernels are built a second time for AVX-512 (16 lanes) into a plugin, which the core opens
+# only on a CPU that runs it (src/collision/simd_dispatch.cpp).
 set(ARMADA_WARNINGS -Wall -Wextra -Wpedantic -Werror)
-if(ARMADA_AVX512)
-  set(ARMADA_SIMD_FLAGS -mavx512f -mavx512dq -mavx512vl -mavx2 -mfma)
-  # GCC 12 flags the undefined pass-through operand inside its own AVX-512 intrinsics.
-  list(APPEND ARMADA_WARNINGS -Wno-maybe-uninitialized)
-else()
-  set(ARMADA_SIMD_FLAGS -mavx2 -mfma)
-endif()
+set(ARMADA_SIMD_FLAGS -mavx2 -mfma)
+set(ARMADA_AVX512_FLAGS -mavx512f -mavx512dq -mavx512vl)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp std_msgs geometry_msgs sensor_msgs shape_msgs trajectory_msgs visualization_msgs
@@ -52,15 +48,30 @@ target_include_directories(armada_core PUBLIC include)
 target_include_directories(armada_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_compile_options(armada_core PRIVATE ${ARMADA_WARNINGS} PUBLIC ${ARMADA_SIMD_FLAGS})
 target_link_libraries(armada_core PUBLIC Eigen3::Eigen ${urdfdom_LIBRARIES} tinyxml2::tinyxml2
-  yaml-cpp fcl)
+  yaml-cpp fcl PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(armada_core PUBLIC
   ARMADA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+
+# The kernels' AVX-512 build. Hidden symbols bound inside the plugin (-Bsymbolic), and opened
+# RTLD_LOCAL: none of its code, inline library code included, can stand in for the core's.
+set(ARMADA_KERNEL_SOURCES src/collision/simd_checker.cpp src/collision/simd_compile.cpp
+  src/collision/single_kernels.cpp src/collision/obstacle_order.cpp src/collision/convex.cpp)
+add_library(armada_simd_avx512 MODULE ${ARMADA_KERNEL_SOURCES})
+# Eigen would align its fixed-size types to 64 bytes for AVX-512, changing the layout of the
+# scene types the plugin reads from the core: keep the core's 32.
+target_compile_definitions(armada_simd_avx512 PRIVATE ARMADA_SIMD_PLUGIN EIGEN_MAX_ALIGN_BYTES=32)
+# GCC 12 flags the undefined pass-through operand inside its own AVX-512 intrinsics.
+target_compile_options(armada_simd_avx512 PRIVATE ${ARMADA_WARNINGS} -Wno-maybe-uninitialized
+  ${ARMADA_AVX512_FLAGS} -fvisibility=hidden -fvisibility-inlines-hidden)
+target_link_libraries(armada_simd_avx512 PRIVATE armada_core)
+target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
 # Command-line tools wrapped by scripts/armada.
 foreach(tool check plan shortcut bench_collision bench_planning bench_shortcut)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)
+  add_dependencies(armada_${tool} armada_simd_avx512)
 endforeach()
 
 # ---------------------------------------------------------------------------------------------
@@ -70,7 +81,7 @@ file(GLOB ARMADA_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 add_executable(armada_planner ${ARMADA_ROS_SOURCES})
 target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
 target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
-add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp armada_simd_avx512)
 
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -86,8 +97,15 @@ if(CATKIN_ENABLE_TESTING)
       target_include_directories(test_${layer} PRIVATE test src)
       target_compile_options(test_${layer} PRIVATE ${ARMADA_WARNINGS})
       target_link_libraries(test_${layer} armada_core)
+      add_dependencies(test_${layer} armada_simd_avx512)
     endif()
   endforeach()
+  # The collision tests once more on the AVX2 kernels, which the run above passes over on a CPU
+  # with AVX-512.
+  set(avx2_results ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/gtest-test_collision_avx2.xml)
+  catkin_run_tests_target("gtest" test_collision_avx2 "gtest-test_collision_avx2.xml"
+    COMMAND "env ARMADA_SIMD=avx2 $<TARGET_FILE:test_collision> --gtest_output=xml:${avx2_results}"
+    DEPENDENCIES test_collision WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   foreach(rostest check_state plan_action scene_services robustness)
     add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
   endforeach()

@@ -25,7 +25,6 @@ namespace {
 using Manager = fcl::DynamicAABBTreeCollisionManagerd;
 using Object = fcl::CollisionObjectd;
 
-constexpr int kRakeLanes = 8;  // same visiting order as the 8-lane SIMD checker
 // Distance traversal prunes node pairs whose AABB distance is not below the running minimum;
 // keeping that bound positive keeps overlapping AABBs (possible penetrations) in the search.
 constexpr double kPruneFloor = 1e-9;
@@ -191,6 +190,7 @@ struct FclChecker::Impl {
   fcl::CollisionRequestd request;  // defaults: one contact, no contact points
   fcl::CollisionResultd result;    // reused so its contact buffer keeps its capacity
   std::vector<double> state;       // interpolated configuration
+  int rake_lanes = 8;              // set_rake_lanes
   int rake_n = 0;
   std::vector<int> rake;
 
@@ -227,7 +227,7 @@ struct FclChecker::Impl {
   }
   const std::vector<int>& rake_for(int n) {
     if (n != rake_n) {
-      rake = rake_order(n, kRakeLanes);
+      rake = rake_order(n, rake_lanes);
       rake_n = n;
     }
     return rake;
@@ -437,6 +437,11 @@ bool FclChecker::valid_batch(const double* qs, std::size_t count) {
   for (std::size_t c = 0; c < count; ++c)
     if (!impl_->composite_free(qs + c * dof)) return false;
   return true;
+}
+
+void FclChecker::set_rake_lanes(int lanes) {
+  impl_->rake_lanes = std::max(1, lanes);
+  impl_->rake_n = 0;
 }
 
 bool FclChecker::motion_valid(const double* a, const double* b) {

@@ -7,6 +7,7 @@
 
 #include "armada/collision/motion.hpp"
 #include "simd_compile.hpp"
+#include "simd_kernel.hpp"
 #include "simd_kernels.hpp"
 #include "single_kernels.hpp"
 
@@ -33,11 +34,25 @@ struct Report {
   }
 };
 
-}  // namespace
+class Kernel final : public collision::SimdKernel {
+ public:
+  explicit Kernel(const Scene& s) : scene(s) { sync(); }
 
-struct SimdChecker::Impl {
-  explicit Impl(const Scene& s) : scene(s) {}
+  int lanes() const override { return kLanes; }
+  bool valid(const double* q) override;
+  bool valid_batch(const double* qs, std::size_t count) override;
+  bool motion_valid(const double* a, const double* b, double resolution) override;
+  bool robot_valid(int robot, const double* q) override;
+  bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
+  bool robot_motion_valid(int robot, const double* a, const double* b, double resolution) override;
+  std::vector<char> colliding_pairs(const double* qs, std::size_t count,
+                                    const std::vector<RobotPair>& pairs) override;
+  bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
+                           bool with_self_and_env) override;
+  std::vector<Contact> contacts(const double* q, bool all) override;
+  std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q) override;
 
+ private:
   const Scene& scene;
   SceneVersions seen;
   bool compiled = false;
@@ -409,80 +424,70 @@ struct SimdChecker::Impl {
   }
 };
 
-SimdChecker::SimdChecker(Scene scene)
-    : CollisionChecker(std::move(scene)), impl_(std::make_unique<Impl>(this->scene())) {
-  impl_->sync();
-}
-
-SimdChecker::~SimdChecker() = default;
-
-bool SimdChecker::valid(const double* q) {
-  impl_->sync();
-  if (impl_->single_ok) return !impl_->single_collides(q);
+bool Kernel::valid(const double* q) {
+  sync();
+  if (single_ok) return !single_collides(q);
   return valid_batch(q, 1);
 }
 
-bool SimdChecker::valid_batch(const double* qs, std::size_t count) {
-  impl_->sync();
+bool Kernel::valid_batch(const double* qs, std::size_t count) {
+  sync();
   for (size_t i = 0; i < count; i += kLanes) {
-    impl_->load_composite(qs + i * scene().dof(), std::min<size_t>(kLanes, count - i));
-    if (impl_->batch_collides(nullptr)) return false;
+    load_composite(qs + i * scene.dof(), std::min<size_t>(kLanes, count - i));
+    if (batch_collides(nullptr)) return false;
   }
   return true;
 }
 
-bool SimdChecker::motion_valid(const double* a, const double* b) {
-  impl_->sync();
-  const int states = motion_state_count(scene(), a, b, resolution());
-  return impl_->motion(a, b, 0, scene().dof(), states,
-                       [&] { return impl_->batch_collides(nullptr); });
+bool Kernel::motion_valid(const double* a, const double* b, double resolution) {
+  sync();
+  const int states = motion_state_count(scene, a, b, resolution);
+  return motion(a, b, 0, scene.dof(), states, [&] { return batch_collides(nullptr); });
 }
 
-bool SimdChecker::robot_valid(int robot, const double* q) {
-  impl_->sync();
-  if (impl_->single_ok) return !impl_->single_robot_collides(robot, q);
+bool Kernel::robot_valid(int robot, const double* q) {
+  sync();
+  if (single_ok) return !single_robot_collides(robot, q);
   return robot_valid_batch(robot, q, 1);
 }
 
-bool SimdChecker::robot_valid_batch(int robot, const double* qs, std::size_t count) {
-  impl_->sync();
-  const int dof = impl_->robots[robot].dof;
+bool Kernel::robot_valid_batch(int robot, const double* qs, std::size_t count) {
+  sync();
+  const int dof = robots[robot].dof;
   for (size_t i = 0; i < count; i += kLanes) {
-    impl_->load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
-    if (impl_->robot_collides(robot)) return false;
+    load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
+    if (robot_collides(robot)) return false;
   }
   return true;
 }
 
-bool SimdChecker::robot_motion_valid(int robot, const double* a, const double* b) {
-  impl_->sync();
-  const auto& cr = impl_->robots[robot];
-  const int states = robot_motion_state_count(*scene().robots()[robot].model, a, b, resolution());
-  return impl_->motion(a, b, cr.offset, cr.dof, states,
-                       [&] { return impl_->robot_collides(robot); });
+bool Kernel::robot_motion_valid(int robot, const double* a, const double* b, double resolution) {
+  sync();
+  const auto& cr = robots[robot];
+  const int states = robot_motion_state_count(*scene.robots()[robot].model, a, b, resolution);
+  return motion(a, b, cr.offset, cr.dof, states, [&] { return robot_collides(robot); });
 }
 
-std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t count,
-                                               const std::vector<RobotPair>& pairs) {
-  impl_->sync();
+std::vector<char> Kernel::colliding_pairs(const double* qs, std::size_t count,
+                                          const std::vector<RobotPair>& pairs) {
+  sync();
   std::vector<char> out(count * pairs.size(), 0);
-  std::vector<char> needed(impl_->n(), 0);
+  std::vector<char> needed(n(), 0);
   for (const auto& p : pairs) needed[p.a] = needed[p.b] = 1;
   for (size_t i = 0; i < count; i += kLanes) {
     const size_t lanes = std::min<size_t>(kLanes, count - i);
     const LaneBits active =
         lanes == static_cast<size_t>(kLanes) ? kAllLanes : static_cast<LaneBits>((1u << lanes) - 1);
-    impl_->load_composite(qs + i * scene().dof(), lanes);
-    for (int r = 0; r < impl_->n(); ++r)
+    load_composite(qs + i * scene.dof(), lanes);
+    for (int r = 0; r < n(); ++r)
       if (needed[r]) {
-        impl_->fk(r);
-        collision::bounds_to_world(impl_->robots[r], impl_->local[r], impl_->world[r]);
+        fk(r);
+        collision::bounds_to_world(robots[r], local[r], world[r]);
       }
     for (size_t p = 0; p < pairs.size(); ++p) {
       const auto [a, b] = pairs[p];
-      if (a == b || !scene().robot_pair_enabled(a, b)) continue;
-      const LaneBits hit =
-          impl_->pair_hit(a, impl_->world[a], b, impl_->world[b], true, active, nullptr);
+      if (a == b || !scene.robot_pair_enabled(a, b)) continue;
+      const LaneBits hit = pair_hit(a, world[a], b, world[b], true, active, nullptr);
       for (size_t l = 0; l < lanes; ++l)
         if (hit & (1u << l)) out[(i + l) * pairs.size() + p] = 1;
     }
@@ -490,53 +495,66 @@ std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t cou
   return out;
 }
 
-bool SimdChecker::robot_valid_against(int robot, const double* qs, std::size_t count,
-                                      const double* others, bool with_self_and_env) {
-  impl_->sync();
-  impl_->freeze_others(robot, others);
-  const int dof = impl_->robots[robot].dof;
+bool Kernel::robot_valid_against(int robot, const double* qs, std::size_t count,
+                                 const double* others, bool with_self_and_env) {
+  sync();
+  freeze_others(robot, others);
+  const int dof = robots[robot].dof;
   for (size_t i = 0; i < count; i += kLanes) {
-    impl_->load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
-    impl_->fk(robot);
-    if (with_self_and_env && impl_->own_collides(robot)) return false;
-    collision::bounds_to_world(impl_->robots[robot], impl_->local[robot], impl_->world[robot]);
-    for (int r = 0; r < impl_->n(); ++r) {
-      if (r == robot || !scene().robot_pair_enabled(robot, r)) continue;
-      if (impl_->pair_hit(robot, impl_->world[robot], r, impl_->frozen_world[r], false, kAllLanes,
-                          nullptr))
+    load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
+    fk(robot);
+    if (with_self_and_env && own_collides(robot)) return false;
+    collision::bounds_to_world(robots[robot], local[robot], world[robot]);
+    for (int r = 0; r < n(); ++r) {
+      if (r == robot || !scene.robot_pair_enabled(robot, r)) continue;
+      if (pair_hit(robot, world[robot], r, frozen_world[r], false, kAllLanes, nullptr))
         return false;
     }
   }
   return true;
 }
 
-std::vector<Contact> SimdChecker::contacts(const double* q, bool all) {
-  impl_->sync();
+std::vector<Contact> Kernel::contacts(const double* q, bool all) {
+  sync();
   std::vector<Contact> out;
   const Report rep{&out, all};
-  impl_->load_composite(q, 1);
-  impl_->batch_collides(&rep);
+  load_composite(q, 1);
+  batch_collides(&rep);
   return out;
 }
 
-std::vector<Eigen::Vector4d> SimdChecker::robot_spheres(int robot, const double* q) {
-  impl_->sync();
-  impl_->load_robot(robot, q, 1);
-  impl_->fk(robot);
-  const auto& cr = impl_->robots[robot];
-  impl_->complete_world(robot, impl_->world[robot]);
+std::vector<Eigen::Vector4d> Kernel::robot_spheres(int robot, const double* q) {
+  sync();
+  load_robot(robot, q, 1);
+  fk(robot);
+  const auto& cr = robots[robot];
+  complete_world(robot, world[robot]);
   std::vector<Eigen::Vector4d> out;
   alignas(64) float x[kLanes], y[kLanes], z[kLanes];
   for (const auto& part : cr.parts) {
     if (part.link < 0) continue;
     for (int s = part.first; s < part.first + part.count; ++s) {
-      impl_->world[robot].x[s].store(x);
-      impl_->world[robot].y[s].store(y);
-      impl_->world[robot].z[s].store(z);
+      world[robot].x[s].store(x);
+      world[robot].y[s].store(y);
+      world[robot].z[s].store(z);
       out.emplace_back(x[0], y[0], z[0], cr.sr[s]);
     }
   }
   return out;
 }
 
+}  // namespace
+
+std::unique_ptr<collision::SimdKernel> collision::make_simd_kernel(const Scene& scene) {
+  return std::make_unique<Kernel>(scene);
+}
+
 }  // namespace armada
+
+#ifdef ARMADA_SIMD_PLUGIN
+extern "C" __attribute__((visibility("default"))) armada::collision::SimdKernel*
+armada_simd_kernel_create(const armada::Scene* scene, std::size_t layout) {
+  if (layout != armada::collision::layout_fingerprint()) return nullptr;
+  return armada::collision::make_simd_kernel(*scene).release();
+}
+#endif

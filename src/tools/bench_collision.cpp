@@ -18,7 +18,9 @@ const char* kUsage =
     "usage: armada bench collision [--samples N] [--env A,B,..] [--csv FILE]\n"
     "  Checks N random composite configurations (default 10000) and N random motions at\n"
     "  0.1 rad resolution with the FCL baseline and with armada's SIMD checker.\n"
-    "  Default scenes: panda_two_rod, panda_four, panda_four_bins, panda_single.\n";
+    "  Default scenes: panda_two_rod, panda_four, panda_four_bins, panda_single.\n"
+    "  Our kernels: AVX-512 where the CPU runs it, else AVX2; ARMADA_SIMD=avx2|avx512 forces "
+    "one.\n";
 
 using Clock = std::chrono::steady_clock;
 
@@ -65,11 +67,14 @@ int main(int argc, char** argv) {
   const auto scenes = armada::cli::split(
       args.get("--env", "panda_two_rod,panda_four,panda_four_bins,panda_single"), ',');
   std::vector<Row> rows;
+  std::string isa;  // our kernels' instruction set, for the table and the CSV
   try {
     for (const auto& name : scenes) {
       const armada::Scene scene = armada::load_scene(name);
       armada::SimdChecker ours(scene);
       armada::FclChecker fcl(scene);
+      fcl.set_rake_lanes(ours.lanes());
+      isa = ours.isa();
       std::mt19937_64 rng(7);
       const int dof = scene.dof();
       const auto configs = random_configs(scene, samples, rng);
@@ -103,7 +108,8 @@ int main(int argc, char** argv) {
   }
 
   std::cout << "\nCollision checking, microseconds per call (" << samples
-            << " random samples, same samples for both; resolution 0.1 rad)\n";
+            << " random samples, same samples for both; resolution 0.1 rad; our kernels: " << isa
+            << ")\n";
   std::cout << std::left << std::setw(18) << "scene" << std::setw(8) << "check" << std::right
             << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
             << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours"
@@ -116,11 +122,11 @@ int main(int argc, char** argv) {
   if (args.has("--csv")) {
     std::ofstream csv(args.get("--csv"));
     if (!csv) args.fail(args.get("--csv") + ": cannot write");
-    csv << "scene,check,fcl_us,ours_us,speedup,valid_fcl,valid_ours,samples\n";
+    csv << "scene,check,fcl_us,ours_us,speedup,valid_fcl,valid_ours,samples,isa\n";
     for (const auto& r : rows)
       csv << r.scene << "," << r.check << "," << r.fcl.us << "," << r.ours.us << ","
           << r.fcl.us / r.ours.us << "," << r.fcl.valid << "," << r.ours.valid << "," << samples
-          << "\n";
+          << "," << isa << "\n";
   }
   return 0;
 }

@@ -248,7 +248,7 @@ void check_full(const Scene& scene, const std::string& label, const Budget& budg
     std::size_t batches = 0, disagree = 0, bad = 0;
     for (std::size_t c = 0; c < configs;) {
       const std::size_t n =
-          std::min<std::size_t>(1 + sampler.index(2 * simd::kLanes + 3), configs - c);
+          std::min<std::size_t>(1 + sampler.index(2 * simd.lanes() + 3), configs - c);
       const bool got = simd.valid_batch(at(c), n);
       bool want = true;
       for (std::size_t i = 0; i < n; ++i) want = want && ref_ok[c + i];
@@ -275,7 +275,7 @@ void check_full(const Scene& scene, const std::string& label, const Budget& budg
     std::printf(
         "[cross] %s: valid_batch (1..%d configs): %zu batches, %zu disagreements, %zu "
         "beyond tolerance\n",
-        label.c_str(), 2 * simd::kLanes + 3, batches, disagree, bad);
+        label.c_str(), 2 * simd.lanes() + 3, batches, disagree, bad);
     EXPECT_EQ(bad, 0u);
   }
 
@@ -423,7 +423,7 @@ void check_queries(const Scene& scene, const std::string& label, const Budget& b
                         << want << " clearance " << cl;
       }
       // A batch of this robot's configurations from several composite samples.
-      const int n = 1 + sampler.index(2 * simd::kLanes + 3);
+      const int n = 1 + sampler.index(2 * simd.lanes() + 3);
       std::vector<double> batch;
       bool batch_want = true, borderline = false;
       for (int k = 0; k < n; ++k) {
@@ -478,7 +478,7 @@ void check_queries(const Scene& scene, const std::string& label, const Budget& b
     } else {
       std::size_t entries = 0, hits = 0, disagree = 0, bad = 0;
       for (std::size_t done = 0; done < count;) {
-        const std::size_t n = 1 + sampler.index(2 * simd::kLanes + 3);
+        const std::size_t n = 1 + sampler.index(2 * simd.lanes() + 3);
         std::vector<double> qs;
         for (std::size_t k = 0; k < n; ++k) {
           // A third of them near the contact boundary of one robot pair.
@@ -527,7 +527,7 @@ void check_queries(const Scene& scene, const std::string& label, const Budget& b
         const auto& rb = scene.robots()[r];
         const int rdof = rb.model->dof();
         const bool with = sampler.index(2) == 0;
-        const int n = 1 + sampler.index(2 * simd::kLanes + 3);
+        const int n = 1 + sampler.index(2 * simd.lanes() + 3);
         std::vector<double> qs;
         for (int k = 0; k < n; ++k) {
           // Near the frozen others, anywhere, or at the contact boundary of this very query.

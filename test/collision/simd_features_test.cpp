@@ -24,8 +24,6 @@
 namespace armada {
 namespace {
 
-using simd::kLanes;
-
 // ---------------------------------------------------------------------------------------------
 // Helpers: scene geometry in double precision, straight from RobotModel.
 
@@ -746,7 +744,7 @@ TEST(SimdQueries, CollidingPairsPerConfiguration) {
   std::mt19937_64 rng(42);
   const auto poses = load_poses("panda_four", scene);
   std::vector<std::vector<double>> configs;
-  const size_t count = 4 * kLanes + 5;
+  const size_t count = 4 * static_cast<size_t>(checker.lanes()) + 5;
   for (size_t c = 0; configs.size() < count; ++c) {
     const auto& named = poses[c % poses.size()].config;
     configs.push_back(c % 4 == 0   ? named
@@ -769,8 +767,9 @@ TEST(SimdQueries, CollidingPairsPerConfiguration) {
   ASSERT_GT(hits, 5);
   ASSERT_GT(misses, 5);
   const size_t np = pairs.size();
-  for (const size_t k : {count, static_cast<size_t>(kLanes) + 1, static_cast<size_t>(kLanes),
-                         static_cast<size_t>(3), static_cast<size_t>(1)}) {
+  for (const size_t k :
+       {count, static_cast<size_t>(checker.lanes()) + 1, static_cast<size_t>(checker.lanes()),
+        static_cast<size_t>(3), static_cast<size_t>(1)}) {
     SCOPED_TRACE("count " + std::to_string(k));
     const auto got = checker.colliding_pairs(batch.data(), k, pairs);
     ASSERT_EQ(got.size(), k * np);
@@ -815,7 +814,7 @@ TEST(SimdQueries, RobotValidAgainstFrozenOthers) {
   std::vector<std::vector<double>> mine;
   for (const auto& p : load_poses("panda_four", scene))
     mine.push_back(robot_part(scene, p.config, moving));
-  while (mine.size() < 2 * static_cast<size_t>(kLanes) + 3)
+  while (mine.size() < 2 * static_cast<size_t>(checker.lanes()) + 3)
     mine.push_back(random_robot_config(*scene.robots()[moving].model, rng));
   const int dof = scene.robots()[moving].model->dof();
 

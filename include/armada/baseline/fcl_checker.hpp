@@ -35,6 +35,11 @@ class FclChecker final : public CollisionChecker {
   double clearance(const double* q);
   double clearance(const std::vector<double>& q) { return clearance(q.data()); }
 
+  // Motions visit their states one at a time, in the order a checker with `lanes` lanes rakes
+  // them (default 8): set it to SimdChecker::lanes() so that both meet an edge's states in the
+  // same order.
+  void set_rake_lanes(int lanes);
+
   using CollisionChecker::motion_valid;
   using CollisionChecker::valid;
 

@@ -1,11 +1,14 @@
 #pragma once
 // FK_CC_Multi: forward kinematics and collision checking for N arms over a batch of composite
-// configurations, one configuration per SIMD lane (simd::kLanes), struct-of-arrays.
+// configurations, one configuration per SIMD lane (lanes()), struct-of-arrays.
 #include <memory>
 
 #include "armada/collision/checker.hpp"
 
 namespace armada {
+namespace collision {
+class SimdKernel;
+}
 
 class SimdChecker final : public CollisionChecker {
  public:
@@ -26,6 +29,12 @@ class SimdChecker final : public CollisionChecker {
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
                            bool with_self_and_env) override;
   std::vector<Contact> contacts(const double* q, bool all) override;
+
+  // The kernels' instruction set, chosen once per process: "avx512" (16 lanes) where the CPU
+  // runs it, else "avx2" (8 lanes); the environment variable ARMADA_SIMD=avx2|avx512 forces
+  // one (an Error if the CPU cannot). Motions are raked over lanes() states at a time.
+  const char* isa() const { return isa_; }
+  int lanes() const;
 
   // The kernel's sphere centres (x, y, z, radius) of one robot in the world frame, in model
   // link order, for configuration q of that robot: lets tests hold the vectorized FK against an
@@ -49,8 +58,8 @@ class SimdChecker final : public CollisionChecker {
   static Cover cover_shape(const Shape& shape);
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<collision::SimdKernel> kernel_;
+  const char* isa_ = "avx2";
 };
 
 }  // namespace armada
