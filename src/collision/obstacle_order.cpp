@@ -9,8 +9,10 @@
 namespace armada::collision {
 namespace {
 
-constexpr int kBatches = 32;  // 256 sampled configurations at 8 lanes
-constexpr int kWords = (kBatches * simd::kLanes + 63) / 64;
+// The same 256 configurations for every build: 32 batches of 8 lanes or 16 of 16.
+constexpr int kSamples = 256;
+constexpr int kBatches = kSamples / simd::kLanes;
+constexpr int kWords = kSamples / 64;
 using SampleBits = std::array<std::uint64_t, kWords>;
 
 // A fixed generator rather than <random>'s distributions, whose output the standard leaves
@@ -24,21 +26,28 @@ struct Sampler {
   }
 };
 
-// Every part of the robot placed, for each sampled batch.
+// Every part of the robot placed, for each batch of samples (sample b * kLanes + l in lane l).
 std::vector<SphereBuffer> sample_poses(const RobotModel& model, const CompiledRobot& cr) {
   Sampler sampler;
+  std::vector<float> samples;  // sample-major, so that the samples do not depend on kLanes
+  for (int i = 0; i < kSamples; ++i)
+    for (int j = 0; j < cr.dof; ++j) {
+      double lo = model.joints[j].lower, hi = model.joints[j].upper;
+      if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) lo = -M_PI, hi = M_PI;
+      samples.push_back(sampler.uniform(lo, hi));
+    }
   std::vector<Frame> frames(cr.steps.size() + 1);
   std::vector<Vf> q(cr.dof);
   std::vector<SphereBuffer> out(kBatches);
   alignas(64) float lanes[simd::kLanes];
-  for (SphereBuffer& buf : out) {
+  for (int b = 0; b < kBatches; ++b) {
     for (int j = 0; j < cr.dof; ++j) {
-      double lo = model.joints[j].lower, hi = model.joints[j].upper;
-      if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) lo = -M_PI, hi = M_PI;
-      for (float& l : lanes) l = sampler.uniform(lo, hi);
+      for (int l = 0; l < simd::kLanes; ++l)
+        lanes[l] = samples[(b * simd::kLanes + l) * cr.dof + j];
       q[j] = Vf::load(lanes);
     }
     compute_frames(cr, q.data(), frames.data());
+    SphereBuffer& buf = out[b];
     buf.resize(cr.sx.size() + cr.parts.size(), cr.exact.size(), cr.parts.size());
     place_bounds(cr, frames.data(), buf);
     for (size_t p = 0; p < cr.parts.size(); ++p)

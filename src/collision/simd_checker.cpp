@@ -34,6 +34,8 @@ struct Report {
   }
 };
 
+// The kernels over one scene: its robots compiled for the lanes, the working buffers, and the
+// version counters that say when to recompile what.
 class Kernel final : public collision::SimdKernel {
  public:
   explicit Kernel(const Scene& s) : scene(s) { sync(); }

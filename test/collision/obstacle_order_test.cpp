@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "collision/simd_compile.hpp"
+#include "support/scene_helpers.hpp"
 
 namespace armada {
 namespace {
@@ -37,28 +41,64 @@ int position(const std::vector<std::string>& order, const std::string& name) {
   return static_cast<int>(it - order.begin());
 }
 
-TEST(ObstacleOrder, MostOftenHitFirstAndTwinsAfterWhatTheyAddNothingTo) {
+// panda0 at the origin. The post is nearest to its base, but fewer configurations reach it than
+// the slab above the shoulder, which meets most arms; the slab's twin, in the same place, is hit
+// exactly when the slab is.
+Scene ordering_scene() {
   Scene scene = load_scene("panda_single");
   while (!scene.obstacles().empty()) scene.remove_obstacle(scene.obstacles().front().name);
-  // panda0 stands at the origin. The pebble is nearest to its base but small enough that few
-  // configurations reach it; the slab above the shoulder meets most arms; its twin, in the
-  // same place, is hit exactly when the slab is.
-  scene.add_obstacle(box("pebble", {0.02, 0.02, 0.02}, {0.2, 0.2, 0.05}));
+  scene.add_obstacle(box("post", {0.1, 0.1, 0.3}, {0.3, 0.0, 0.15}));
   scene.add_obstacle(box("slab", {2.0, 2.0, 0.1}, {0.0, 0.0, 0.45}));
   scene.add_obstacle(box("slab_twin", {2.0, 2.0, 0.1}, {0.0, 0.0, 0.45}));
   scene.add_obstacle(box("wall", {0.1, 1.6, 1.6}, {-0.6, 0.0, 0.0}));
   scene.add_obstacle(box("far_pebble", {0.02, 0.02, 0.02}, {0.0, 0.7, 0.05}));
+  return scene;
+}
 
+TEST(ObstacleOrder, MostOftenHitFirstAndTwinsAfterWhatTheyAddNothingTo) {
+  const Scene scene = ordering_scene();
   const std::vector<std::string> order = tested_order(scene);
   ASSERT_EQ(order.size(), 5u);
   EXPECT_EQ(order.front(), "slab");
-  // Hit frequency, not distance: the slab is farther from the base than the pebble.
-  EXPECT_LT(position(order, "slab"), position(order, "pebble"));
+  // Hit frequency, not distance: the slab is farther from the base than the post.
+  EXPECT_LT(position(order, "slab"), position(order, "post"));
   // The twin catches no configuration the slab misses; the wall catches some.
   EXPECT_LT(position(order, "wall"), position(order, "slab_twin"));
   EXPECT_LT(position(order, "wall"), position(order, "far_pebble"));
   // Deterministic: the same scene always gives the same order (and the same reports).
   EXPECT_EQ(tested_order(scene), order);
+}
+
+// The first contact a report names is the obstacle tested first among those touched, and the
+// order is the same in every build of the kernels (test_collision runs on both): the samples do
+// not depend on the lane count.
+TEST(ObstacleOrder, ReportsNameTheFirstTestedObstacleInEveryBuild) {
+  const Scene scene = ordering_scene();
+  const std::vector<std::string> order = tested_order(scene);  // the core (AVX2) build
+  SimdChecker checker(scene);                                  // this run's build
+  std::mt19937_64 rng(5);
+  int compared = 0, post_and_slab = 0;  // the latter: where distance would name the post
+  for (int i = 0; i < 5000 && post_and_slab < 10; ++i) {
+    const std::vector<double> q = random_robot_config(*scene.robots()[0].model, rng);
+    const std::vector<Contact> all = checker.contacts(q.data(), true);
+    std::set<std::string> touched;
+    bool self = false;
+    for (const Contact& c : all) {
+      self = self || c.kind != ContactKind::kEnvironment;
+      touched.insert(c.second);
+    }
+    if (self || touched.size() < 2) continue;  // reports name self contacts first
+    std::string expected;
+    for (const std::string& name : order)
+      if (expected.empty() && touched.count(name)) expected = name;
+    const std::vector<Contact> first = checker.contacts(q.data(), false);
+    ASSERT_EQ(first.size(), 1u);
+    EXPECT_EQ(first[0].second, expected) << "kernels: " << checker.isa();
+    ++compared;
+    post_and_slab += touched.count("post") && touched.count("slab");
+  }
+  EXPECT_GE(compared, 30);
+  EXPECT_GE(post_and_slab, 10);
 }
 
 }  // namespace
