@@ -101,6 +101,11 @@ class PlannerNode {
     scene_changed();
   }
 
+  // Which build of the collision kernels this machine runs ("avx512" or "avx2") and its lanes.
+  std::string kernels() const {
+    return std::string(checker_.isa()) + ", " + std::to_string(checker_.lanes()) + " lanes";
+  }
+
  private:
   // After a scene change: new static transforms and markers.
   void scene_changed() {
@@ -213,7 +218,8 @@ int main(int argc, char** argv) {
     }
     node = std::make_unique<armada_ros::PlannerNode>(private_nh, std::move(scene), std::move(poses),
                                                      settings);
-    ROS_INFO_STREAM(summary << "; serving " << private_nh.resolveName("plan") << ", "
+    ROS_INFO_STREAM(summary << "; collision kernels " << node->kernels() << "; serving "
+                            << private_nh.resolveName("plan") << ", "
                             << private_nh.resolveName("shortcut") << " and the scene services");
   } catch (const std::exception& e) {
     ROS_FATAL("armada_planner: cannot start with scene '%s': %s", scene_arg.c_str(), e.what());
