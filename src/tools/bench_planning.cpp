@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
       const armada::Scene scene = armada::load_scene(set.env);
       armada::SimdChecker simd(scene);
       armada::FclChecker fcl(scene);
+      fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
       if (set.problems.empty()) set.problems = paper_instances(scene, simd);
       if (static_cast<long>(set.problems.size()) > limit) set.problems.resize(limit);
       std::cerr << "bench planning: " << scene.name() << ", " << set.problems.size()

@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
       const armada::Scene scene = armada::load_scene(env);
       armada::SimdChecker simd(scene);
       armada::FclChecker fcl(scene);
+      fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
       auto problems = armada::cli::paper_instances(scene, simd);
       if (static_cast<long>(problems.size()) > limit) problems.resize(limit);
       for (const auto& planner_name : planners) {
