@@ -45,15 +45,6 @@ WorldSphere first_sphere_of(const Scene& scene, int r, const std::string& link,
   return {sr.base * frames[info.frame] * info.spheres.at(0).center, info.spheres.at(0).radius};
 }
 
-Obstacle sphere_obstacle(const std::string& name, const Eigen::Vector3d& centre, double radius) {
-  Obstacle o;
-  o.name = name;
-  o.shape.type = ShapeType::kSphere;
-  o.shape.radius = radius;
-  o.pose.translation() = centre;
-  return o;
-}
-
 bool starts_with(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }

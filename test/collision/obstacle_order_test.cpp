@@ -17,15 +17,6 @@
 namespace armada {
 namespace {
 
-Obstacle box(const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& at) {
-  Obstacle o;
-  o.name = name;
-  o.shape.type = ShapeType::kBox;
-  o.shape.size = size;
-  o.pose.translation() = at;
-  return o;
-}
-
 // Scene names of robot 0's cached boxes, in the order the kernels test them.
 std::vector<std::string> tested_order(const Scene& scene) {
   collision::CompiledRobot cr = collision::compile_robot(scene, 0);
@@ -47,11 +38,11 @@ int position(const std::vector<std::string>& order, const std::string& name) {
 Scene ordering_scene() {
   Scene scene = load_scene("panda_single");
   while (!scene.obstacles().empty()) scene.remove_obstacle(scene.obstacles().front().name);
-  scene.add_obstacle(box("post", {0.1, 0.1, 0.3}, {0.3, 0.0, 0.15}));
-  scene.add_obstacle(box("slab", {2.0, 2.0, 0.1}, {0.0, 0.0, 0.45}));
-  scene.add_obstacle(box("slab_twin", {2.0, 2.0, 0.1}, {0.0, 0.0, 0.45}));
-  scene.add_obstacle(box("wall", {0.1, 1.6, 1.6}, {-0.6, 0.0, 0.0}));
-  scene.add_obstacle(box("far_pebble", {0.02, 0.02, 0.02}, {0.0, 0.7, 0.05}));
+  scene.add_obstacle(box_obstacle("post", {0.1, 0.1, 0.3}, {0.3, 0.0, 0.15}));
+  scene.add_obstacle(box_obstacle("slab", {2.0, 2.0, 0.1}, {0.0, 0.0, 0.45}));
+  scene.add_obstacle(box_obstacle("slab_twin", {2.0, 2.0, 0.1}, {0.0, 0.0, 0.45}));
+  scene.add_obstacle(box_obstacle("wall", {0.1, 1.6, 1.6}, {-0.6, 0.0, 0.0}));
+  scene.add_obstacle(box_obstacle("far_pebble", {0.02, 0.02, 0.02}, {0.0, 0.7, 0.05}));
   return scene;
 }
 

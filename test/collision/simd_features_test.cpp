@@ -72,15 +72,6 @@ bool robots_touch(const Scene& scene, const double* q, int a, int b) {
   return false;
 }
 
-Obstacle sphere_obstacle(const std::string& name, const Eigen::Vector3d& centre, double radius) {
-  Obstacle o;
-  o.name = name;
-  o.shape.type = ShapeType::kSphere;
-  o.shape.radius = radius;
-  o.pose.translation() = centre;
-  return o;
-}
-
 Pose at(const Eigen::Vector3d& p) {
   return Pose(Eigen::Translation3d(p));
 }

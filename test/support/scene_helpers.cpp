@@ -16,13 +16,27 @@ std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64
   return q;
 }
 
+Obstacle sphere_obstacle(const std::string& name, const Eigen::Vector3d& centre, double radius) {
+  Obstacle o;
+  o.name = name;
+  o.shape.type = ShapeType::kSphere;
+  o.shape.radius = radius;
+  o.pose.translation() = centre;
+  return o;
+}
+
+Obstacle box_obstacle(const std::string& name, const Eigen::Vector3d& size,
+                      const Eigen::Vector3d& centre) {
+  Obstacle o;
+  o.name = name;
+  o.shape.type = ShapeType::kBox;
+  o.shape.size = size;
+  o.pose.translation() = centre;
+  return o;
+}
+
 Obstacle shoulder_barrier() {
-  Obstacle ball;
-  ball.name = "barrier";
-  ball.shape.type = ShapeType::kSphere;
-  ball.shape.radius = 0.08;
-  ball.pose.translation() = Eigen::Vector3d(0.4, 0.2, 0.433);
-  return ball;
+  return sphere_obstacle("barrier", Eigen::Vector3d(0.4, 0.2, 0.433), 0.08);
 }
 
 std::vector<double> named_pose(const Scene& scene, const std::string& file,

@@ -19,6 +19,11 @@ inline const std::vector<double> kFolded = {2.03, 0.487, 1.73, -3.0, -1.35, 2.37
 // different components of free space.
 Obstacle shoulder_barrier();
 
+// Obstacles by name, unrotated, centred at `centre` (world frame).
+Obstacle sphere_obstacle(const std::string& name, const Eigen::Vector3d& centre, double radius);
+Obstacle box_obstacle(const std::string& name, const Eigen::Vector3d& size,
+                      const Eigen::Vector3d& centre);
+
 // The named pose of a pose file (a test failure, and zeros, when it is missing).
 std::vector<double> named_pose(const Scene& scene, const std::string& file,
                                const std::string& name);
