@@ -65,6 +65,10 @@ class Kernel final : public collision::SimdKernel {
   std::vector<std::vector<Frame>> frames;  // per robot, kept while its spheres may be needed
   std::vector<Vf> q;                       // composite configuration batch, one Vf per joint
   std::vector<std::uint64_t> near_scratch;
+  // Per robot: its part bounds turned into each box orientation (cache.box_orientations), and
+  // whether that is done for the current batch.
+  std::vector<std::vector<Vf>> turned;
+  std::vector<std::vector<char>> turned_ready;
   // Single configurations: spheres in lanes (single_kernels.hpp), when every robot has at
   // most 64 parts (the partner bit masks).
   bool single_ok = false;
@@ -116,6 +120,8 @@ class Kernel final : public collision::SimdKernel {
             collision::checked_part_pairs(scene, a, robots[a], b, robots[b]);
     local.assign(count, {});
     world.assign(count, {});
+    turned.assign(count, {});
+    turned_ready.assign(count, {});
     frozen_world.assign(count, {});
     for (int r = 0; r < count; ++r) {
       const size_t size = robots[r].sx.size() + robots[r].parts.size();
@@ -163,6 +169,7 @@ class Kernel final : public collision::SimdKernel {
     collision::place_bounds(robots[r], frames[r].data(), local[r]);
     local[r].forget_spheres();
     world[r].forget_spheres();
+    std::fill(turned_ready[r].begin(), turned_ready[r].end(), 0);
   }
   void need_local(int r, int p) {
     if (local[r].ready[p]) return;
@@ -202,18 +209,21 @@ class Kernel final : public collision::SimdKernel {
 
   // Obstacles outer, so that one no lane's arm box reaches costs a single test. Link parts
   // meet an obstacle sphere by sphere, attachments shape to shape (`shape` gives the
-  // obstacle's convex form).
-  template <class Obstacle, class Test, class Shape>
+  // obstacle's convex form). `bound_test(o, ob)` gives the test of a part's bound against
+  // obstacle o (`ob`, its lanes).
+  template <class Obstacle, class Test, class BoundTest, class Shape>
   bool obstacles_collide(int r, const std::vector<Obstacle>& obs, const std::vector<int>& ids,
                          const std::vector<collision::Aabb>& boxes, const collision::LaneBox& arm,
-                         Test test, Shape shape, const Report* rep, bool& found) {
+                         Test test, BoundTest bound_test, Shape shape, const Report* rep,
+                         bool& found) {
     const CompiledRobot& cr = robots[r];
     for (size_t o = 0; o < obs.size(); ++o) {
       if (!collision::overlaps(arm, boxes[o])) continue;
       // Broadcast once: the part loop tests many bounds and spheres against it.
       const auto ob = collision::lanes_of(obs[o]);
+      const auto near_bound = bound_test(o, ob);
       for (const int p : cr.moving_parts) {
-        const simd::Mask near = test(collision::bound_at(cr, local[r], p), ob);
+        const simd::Mask near = near_bound(p);
         if (!any(near)) continue;
         if (cr.parts[p].exact >= 0) {
           // The cover contains the shape: lanes it keeps clear of the obstacle are clear, and
@@ -259,6 +269,32 @@ class Kernel final : public collision::SimdKernel {
     auto capsule = [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
       return collision::sphere_vs_capsule(s, o);
     };
+    auto bound = [&](auto test) {
+      return [&, test](size_t, const auto& ob) {
+        return [&, test, ob](int p) { return test(collision::bound_at(cr, local[r], p), ob); };
+      };
+    };
+    // Boxes: the bounds turned into the box's orientation, once per orientation and batch.
+    auto box_bound = [&](size_t o, const collision::BoxLanes&) {
+      const int k = c.box_orientation[o];
+      std::vector<Vf>& t = turned[r];
+      std::vector<char>& ready = turned_ready[r];
+      if (ready.size() != c.box_orientations.size()) {
+        t.resize(c.box_orientations.size() * 3 * cr.parts.size());
+        ready.assign(c.box_orientations.size(), 0);
+      }
+      Vf* tk = &t[k * 3 * cr.parts.size()];
+      if (!ready[k]) {
+        collision::turn_bounds(cr, local[r], c.box_orientations[k], tk);
+        ready[k] = 1;
+      }
+      const collision::AlignedBox& a = c.aligned_boxes[o];
+      const Vf centre[3] = {Vf(a.c[0]), Vf(a.c[1]), Vf(a.c[2])};
+      const Vf half[3] = {Vf(a.half[0]), Vf(a.half[1]), Vf(a.half[2])};
+      return [&cr, tk, centre, half](int p) {
+        return collision::sphere_vs_aligned_box(tk + 3 * p, cr.bound_r[p], centre, half);
+      };
+    };
     auto solid = [](const auto& o) { return collision::convex_of(o); };
     auto solid_cylinder = [](const collision::AxisObstacle& o) {
       return collision::convex_of(o, true);
@@ -266,13 +302,14 @@ class Kernel final : public collision::SimdKernel {
     auto solid_capsule = [](const collision::AxisObstacle& o) {
       return collision::convex_of(o, false);
     };
-    return obstacles_collide(r, c.boxes, c.box_ids, c.box_aabbs, arm, box, solid, rep, found) ||
-           obstacles_collide(r, c.spheres, c.sphere_ids, c.sphere_aabbs, arm, sphere, solid, rep,
+    return obstacles_collide(r, c.boxes, c.box_ids, c.box_aabbs, arm, box, box_bound, solid, rep,
                              found) ||
+           obstacles_collide(r, c.spheres, c.sphere_ids, c.sphere_aabbs, arm, sphere, bound(sphere),
+                             solid, rep, found) ||
            obstacles_collide(r, c.cylinders, c.cylinder_ids, c.cylinder_aabbs, arm, cylinder,
-                             solid_cylinder, rep, found) ||
+                             bound(cylinder), solid_cylinder, rep, found) ||
            obstacles_collide(r, c.capsules, c.capsule_ids, c.capsule_aabbs, arm, capsule,
-                             solid_capsule, rep, found) ||
+                             bound(capsule), solid_capsule, rep, found) ||
            found;
   }
 

@@ -195,6 +195,33 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
   return cr;
 }
 
+namespace {
+
+// Boxes share an orientation only when their axes are bit for bit the same, so that the
+// aligned test is the rotated one up to rounding.
+void group_box_orientations(ObstacleCache& c) {
+  for (const BoxObstacle& b : c.boxes) {
+    auto same = [&](const BoxAxes& o) {
+      return std::equal(&o.axes[0][0], &o.axes[0][0] + 9, &b.axes[0][0]);
+    };
+    auto it = std::find_if(c.box_orientations.begin(), c.box_orientations.end(), same);
+    if (it == c.box_orientations.end()) {
+      BoxAxes o;
+      std::copy(&b.axes[0][0], &b.axes[0][0] + 9, &o.axes[0][0]);
+      it = c.box_orientations.insert(it, o);
+    }
+    c.box_orientation.push_back(static_cast<int>(it - c.box_orientations.begin()));
+    AlignedBox a;
+    for (int k = 0; k < 3; ++k) {
+      a.c[k] = b.axes[k][0] * b.cx + b.axes[k][1] * b.cy + b.axes[k][2] * b.cz;
+      a.half[k] = b.half[k];
+    }
+    c.aligned_boxes.push_back(a);
+  }
+}
+
+}  // namespace
+
 void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
   ObstacleCache cache;
   const Pose to_base = scene.robots()[r].base.inverse();
@@ -299,6 +326,7 @@ void cache_obstacles(const Scene& scene, int r, CompiledRobot& cr) {
   }
   cr.obstacles = std::move(cache);
   order_obstacles_by_hits(*scene.robots()[r].model, cr);
+  group_box_orientations(cr.obstacles);
 }
 
 PartnerBits checked_part_pairs(const Scene& scene, int a, const CompiledRobot& ra, int b,

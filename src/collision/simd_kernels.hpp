@@ -260,6 +260,17 @@ inline bool touches(const SphereBatch& s, const LaneBox& box) {
   const Vf dz = max(max(box.lo[2] - s.z, s.z - box.hi[2]), Vf(0.0f));
   return any(fma(dx, dx, fma(dy, dy, dz * dz)) <= squared(s.r));
 }
+// Part bounds turned into one box orientation's axes (`o`): t[3p..3p+2] for moving part p.
+inline void turn_bounds(const CompiledRobot& cr, const SphereBuffer& b, const BoxAxes& o, Vf* t) {
+  const Vf a[3][3] = {{Vf(o.axes[0][0]), Vf(o.axes[0][1]), Vf(o.axes[0][2])},
+                      {Vf(o.axes[1][0]), Vf(o.axes[1][1]), Vf(o.axes[1][2])},
+                      {Vf(o.axes[2][0]), Vf(o.axes[2][1]), Vf(o.axes[2][2])}};
+  for (const int p : cr.moving_parts) {
+    const SphereBatch s = bound_at(cr, b, p);
+    for (int k = 0; k < 3; ++k) t[3 * p + k] = fma(s.x, a[k][0], fma(s.y, a[k][1], s.z * a[k][2]));
+  }
+}
+
 inline bool overlaps(const LaneBox& a, const Aabb& b) {
   Mask m = (Vf(b.lo[0]) <= a.hi[0]) & (a.lo[0] <= Vf(b.hi[0]));
   m = m & (Vf(b.lo[1]) <= a.hi[1]) & (a.lo[1] <= Vf(b.hi[1]));

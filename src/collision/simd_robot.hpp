@@ -51,6 +51,14 @@ struct Aabb {
   float lo[3], hi[3];
 };
 
+struct BoxAxes {
+  float axes[3][3];  // axes[i] = local axis i in the base frame
+};
+struct AlignedBox {
+  float c[3];  // centre along its orientation's axes
+  float half[3];
+};
+
 struct ObstacleCache {
   std::vector<SphereObstacle> spheres;
   std::vector<BoxObstacle> boxes;
@@ -63,6 +71,14 @@ struct ObstacleCache {
   // Parts fixed to the base never move, so their contacts with obstacles are decided once
   // here, (part, scene obstacle) pairs in contact; the kernels then skip those parts.
   std::vector<std::pair<int, int>> static_hits;
+  // The distinct orientations of the boxes (a cell's tables and bins mostly share the
+  // world's), each as its three axes, and per box its orientation and its centre along those
+  // axes. The kernels turn the part bounds into an orientation once per batch and then test
+  // them against its boxes as axis-aligned ones: half the work of a rotated box test, and
+  // most of a cluttered cell's tests are these.
+  std::vector<BoxAxes> box_orientations;
+  std::vector<int> box_orientation;
+  std::vector<AlignedBox> aligned_boxes;
 };
 
 struct CompiledRobot {

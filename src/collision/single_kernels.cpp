@@ -271,16 +271,17 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
            o.hi[1] < arm.lo[1] || o.lo[2] > arm.hi[2] || o.hi[2] < arm.lo[2];
   };
   const int parts = static_cast<int>(cr.parts.size());
-  // Per obstacle: the moving parts' bounds in lanes first, then the spheres of those that touch;
-  // attachments shape to shape (`solid` gives the obstacle's convex form).
-  auto against = [&](const auto& list, const std::vector<Aabb>& boxes, auto test, auto solid) {
+  // Per obstacle: the moving parts' bounds in lanes first (`bounds_near(o, shape)` gives their
+  // test, per group of lanes), then the spheres of those that touch; attachments shape to
+  // shape (`solid` gives the obstacle's convex form).
+  auto against = [&](const auto& list, const std::vector<Aabb>& boxes, auto test, auto bounds_near,
+                     auto solid) {
     for (size_t o = 0; o < list.size(); ++o) {
       if (outside(boxes[o])) continue;
       const auto shape = lanes_of(list[o]);
+      const auto near = bounds_near(o, shape);
       for (int g = 0; g < parts; g += kLanes) {
-        const SphereBatch bounds{Vf::load(&b.bx[g]), Vf::load(&b.by[g]), Vf::load(&b.bz[g]),
-                                 Vf::load(&layout.br[g])};
-        std::uint64_t bits = simd::bits(test(bounds, shape)) & (layout.moving >> g);
+        std::uint64_t bits = simd::bits(near(g)) & (layout.moving >> g);
         while (bits) {
           const Part& part = cr.parts[g + __builtin_ctzll(bits)];
           bits &= bits - 1;
@@ -299,24 +300,50 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
     }
     return false;
   };
+  auto bounds_near = [&](auto test) {
+    return [&, test](size_t, const auto& shape) {
+      return [&, test, shape](int g) {
+        return test(SphereBatch{Vf::load(&b.bx[g]), Vf::load(&b.by[g]), Vf::load(&b.bz[g]),
+                                Vf::load(&layout.br[g])},
+                    shape);
+      };
+    };
+  };
+  // Boxes: the bounds turned into the box's orientation (see ObstacleCache), kept while the
+  // next box shares it.
+  alignas(64) float turned[3][64];
+  int turned_for = -1;
+  auto box_bounds_near = [&](size_t o, const BoxLanes&) {
+    const int k = c.box_orientation[o];
+    if (k != turned_for) {
+      const BoxAxes& a = c.box_orientations[k];
+      for (int g = 0; g < parts; g += kLanes) {
+        const Vf x = Vf::load(&b.bx[g]), y = Vf::load(&b.by[g]), z = Vf::load(&b.bz[g]);
+        for (int i = 0; i < 3; ++i)
+          fma(x, Vf(a.axes[i][0]), fma(y, Vf(a.axes[i][1]), z * Vf(a.axes[i][2])))
+              .store(&turned[i][g]);
+      }
+      turned_for = k;
+    }
+    const AlignedBox& a = c.aligned_boxes[o];
+    const Vf centre[3] = {Vf(a.c[0]), Vf(a.c[1]), Vf(a.c[2])};
+    const Vf half[3] = {Vf(a.half[0]), Vf(a.half[1]), Vf(a.half[2])};
+    return [&, centre, half](int g) {
+      const Vf t[3] = {Vf::load(&turned[0][g]), Vf::load(&turned[1][g]), Vf::load(&turned[2][g])};
+      return sphere_vs_aligned_box(t, Vf::load(&layout.br[g]), centre, half);
+    };
+  };
+  auto box = [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); };
+  auto sphere = [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); };
+  auto cylinder = [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); };
+  auto capsule = [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); };
   auto solid = [](const auto& o) { return convex_of(o); };
   auto solid_cylinder = [](const AxisObstacle& o) { return convex_of(o, true); };
   auto solid_capsule = [](const AxisObstacle& o) { return convex_of(o, false); };
-  return against(
-             c.boxes, c.box_aabbs,
-             [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); }, solid) ||
-         against(
-             c.spheres, c.sphere_aabbs,
-             [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); },
-             solid) ||
-         against(
-             c.cylinders, c.cylinder_aabbs,
-             [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); },
-             solid_cylinder) ||
-         against(
-             c.capsules, c.capsule_aabbs,
-             [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); },
-             solid_capsule);
+  return against(c.boxes, c.box_aabbs, box, box_bounds_near, solid) ||
+         against(c.spheres, c.sphere_aabbs, sphere, bounds_near(sphere), solid) ||
+         against(c.cylinders, c.cylinder_aabbs, cylinder, bounds_near(cylinder), solid_cylinder) ||
+         against(c.capsules, c.capsule_aabbs, capsule, bounds_near(capsule), solid_capsule);
 }
 
 bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,

@@ -1,6 +1,7 @@
-// The order in which the SIMD kernels meet a robot's obstacles: the obstacles sampled
-// configurations hit most come first, so that a colliding batch exits early. Internal, so the
-// test reads the compiled obstacle cache itself.
+// How the SIMD kernels hold a robot's obstacles: in the order that finds collisions soonest
+// (the obstacles sampled configurations hit most come first, so that a colliding batch exits
+// early), and with the boxes grouped by orientation. Internal, so the test reads the compiled
+// obstacle cache itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "armada/collision/simd_checker.hpp"
+#include "armada/common/pose.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "collision/simd_compile.hpp"
 #include "support/scene_helpers.hpp"
@@ -90,6 +92,46 @@ TEST(ObstacleOrder, ReportsNameTheFirstTestedObstacleInEveryBuild) {
   }
   EXPECT_GE(compared, 30);
   EXPECT_GE(post_and_slab, 10);
+}
+
+// Boxes with the same axes in the robot's base frame share one orientation, into which the
+// kernels turn the part bounds once per batch; an oblique box gets its own. Each box keeps its
+// centre along its orientation's axes.
+TEST(ObstacleCache, BoxesWithTheSameAxesShareAnOrientation) {
+  Scene scene = ordering_scene();  // five boxes aligned with the world
+  Obstacle crate = box_obstacle("crate", {0.2, 0.1, 0.1}, {0.3, 0.3, 0.4});
+  crate.pose.linear() = pose_from_xyz_rpy({0, 0, 0}, {0.3, -0.2, 0.9}).linear();
+  scene.add_obstacle(crate);
+  // A turned base, so that neither orientation is the base frame's own.
+  scene.set_base(0, pose_from_xyz_rpy({0.1, 0, 0}, {0, 0, 2.28}));
+  collision::CompiledRobot cr = collision::compile_robot(scene, 0);
+  collision::cache_obstacles(scene, 0, cr);
+  const collision::ObstacleCache& c = cr.obstacles;
+  ASSERT_EQ(c.boxes.size(), 6u);
+  ASSERT_EQ(c.box_orientation.size(), 6u);
+  ASSERT_EQ(c.aligned_boxes.size(), 6u);
+  EXPECT_EQ(c.box_orientations.size(), 2u);
+  std::set<int> world_aligned;
+  int oblique = -1;
+  for (size_t i = 0; i < c.boxes.size(); ++i) {
+    const collision::BoxObstacle& b = c.boxes[i];
+    const int k = c.box_orientation[i];
+    ASSERT_GE(k, 0);
+    ASSERT_LT(k, static_cast<int>(c.box_orientations.size()));
+    for (int a = 0; a < 3; ++a) {
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(c.box_orientations[k].axes[a][d], b.axes[a][d]);
+      const double along = b.axes[a][0] * b.cx + b.axes[a][1] * b.cy + b.axes[a][2] * b.cz;
+      EXPECT_NEAR(c.aligned_boxes[i].c[a], along, 1e-6);
+      EXPECT_EQ(c.aligned_boxes[i].half[a], b.half[a]);
+    }
+    if (scene.obstacles()[c.box_ids[i]].name == "crate")
+      oblique = k;
+    else
+      world_aligned.insert(k);
+  }
+  EXPECT_EQ(world_aligned.size(), 1u);
+  EXPECT_GE(oblique, 0);
+  EXPECT_EQ(world_aligned.count(oblique), 0u);
 }
 
 }  // namespace

@@ -166,6 +166,19 @@ BoxObstacle box_obstacle(const Eigen::Vector3d& c, const Eigen::Matrix3d& rot,
   return b;
 }
 
+// The box test as the kernels run it for boxes that share an orientation: the batch turned
+// into the box's axes first, the box centre along them.
+Mask turned_vs_box(const SphereBatch& s, const BoxObstacle& b) {
+  Vf t[3], c[3], half[3];
+  for (int k = 0; k < 3; ++k) {
+    const Vf a0(b.axes[k][0]), a1(b.axes[k][1]), a2(b.axes[k][2]);
+    t[k] = fma(s.x, a0, fma(s.y, a1, s.z * a2));
+    c[k] = Vf(b.axes[k][0] * b.cx + b.axes[k][1] * b.cy + b.axes[k][2] * b.cz);
+    half[k] = Vf(b.half[k]);
+  }
+  return sphere_vs_aligned_box(t, s.r, c, half);
+}
+
 TEST(PrimitiveBox, AxisAlignedRegionsExact) {
   const Eigen::Vector3d c(0.5, -0.25, 1.0), h(0.25, 0.5, 0.125);
   const BoxObstacle box = box_obstacle(c, Eigen::Matrix3d::Identity(), h);
@@ -199,6 +212,7 @@ TEST(PrimitiveBox, AxisAlignedRegionsExact) {
   expect_lanes(ps, [&](const SphereBatch& s, size_t) { return sphere_vs(s, box); });
   expect_lanes(ps, [&](const SphereBatch& s, size_t) { return sphere_vs_box(s, lanes(box)); });
   expect_lanes(ps, [&](const SphereBatch& s, size_t) { return sphere_vs_box(s, lanes_of(box)); });
+  expect_lanes(ps, [&](const SphereBatch& s, size_t) { return turned_vs_box(s, box); });
 }
 
 // Probes around a box given by centre, rotation and half extents, with distances known in double.
@@ -230,6 +244,7 @@ TEST(PrimitiveBox, RotatedBoxRegionsWithMargin) {
   const std::vector<Probe> ps = box_probes(c, rot, h);
   expect_lanes(ps, [&](const SphereBatch& s, size_t) { return sphere_vs(s, box); });
   expect_lanes(ps, [&](const SphereBatch& s, size_t) { return sphere_vs_box(s, lanes(box)); });
+  expect_lanes(ps, [&](const SphereBatch& s, size_t) { return turned_vs_box(s, box); });
 
   // Rotated by 90 degrees about z the box's x extent lies along the frame's y axis: a probe
   // beyond the local +x face sits at +y in the frame.
@@ -248,6 +263,7 @@ TEST(PrimitiveBox, RotatedBoxRegionsWithMargin) {
       {c + Eigen::Vector3d(0, 0, h.z() + 0.1), 0.1 - kMargin, false, "+z, outside"},
   };
   expect_lanes(frame_y, [&](const SphereBatch& s, size_t) { return sphere_vs(s, turned); });
+  expect_lanes(frame_y, [&](const SphereBatch& s, size_t) { return turned_vs_box(s, turned); });
 }
 
 TEST(PrimitiveBox, PerLaneBoxes) {

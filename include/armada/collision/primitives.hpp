@@ -95,6 +95,14 @@ inline Mask sphere_vs_box(const SphereBatch& s, const BoxLanes& b) {
   }
   return d2 <= squared(s.r);
 }
+// The same with the sphere's centre given along the box's axes (`t`), and the box's centre
+// `c` too: what is left once a batch has been turned into the box's orientation.
+inline Mask sphere_vs_aligned_box(const Vf t[3], Vf r, const Vf c[3], const Vf half[3]) {
+  const Vf ox = max(abs(t[0] - c[0]) - half[0], Vf(0.0f));
+  const Vf oy = max(abs(t[1] - c[1]) - half[1], Vf(0.0f));
+  const Vf oz = max(abs(t[2] - c[2]) - half[2], Vf(0.0f));
+  return fma(ox, ox, fma(oy, oy, oz * oz)) <= squared(r);
+}
 inline Mask sphere_vs(const SphereBatch& s, const BoxObstacle& b) {
   return sphere_vs_box(s, lanes(b));
 }
