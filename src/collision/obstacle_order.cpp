@@ -56,23 +56,31 @@ std::vector<SphereBuffer> sample_poses(const RobotModel& model, const CompiledRo
   return out;
 }
 
-// The samples in which a moving part's spheres (an attachment's cover) touch the obstacle.
+// Per obstacle, per moving part (in cr.moving_parts order): the samples in which the part's
+// spheres (an attachment's cover) touch the obstacle.
 template <class Obstacle, class Test>
-SampleBits hits_of(const CompiledRobot& cr, const std::vector<SphereBuffer>& poses,
-                   const Obstacle& o, Test test) {
-  SampleBits bits{};
-  const auto ob = lanes_of(o);
-  for (int b = 0; b < kBatches; ++b) {
-    simd::LaneBits hit = 0;  // every lane, so no early exit
+std::vector<std::vector<SampleBits>> part_hits(const CompiledRobot& cr,
+                                               const std::vector<SphereBuffer>& poses,
+                                               const std::vector<Obstacle>& obs, Test test) {
+  std::vector<std::vector<SampleBits>> out;
+  for (const Obstacle& o : obs) {
+    const auto ob = lanes_of(o);
+    std::vector<SampleBits> per_part;
     for (const int p : cr.moving_parts) {
-      if (!any(test(bound_at(cr, poses[b], p), ob))) continue;
-      for (int s = cr.parts[p].first; s < cr.parts[p].first + cr.parts[p].count; ++s)
-        hit |= simd::bits(test(sphere_at(cr, poses[b], s), ob));
+      SampleBits bits{};
+      for (int b = 0; b < kBatches; ++b) {
+        if (!any(test(bound_at(cr, poses[b], p), ob))) continue;
+        simd::LaneBits hit = 0;  // every lane, so no early exit
+        for (int s = cr.parts[p].first; s < cr.parts[p].first + cr.parts[p].count; ++s)
+          hit |= simd::bits(test(sphere_at(cr, poses[b], s), ob));
+        const int bit = b * simd::kLanes;
+        bits[bit / 64] |= static_cast<std::uint64_t>(hit) << (bit % 64);
+      }
+      per_part.push_back(bits);
     }
-    const int bit = b * simd::kLanes;
-    bits[bit / 64] |= static_cast<std::uint64_t>(hit) << (bit % 64);
+    out.push_back(per_part);
   }
-  return bits;
+  return out;
 }
 
 int count_new(const SampleBits& hits, const SampleBits& left) {
@@ -81,60 +89,108 @@ int count_new(const SampleBits& hits, const SampleBits& left) {
   return n;
 }
 
-// Greedy order, then the obstacle, its id and its box moved together.
-template <class Obstacle, class Test>
-void reorder(const CompiledRobot& cr, const std::vector<SphereBuffer>& poses,
-             std::vector<Obstacle>& obs, std::vector<int>& ids, std::vector<Aabb>& boxes,
-             Test test) {
-  const size_t n = obs.size();
-  std::vector<SampleBits> hits;
-  for (const Obstacle& o : obs) hits.push_back(hits_of(cr, poses, o, test));
+SampleBits any_part(const std::vector<SampleBits>& per_part) {
+  SampleBits bits{};
+  for (const SampleBits& b : per_part)
+    for (int w = 0; w < kWords; ++w) bits[w] |= b[w];
+  return bits;
+}
+
+// Greedy set cover: indices of `hits`, next the one hitting most samples none before it hits,
+// until no one adds any (or `limit` are chosen, or one adds fewer than `least`).
+std::vector<size_t> greedy_cover(const std::vector<SampleBits>& hits, size_t limit, int least) {
+  const size_t n = hits.size();
   SampleBits left;
   left.fill(~std::uint64_t{0});
   std::vector<char> taken(n, 0);
   std::vector<size_t> order;
-  while (order.size() < n) {
+  while (order.size() < std::min(n, limit)) {
     size_t best = n;
-    int best_new = 0;
+    int best_new = std::max(0, least - 1);
     for (size_t i = 0; i < n; ++i) {
       if (taken[i]) continue;
       const int c = count_new(hits[i], left);
       if (c > best_new) best = i, best_new = c;
     }
-    if (best == n) break;  // the rest hit no sample not already hit
+    if (best == n) break;
     taken[best] = 1;
     order.push_back(best);
     for (int w = 0; w < kWords; ++w) left[w] &= ~hits[best][w];
   }
-  for (size_t i = 0; i < n; ++i)
-    if (!taken[i]) order.push_back(i);
-  std::vector<Obstacle> o2;
-  std::vector<int> i2;
-  std::vector<Aabb> b2;
-  for (const size_t i : order) {
-    o2.push_back(obs[i]);
-    i2.push_back(ids[i]);
-    b2.push_back(boxes[i]);
-  }
-  obs.swap(o2);
-  ids.swap(i2);
-  boxes.swap(b2);
+  return order;
 }
+
+// Greedy order, then the obstacle, its id, its box and its part hits moved together.
+template <class Obstacle>
+void reorder(std::vector<Obstacle>& obs, std::vector<int>& ids, std::vector<Aabb>& boxes,
+             std::vector<std::vector<SampleBits>>& hits) {
+  const size_t n = obs.size();
+  std::vector<SampleBits> any_hits;
+  for (const auto& per_part : hits) any_hits.push_back(any_part(per_part));
+  std::vector<size_t> order = greedy_cover(any_hits, n, 1);
+  std::vector<char> taken(n, 0);
+  for (const size_t i : order) taken[i] = 1;
+  for (size_t i = 0; i < n; ++i)  // the rest hit no sample not already hit
+    if (!taken[i]) order.push_back(i);
+  auto permute = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> out;
+    for (const size_t i : order) out.push_back(v[i]);
+    v.swap(out);
+  };
+  permute(obs);
+  permute(ids);
+  permute(boxes);
+  permute(hits);
+}
+
+// The likely hits: a few (link part, obstacle) pairs, each catching a good share of the
+// samples the ones before it miss. Link parts only: an attachment meets an obstacle shape to
+// shape, which the full pass does.
+constexpr size_t kMostLikely = 4;
+constexpr int kLeastShare = kSamples / 16;
 
 }  // namespace
 
 void order_obstacles_by_hits(const RobotModel& model, CompiledRobot& cr) {
   ObstacleCache& c = cr.obstacles;
-  if (c.boxes.size() + c.spheres.size() + c.cylinders.size() + c.capsules.size() < 2) return;
+  c.likely_hits.clear();
+  if (c.boxes.size() + c.spheres.size() + c.cylinders.size() + c.capsules.size() == 0) return;
   const std::vector<SphereBuffer> poses = sample_poses(model, cr);
-  reorder(cr, poses, c.boxes, c.box_ids, c.box_aabbs,
-          [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); });
-  reorder(cr, poses, c.spheres, c.sphere_ids, c.sphere_aabbs,
-          [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); });
-  reorder(cr, poses, c.cylinders, c.cylinder_ids, c.cylinder_aabbs,
-          [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); });
-  reorder(cr, poses, c.capsules, c.capsule_ids, c.capsule_aabbs,
-          [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
+  auto box_hits = part_hits(cr, poses, c.boxes, [](const SphereBatch& s, const BoxLanes& o) {
+    return sphere_vs_box(s, o);
+  });
+  auto sphere_hits =
+      part_hits(cr, poses, c.spheres,
+                [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); });
+  auto cylinder_hits =
+      part_hits(cr, poses, c.cylinders,
+                [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); });
+  auto capsule_hits =
+      part_hits(cr, poses, c.capsules,
+                [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
+  reorder(c.boxes, c.box_ids, c.box_aabbs, box_hits);
+  reorder(c.spheres, c.sphere_ids, c.sphere_aabbs, sphere_hits);
+  reorder(c.cylinders, c.cylinder_ids, c.cylinder_aabbs, cylinder_hits);
+  reorder(c.capsules, c.capsule_ids, c.capsule_aabbs, capsule_hits);
+
+  // Every (link part, obstacle) pair, then the few that cover the most samples.
+  std::vector<LikelyHit> pairs;
+  std::vector<SampleBits> pair_bits;
+  auto add = [&](ObstacleKind kind, const std::vector<std::vector<SampleBits>>& hits) {
+    for (size_t o = 0; o < hits.size(); ++o)
+      for (size_t k = 0; k < cr.moving_parts.size(); ++k) {
+        const int p = cr.moving_parts[k];
+        if (cr.parts[p].exact >= 0) continue;
+        pairs.push_back({p, kind, static_cast<int>(o)});
+        pair_bits.push_back(hits[o][k]);
+      }
+  };
+  add(ObstacleKind::kBox, box_hits);
+  add(ObstacleKind::kSphere, sphere_hits);
+  add(ObstacleKind::kCylinder, cylinder_hits);
+  add(ObstacleKind::kCapsule, capsule_hits);
+  for (const size_t i : greedy_cover(pair_bits, kMostLikely, kLeastShare))
+    c.likely_hits.push_back(pairs[i]);
 }
 
 }  // namespace armada::collision

@@ -9,6 +9,8 @@ namespace armada::collision {
 // the robot's obstacle cache greedily over a fixed set of sampled configurations (within the
 // joint limits): next comes the obstacle hit by the most samples that no earlier one hits.
 // Obstacles no sample tells apart keep their order. Deterministic, so reports are too.
+// The same samples choose the cache's likely hits: the few (link part, obstacle) pairs that
+// cover the most samples, greedily, each adding at least 1/16 of them.
 void order_obstacles_by_hits(const RobotModel& model, CompiledRobot& cr);
 
 }  // namespace armada::collision

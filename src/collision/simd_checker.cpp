@@ -63,6 +63,7 @@ class Kernel final : public collision::SimdKernel {
   std::vector<collision::PartnerBits> part_pairs;
   std::vector<SphereBuffer> local, world;
   std::vector<std::vector<Frame>> frames;  // per robot, kept while its spheres may be needed
+  std::vector<size_t> frames_done;         // per robot: FK steps computed for the batch
   std::vector<Vf> q;                       // composite configuration batch, one Vf per joint
   std::vector<std::uint64_t> near_scratch;
   // Per robot: its part bounds turned into each box orientation (cache.box_orientations), and
@@ -132,6 +133,7 @@ class Kernel final : public collision::SimdKernel {
       frozen_world[r].resize(size, exact, parts);
     }
     frames.assign(count, std::vector<Frame>(max_dof + 1));
+    frames_done.assign(count, 0);
     q.resize(scene.dof());
     single_ok = std::all_of(robots.begin(), robots.end(),
                             [](const CompiledRobot& r) { return r.parts.size() <= 64; });
@@ -163,16 +165,34 @@ class Kernel final : public collision::SimdKernel {
     load(qs, count, robots[r].dof, robots[r].offset, robots[r].dof);
   }
 
-  // Frames and bounds now; a part's spheres when a test first needs them.
-  void fk(int r) {
-    collision::compute_frames(robots[r], &q[robots[r].offset], frames[r].data());
-    collision::place_bounds(robots[r], frames[r].data(), local[r]);
+  // FK of a new batch for robot r: frames as far as a test needs them (need_frames), all of them
+  // and the bounds after finish_fk; a part's spheres when a test first needs them.
+  void begin_fk(int r) {
+    collision::set_base_frame(frames[r][0]);
+    frames_done[r] = 0;
     local[r].forget_spheres();
     world[r].forget_spheres();
     std::fill(turned_ready[r].begin(), turned_ready[r].end(), 0);
   }
-  void need_local(int r, int p) {
-    if (local[r].ready[p]) return;
+  void need_frames(int r, size_t frame) {
+    if (frame <= frames_done[r]) return;
+    collision::compute_frames_between(robots[r], &q[robots[r].offset], frames[r].data(),
+                                      frames_done[r], frame);
+    frames_done[r] = frame;
+  }
+  void finish_fk(int r) {
+    need_frames(r, robots[r].steps.size());
+    collision::place_bounds(robots[r], frames[r].data(), local[r]);
+  }
+  void fk(int r) {
+    begin_fk(r);
+    finish_fk(r);
+  }
+  // The part's frame must be computed (need_frames).
+  [[gnu::always_inline]] void need_local(int r, int p) {
+    if (!local[r].ready[p]) place_local(r, p);
+  }
+  [[gnu::noinline]] void place_local(int r, int p) {
     collision::place_part(robots[r], frames[r].data(), p, local[r]);
     local[r].ready[p] = 1;
   }
@@ -362,15 +382,76 @@ class Kernel final : public collision::SimdKernel {
   // a colliding batch exits sooner (see README, "What keeps the batch cheap").
   bool own_collides(int r) { return env_collides(r, nullptr) || self_collides(r, nullptr); }
 
+  template <class Obstacle, class Test>
+  bool part_hits_obstacle(int r, int p, const Obstacle& o, Test test) {
+    const CompiledRobot& cr = robots[r];
+    const auto ob = collision::lanes_of(o);
+    if (!any(test(collision::bound_at(cr, local[r], p), ob))) return false;
+    need_local(r, p);
+    return collision::part_obstacle_hit(cr, local[r], p, ob, test, kAllLanes) != 0;
+  }
+
+  // The cache's likely hits, FK only as far as each pair's part needs.
+  bool likely_env_hit(int r) {
+    const CompiledRobot& cr = robots[r];
+    const auto& c = cr.obstacles;
+    for (const collision::LikelyHit& h : c.likely_hits) {
+      need_frames(r, cr.parts[h.part].frame);
+      collision::place_bound(cr, frames[r].data(), h.part, local[r]);
+      bool hit = false;
+      switch (h.kind) {
+        case collision::ObstacleKind::kBox:
+          hit =
+              part_hits_obstacle(r, h.part, c.boxes[h.index],
+                                 [](const collision::SphereBatch& s, const collision::BoxLanes& o) {
+                                   return collision::sphere_vs_box(s, o);
+                                 });
+          break;
+        case collision::ObstacleKind::kSphere:
+          hit = part_hits_obstacle(
+              r, h.part, c.spheres[h.index],
+              [](const collision::SphereBatch& s, const collision::SphereObstacle& o) {
+                return collision::sphere_vs(s, o);
+              });
+          break;
+        case collision::ObstacleKind::kCylinder:
+          hit = part_hits_obstacle(
+              r, h.part, c.cylinders[h.index],
+              [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
+                return collision::sphere_vs_cylinder(s, o);
+              });
+          break;
+        case collision::ObstacleKind::kCapsule:
+          hit = part_hits_obstacle(
+              r, h.part, c.capsules[h.index],
+              [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
+                return collision::sphere_vs_capsule(s, o);
+              });
+          break;
+      }
+      if (hit) return true;
+    }
+    return false;
+  }
+
+  // Robot r's new batch against itself and the environment: the likely hits first, before the
+  // rest of its FK; then the full check. Leaves FK complete when it finds nothing.
+  bool robot_collides(int r) {
+    begin_fk(r);
+    if (likely_env_hit(r)) return true;
+    finish_fk(r);
+    return own_collides(r);
+  }
+
   // The full check of the loaded batch.
   bool batch_collides(const Report* rep) {
     bool found = false;
     for (int r = 0; r < n(); ++r) {
-      fk(r);
       if (!rep) {
-        if (own_collides(r)) return true;
+        if (robot_collides(r)) return true;
         continue;
       }
+      fk(r);
       // Reports in Alg. 1's order: self, then environment.
       if (self_collides(r, rep)) {
         found = true;
@@ -421,11 +502,6 @@ class Kernel final : public collision::SimdKernel {
                                             part_pairs[a * n() + b].bits))
           return true;
     return false;
-  }
-
-  bool robot_collides(int r) {
-    fk(r);
-    return own_collides(r);
   }
 
   // Interpolated states of a -> b for `first..first+size` joints, rake order, lane by lane.
@@ -541,8 +617,11 @@ bool Kernel::robot_valid_against(int robot, const double* qs, std::size_t count,
   const int dof = robots[robot].dof;
   for (size_t i = 0; i < count; i += kLanes) {
     load_robot(robot, qs + i * dof, std::min<size_t>(kLanes, count - i));
-    fk(robot);
-    if (with_self_and_env && own_collides(robot)) return false;
+    if (with_self_and_env) {
+      if (robot_collides(robot)) return false;
+    } else {
+      fk(robot);
+    }
     collision::bounds_to_world(robots[robot], local[robot], world[robot]);
     for (int r = 0; r < n(); ++r) {
       if (r == robot || !scene.robot_pair_enabled(robot, r)) continue;

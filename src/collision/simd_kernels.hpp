@@ -17,13 +17,11 @@ struct Frame {
   Vf t[3];
 };
 
-// Forward kinematics of one robot: the pose of every frame. q holds the robot's joints, one Vf
-// per joint; frames needs dof + 1 entries.
-inline void compute_frames(const CompiledRobot& cr, const Vf* q, Frame* frames) {
-  Frame& base = frames[0];
-  for (int i = 0; i < 9; ++i) base.r[i] = Vf(i % 4 == 0 ? 1.0f : 0.0f);
-  for (int i = 0; i < 3; ++i) base.t[i] = Vf(0.0f);
-  for (size_t j = 0; j < cr.steps.size(); ++j) {
+// Forward kinematics of one robot, steps [from, to): frames from + 1 .. to, from those before.
+// q holds the robot's joints, one Vf per joint; frames needs dof + 1 entries.
+inline void compute_frames_between(const CompiledRobot& cr, const Vf* q, Frame* frames, size_t from,
+                                   size_t to) {
+  for (size_t j = from; j < to; ++j) {
     const FkStepF& st = cr.steps[j];
     const Frame& p = frames[st.parent];
     Frame& f = frames[j + 1];
@@ -45,6 +43,17 @@ inline void compute_frames(const CompiledRobot& cr, const Vf* q, Frame* frames) 
       }
     }
   }
+}
+
+inline void set_base_frame(Frame& base) {
+  for (int i = 0; i < 9; ++i) base.r[i] = Vf(i % 4 == 0 ? 1.0f : 0.0f);
+  for (int i = 0; i < 3; ++i) base.t[i] = Vf(0.0f);
+}
+
+// The pose of every frame.
+inline void compute_frames(const CompiledRobot& cr, const Vf* q, Frame* frames) {
+  set_base_frame(frames[0]);
+  compute_frames_between(cr, q, frames, 0, cr.steps.size());
 }
 
 inline void place_point(const Frame& f, SphereBuffer& out, size_t i, float lx, float ly, float lz) {
@@ -72,6 +81,13 @@ inline void place_bounds(const CompiledRobot& cr, const Frame* frames, SphereBuf
         sp.axes[k][row] = fma(a, Vf(m[k]), fma(b, Vf(m[4 + k]), c * Vf(m[8 + k])));
     }
   }
+}
+
+// One part's bound (its frame computed).
+inline void place_bound(const CompiledRobot& cr, const Frame* frames, int p, SphereBuffer& out) {
+  const Part& part = cr.parts[p];
+  place_point(frames[part.frame], out, cr.sx.size() + p, part.bound[0], part.bound[1],
+              part.bound[2]);
 }
 
 inline void place_part(const CompiledRobot& cr, const Frame* frames, int p, SphereBuffer& out) {

@@ -59,6 +59,15 @@ struct AlignedBox {
   float half[3];
 };
 
+enum class ObstacleKind { kBox, kSphere, kCylinder, kCapsule };
+
+// A (part, obstacle) pair that sampled configurations often find in contact.
+struct LikelyHit {
+  int part;
+  ObstacleKind kind;
+  int index;  // in the cache's list of that kind
+};
+
 struct ObstacleCache {
   std::vector<SphereObstacle> spheres;
   std::vector<BoxObstacle> boxes;
@@ -76,6 +85,10 @@ struct ObstacleCache {
   // axes. The kernels turn the part bounds into an orientation once per batch and then test
   // them against its boxes as axis-aligned ones: half the work of a rotated box test, and
   // most of a cluttered cell's tests are these.
+  // The pairs a batch most likely collides in, most likely first (see obstacle_order.hpp).
+  // The kernels test them before the rest, computing FK only as far as each pair's part: in a
+  // cluttered cell most colliding batches then exit before the rest of the arm is placed.
+  std::vector<LikelyHit> likely_hits;
   std::vector<BoxAxes> box_orientations;
   std::vector<int> box_orientation;
   std::vector<AlignedBox> aligned_boxes;

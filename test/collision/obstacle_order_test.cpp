@@ -62,6 +62,31 @@ TEST(ObstacleOrder, MostOftenHitFirstAndTwinsAfterWhatTheyAddNothingTo) {
   EXPECT_EQ(tested_order(scene), order);
 }
 
+// The likely hits, which the kernels test before the rest of the arm is placed: link parts
+// against the obstacles most samples hit, the slab first; never the slab's twin, which catches
+// nothing the slab does not.
+TEST(ObstacleOrder, LikelyHitsAreLinkPartsOnTheMostOftenHitObstacles) {
+  const Scene scene = ordering_scene();
+  collision::CompiledRobot cr = collision::compile_robot(scene, 0);
+  collision::cache_obstacles(scene, 0, cr);
+  const collision::ObstacleCache& c = cr.obstacles;
+  ASSERT_FALSE(c.likely_hits.empty());
+  EXPECT_LE(c.likely_hits.size(), 4u);
+  std::vector<std::string> names;
+  for (const collision::LikelyHit& h : c.likely_hits) {
+    ASSERT_EQ(h.kind, collision::ObstacleKind::kBox);
+    ASSERT_GE(h.index, 0);
+    ASSERT_LT(h.index, static_cast<int>(c.boxes.size()));
+    ASSERT_GE(h.part, 0);
+    ASSERT_LT(h.part, static_cast<int>(cr.parts.size()));
+    EXPECT_GE(cr.parts[h.part].link, 0) << "attachments meet obstacles shape to shape";
+    EXPECT_GT(cr.parts[h.part].frame, 0) << "a part fixed to the base is decided once";
+    names.push_back(scene.obstacles()[c.box_ids[h.index]].name);
+  }
+  EXPECT_EQ(names.front(), "slab");
+  EXPECT_EQ(std::count(names.begin(), names.end(), "slab_twin"), 0);
+}
+
 // The first contact a report names is the obstacle tested first among those touched, and the
 // order is the same in every build of the kernels (test_collision runs on both): the samples do
 // not depend on the lane count.
