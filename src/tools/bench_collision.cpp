@@ -39,14 +39,36 @@ struct Timing {
   int valid = 0;
 };
 
-// Runs `check(i)` for every sample; microseconds per call, after a short warm-up.
-template <class Check>
-Timing time_checks(int count, Check check) {
-  for (int i = 0; i < std::min(count, 100); ++i) check(i);
-  Timing t;
-  const auto start = Clock::now();
-  for (int i = 0; i < count; ++i) t.valid += check(i) ? 1 : 0;
-  t.us = std::chrono::duration<double, std::micro>(Clock::now() - start).count() / count;
+struct Timings {
+  Timing fcl, ours;
+};
+
+// Both checkers over every sample, after a short warm-up: the samples in blocks, each block
+// timed with one checker and then the other (which goes first alternates), so that a shared
+// machine slowing down or speeding up mid-run weighs on both alike. Microseconds per call.
+template <class FclCheck, class OursCheck>
+Timings time_both(int count, FclCheck fcl, OursCheck ours) {
+  constexpr int kBlock = 1000;
+  for (int i = 0; i < std::min(count, 100); ++i) fcl(i), ours(i);
+  Timings t;
+  double fcl_us = 0, ours_us = 0;
+  auto run = [&](auto check, int from, int to, Timing& timing, double& us) {
+    const auto start = Clock::now();
+    for (int i = from; i < to; ++i) timing.valid += check(i) ? 1 : 0;
+    us += std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+  };
+  for (int from = 0, block = 0; from < count; from += kBlock, ++block) {
+    const int to = std::min(count, from + kBlock);
+    if (block % 2 == 0) {
+      run(fcl, from, to, t.fcl, fcl_us);
+      run(ours, from, to, t.ours, ours_us);
+    } else {
+      run(ours, from, to, t.ours, ours_us);
+      run(fcl, from, to, t.fcl, fcl_us);
+    }
+  }
+  t.fcl.us = fcl_us / count;
+  t.ours.us = ours_us / count;
   return t;
 }
 
@@ -83,33 +105,30 @@ int main(int argc, char** argv) {
       const double* e = ends.data();
       std::cerr << "bench collision: " << scene.name() << " (" << samples << " samples)...\n";
 
-      Row single{scene.name(), "single", {}, {}};
-      single.fcl = time_checks(samples, [&](int i) { return fcl.valid(q + i * dof); });
-      single.ours = time_checks(samples, [&](int i) { return ours.valid(q + i * dof); });
-      rows.push_back(single);
+      const Timings single = time_both(
+          samples, [&](int i) { return fcl.valid(q + i * dof); },
+          [&](int i) { return ours.valid(q + i * dof); });
+      rows.push_back({scene.name(), "single", single.fcl, single.ours});
 
       // Eight different configurations per call (one SIMD batch for us).
-      const int batches = samples / 8;
-      Row batch{scene.name(), "batch8", {}, {}};
-      batch.fcl = time_checks(batches, [&](int i) { return fcl.valid_batch(q + 8 * i * dof, 8); });
-      batch.ours =
-          time_checks(batches, [&](int i) { return ours.valid_batch(q + 8 * i * dof, 8); });
-      rows.push_back(batch);
+      const Timings batch = time_both(
+          samples / 8, [&](int i) { return fcl.valid_batch(q + 8 * i * dof, 8); },
+          [&](int i) { return ours.valid_batch(q + 8 * i * dof, 8); });
+      rows.push_back({scene.name(), "batch8", batch.fcl, batch.ours});
 
-      Row motion{scene.name(), "motion", {}, {}};
-      motion.fcl =
-          time_checks(samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); });
-      motion.ours =
-          time_checks(samples, [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
-      rows.push_back(motion);
+      const Timings motion = time_both(
+          samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); },
+          [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
+      rows.push_back({scene.name(), "motion", motion.fcl, motion.ours});
     }
   } catch (const armada::Error& err) {
     args.fail(err.what());
   }
 
   std::cout << "\nCollision checking, microseconds per call (" << samples
-            << " random samples, same samples for both; resolution 0.1 rad; our kernels: " << isa
-            << ")\n";
+            << " random samples, the same for both, timed in alternating blocks; resolution 0.1 "
+               "rad; our kernels: "
+            << isa << ")\n";
   std::cout << std::left << std::setw(18) << "scene" << std::setw(8) << "check" << std::right
             << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
             << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours"
