@@ -80,15 +80,14 @@ struct ObstacleCache {
   // Parts fixed to the base never move, so their contacts with obstacles are decided once
   // here, (part, scene obstacle) pairs in contact; the kernels then skip those parts.
   std::vector<std::pair<int, int>> static_hits;
+  // The pairs a batch most likely collides in, most likely first (see obstacle_order.hpp).
+  // The kernels test them before the rest, computing FK only as far as each pair's part, so
+  // that a batch colliding there exits before the rest of the arm is placed.
+  std::vector<LikelyHit> likely_hits;
   // The distinct orientations of the boxes (a cell's tables and bins mostly share the
   // world's), each as its three axes, and per box its orientation and its centre along those
   // axes. The kernels turn the part bounds into an orientation once per batch and then test
-  // them against its boxes as axis-aligned ones: half the work of a rotated box test, and
-  // most of a cluttered cell's tests are these.
-  // The pairs a batch most likely collides in, most likely first (see obstacle_order.hpp).
-  // The kernels test them before the rest, computing FK only as far as each pair's part: in a
-  // cluttered cell most colliding batches then exit before the rest of the arm is placed.
-  std::vector<LikelyHit> likely_hits;
+  // them against its boxes as axis-aligned ones, with no rotation per test.
   std::vector<BoxAxes> box_orientations;
   std::vector<int> box_orientation;
   std::vector<AlignedBox> aligned_boxes;
