@@ -156,18 +156,10 @@ void order_obstacles_by_hits(const RobotModel& model, CompiledRobot& cr) {
   c.likely_hits.clear();
   if (c.boxes.size() + c.spheres.size() + c.cylinders.size() + c.capsules.size() == 0) return;
   const std::vector<SphereBuffer> poses = sample_poses(model, cr);
-  auto box_hits = part_hits(cr, poses, c.boxes, [](const SphereBatch& s, const BoxLanes& o) {
-    return sphere_vs_box(s, o);
-  });
-  auto sphere_hits =
-      part_hits(cr, poses, c.spheres,
-                [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); });
-  auto cylinder_hits =
-      part_hits(cr, poses, c.cylinders,
-                [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); });
-  auto capsule_hits =
-      part_hits(cr, poses, c.capsules,
-                [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); });
+  auto box_hits = part_hits(cr, poses, c.boxes, BoxTest{});
+  auto sphere_hits = part_hits(cr, poses, c.spheres, SphereTest{});
+  auto cylinder_hits = part_hits(cr, poses, c.cylinders, CylinderTest{});
+  auto capsule_hits = part_hits(cr, poses, c.capsules, CapsuleTest{});
   reorder(c.boxes, c.box_ids, c.box_aabbs, box_hits);
   reorder(c.spheres, c.sphere_ids, c.sphere_aabbs, sphere_hits);
   reorder(c.cylinders, c.cylinder_ids, c.cylinder_aabbs, cylinder_hits);

@@ -277,18 +277,10 @@ class Kernel final : public collision::SimdKernel {
         return true;
     }
     const collision::LaneBox arm = collision::moving_parts_box(cr, local[r]);
-    auto sphere = [](const collision::SphereBatch& s, const collision::SphereObstacle& o) {
-      return collision::sphere_vs(s, o);
-    };
-    auto box = [](const collision::SphereBatch& s, const collision::BoxLanes& o) {
-      return collision::sphere_vs_box(s, o);
-    };
-    auto cylinder = [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
-      return collision::sphere_vs_cylinder(s, o);
-    };
-    auto capsule = [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
-      return collision::sphere_vs_capsule(s, o);
-    };
+    const collision::SphereTest sphere;
+    const collision::BoxTest box;
+    const collision::CylinderTest cylinder;
+    const collision::CapsuleTest capsule;
     auto bound = [&](auto test) {
       return [&, test](size_t, const auto& ob) {
         return [&, test, ob](int p) { return test(collision::bound_at(cr, local[r], p), ob); };
@@ -401,32 +393,16 @@ class Kernel final : public collision::SimdKernel {
       bool hit = false;
       switch (h.kind) {
         case collision::ObstacleKind::kBox:
-          hit =
-              part_hits_obstacle(r, h.part, c.boxes[h.index],
-                                 [](const collision::SphereBatch& s, const collision::BoxLanes& o) {
-                                   return collision::sphere_vs_box(s, o);
-                                 });
+          hit = part_hits_obstacle(r, h.part, c.boxes[h.index], collision::BoxTest{});
           break;
         case collision::ObstacleKind::kSphere:
-          hit = part_hits_obstacle(
-              r, h.part, c.spheres[h.index],
-              [](const collision::SphereBatch& s, const collision::SphereObstacle& o) {
-                return collision::sphere_vs(s, o);
-              });
+          hit = part_hits_obstacle(r, h.part, c.spheres[h.index], collision::SphereTest{});
           break;
         case collision::ObstacleKind::kCylinder:
-          hit = part_hits_obstacle(
-              r, h.part, c.cylinders[h.index],
-              [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
-                return collision::sphere_vs_cylinder(s, o);
-              });
+          hit = part_hits_obstacle(r, h.part, c.cylinders[h.index], collision::CylinderTest{});
           break;
         case collision::ObstacleKind::kCapsule:
-          hit = part_hits_obstacle(
-              r, h.part, c.capsules[h.index],
-              [](const collision::SphereBatch& s, const collision::AxisLanes& o) {
-                return collision::sphere_vs_capsule(s, o);
-              });
+          hit = part_hits_obstacle(r, h.part, c.capsules[h.index], collision::CapsuleTest{});
           break;
       }
       if (hit) return true;

@@ -302,11 +302,11 @@ inline simd::LaneBits overlap_lanes(const LaneBox& a, const LaneBox& b) {
   return simd::bits(m);
 }
 
-// Lanes in which a part touches one obstacle of the cache.
+// Lanes in which a part touches one obstacle of the cache; its callers have found its bound
+// touching the obstacle in some lane.
 template <class Obstacle, class Test>
 inline simd::LaneBits part_obstacle_hit(const CompiledRobot& cr, const SphereBuffer& buf, int part,
                                         const Obstacle& o, Test test, simd::LaneBits active) {
-  if (!any(test(bound_at(cr, buf, part), o))) return 0;
   const Part& p = cr.parts[part];
   Mask hit = simd::none_mask();
   for (int s = p.first; s < p.first + p.count; ++s) {

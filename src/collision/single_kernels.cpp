@@ -333,10 +333,10 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
       return sphere_vs_aligned_box(t, Vf::load(&layout.br[g]), centre, half);
     };
   };
-  auto box = [](const SphereBatch& s, const BoxLanes& o) { return sphere_vs_box(s, o); };
-  auto sphere = [](const SphereBatch& s, const SphereObstacle& o) { return sphere_vs(s, o); };
-  auto cylinder = [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_cylinder(s, o); };
-  auto capsule = [](const SphereBatch& s, const AxisLanes& o) { return sphere_vs_capsule(s, o); };
+  const BoxTest box;
+  const SphereTest sphere;
+  const CylinderTest cylinder;
+  const CapsuleTest capsule;
   auto solid = [](const auto& o) { return convex_of(o); };
   auto solid_cylinder = [](const AxisObstacle& o) { return convex_of(o, true); };
   auto solid_capsule = [](const AxisObstacle& o) { return convex_of(o, false); };

@@ -132,4 +132,23 @@ inline Mask sphere_vs_capsule(const SphereBatch& s, const AxisObstacle& c) {
   return sphere_vs_capsule(s, lanes(c));
 }
 
+// Each obstacle kind's sphere test on its lanes, as a function object, for loops written once
+// for every kind (cylinders and capsules share AxisLanes, so an overload could not choose).
+struct SphereTest {
+  Mask operator()(const SphereBatch& s, const SphereObstacle& o) const { return sphere_vs(s, o); }
+};
+struct BoxTest {
+  Mask operator()(const SphereBatch& s, const BoxLanes& o) const { return sphere_vs_box(s, o); }
+};
+struct CylinderTest {
+  Mask operator()(const SphereBatch& s, const AxisLanes& o) const {
+    return sphere_vs_cylinder(s, o);
+  }
+};
+struct CapsuleTest {
+  Mask operator()(const SphereBatch& s, const AxisLanes& o) const {
+    return sphere_vs_capsule(s, o);
+  }
+};
+
 }  // namespace armada::collision
