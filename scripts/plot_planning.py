@@ -14,7 +14,8 @@ def main(csv_path, png_path):
     groups = OrderedDict()
     with open(csv_path, newline="") as f:
         for row in csv.DictReader(f):
-            key = (row["scene"], row["planner"], row["backend"])
+            planner = row["planner"] + ("/d" if row.get("mode") == "discrete" else "")
+            key = (row["scene"], planner, row["backend"])
             groups.setdefault(key, []).append(float(row["planning_time_s"]))
     if not groups:
         sys.exit("plot_planning: no runs in " + csv_path)

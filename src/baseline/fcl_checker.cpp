@@ -57,16 +57,44 @@ ContactKind contact_kind(const Part& a, const Part& b) {
 // rotated object by the sphere around its local AABB, which would inflate every sphere's box.
 struct SphereBody {
   std::unique_ptr<Object> object;
+  std::shared_ptr<fcl::Sphered> shape;  // its radius grows while inflated
+  double radius = 0;
+  double applied = 0;  // the margin its radius carries
+  int link = 0;
   int frame = 0;
   Eigen::Vector3d centre;
 };
 
 struct AttachedBody {
   std::unique_ptr<Object> object;
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;  // grows while inflated
+  Shape shape;
+  double applied = 0;
   int frame = 0;
   Pose local;  // frame -> attached shape
   Part part;
 };
+
+// The attached shape grown by m: the same rule as the SIMD kernels' (boxes and cylinders grow
+// by m on every side, which contains the shape's m-neighbourhood).
+void grow_shape(fcl::CollisionGeometryd& g, const Shape& s, double m) {
+  switch (s.type) {
+    case ShapeType::kBox:
+      static_cast<fcl::Boxd&>(g).side = s.size + Eigen::Vector3d::Constant(2 * m);
+      break;
+    case ShapeType::kCylinder:
+      static_cast<fcl::Cylinderd&>(g).radius = s.radius + m;
+      static_cast<fcl::Cylinderd&>(g).lz = s.length + 2 * m;
+      break;
+    case ShapeType::kCapsule:
+      static_cast<fcl::Capsuled&>(g).radius = s.radius + m;
+      break;
+    case ShapeType::kSphere:
+      static_cast<fcl::Sphered&>(g).radius = s.radius + m;
+      break;
+  }
+  g.computeLocalAABB();
+}
 
 struct RobotBodies {
   std::vector<Part> links;  // one per model link, pointed to by the sphere objects
@@ -194,6 +222,11 @@ struct FclChecker::Impl {
   int rake_n = 0;
   std::vector<int> rake;
 
+  // inflate(): the margins in force, re-applied when a scene change rebuilds the bodies.
+  BodyMargins margins;
+  bool inflated = false;
+  void apply_margins();
+
   void sync();
   void build_robots();
   void build_attachments();
@@ -260,6 +293,7 @@ void FclChecker::Impl::sync() {
   if (attachments) build_attachments();
   if (obstacles) build_obstacles();
   if (attachments || obstacles || v.filters != seen.filters) build_filters();
+  if ((layout || attachments) && inflated) apply_margins();
   seen = v;
   built = true;
 }
@@ -283,7 +317,10 @@ void FclChecker::Impl::build_robots() {
       part.name = sr.name + "/" + model.links[l].name;
       for (const Sphere& s : model.links[l].spheres) {
         SphereBody body;
-        body.object = std::make_unique<Object>(std::make_shared<fcl::Sphered>(s.radius));
+        body.shape = std::make_shared<fcl::Sphered>(s.radius);
+        body.radius = s.radius;
+        body.link = static_cast<int>(l);
+        body.object = std::make_unique<Object>(body.shape);
         body.object->setUserData(&part);
         body.frame = model.links[l].frame;
         body.centre = s.center;
@@ -310,7 +347,9 @@ void FclChecker::Impl::build_attachments() {
     const RobotModel& model = *scene.robots()[a.robot].model;
     const int link = model.link_index(a.link);
     AttachedBody body;
-    body.object = std::make_unique<Object>(fcl_geometry(a.shape));
+    body.geometry = fcl_geometry(a.shape);
+    body.shape = a.shape;
+    body.object = std::make_unique<Object>(body.geometry);
     body.frame = model.links[link].frame;
     body.local = model.links[link].frame_to_link * a.pose;
     body.part.kind = Part::kAttachment;
@@ -374,6 +413,25 @@ void FclChecker::Impl::build_filters() {
     for (int l = 0; l < link_count(r); ++l)
       filters.attachment_touch[i * n + slot_offset[r] + l] =
           scene.attachment_may_touch(static_cast<int>(i), l);
+  }
+}
+
+void FclChecker::Impl::apply_margins() {
+  // Only what changed, as the SIMD kernels do.
+  for (size_t r = 0; r < robots.size(); ++r) {
+    for (SphereBody& s : robots[r]->spheres) {
+      const double m = inflated ? margins.link[r][s.link] : 0.0;
+      if (m == s.applied) continue;
+      s.applied = m;
+      s.shape->radius = s.radius + m;
+      s.shape->computeLocalAABB();
+    }
+    for (AttachedBody& a : robots[r]->attached) {
+      const double m = inflated ? margins.attachment[a.part.index] : 0.0;
+      if (m == a.applied) continue;
+      a.applied = m;
+      grow_shape(*a.geometry, a.shape, m);
+    }
   }
 }
 
@@ -444,7 +502,19 @@ void FclChecker::set_rake_lanes(int lanes) {
   impl_->rake_n = 0;
 }
 
-bool FclChecker::motion_valid(const double* a, const double* b) {
+void FclChecker::inflate(const BodyMargins* m) {
+  impl_->sync();
+  if (!m && !impl_->inflated) return;
+  impl_->inflated = m != nullptr;
+  if (m) impl_->margins = *m;
+  impl_->apply_margins();
+}
+
+int FclChecker::sweep_rake_lanes() const {
+  return impl_->rake_lanes;
+}
+
+bool FclChecker::discrete_motion_valid(const double* a, const double* b) {
   impl_->sync();
   const int n = motion_state_count(scene(), a, b, resolution());
   for (int s : impl_->rake_for(n))
@@ -467,7 +537,7 @@ bool FclChecker::robot_valid_batch(int robot, const double* qs, std::size_t coun
   return true;
 }
 
-bool FclChecker::robot_motion_valid(int robot, const double* a, const double* b) {
+bool FclChecker::discrete_robot_motion_valid(int robot, const double* a, const double* b) {
   if (robot < 0 || robot >= scene().robot_count()) return false;
   impl_->sync();
   const RobotModel& model = *scene().robots()[robot].model;

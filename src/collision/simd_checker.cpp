@@ -44,6 +44,7 @@ class Kernel final : public collision::SimdKernel {
   bool valid(const double* q) override;
   bool valid_batch(const double* qs, std::size_t count) override;
   bool motion_valid(const double* a, const double* b, double resolution) override;
+  void inflate(const BodyMargins* margins) override;
   bool robot_valid(int robot, const double* q) override;
   bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
   bool robot_motion_valid(int robot, const double* a, const double* b, double resolution) override;
@@ -59,6 +60,11 @@ class Kernel final : public collision::SimdKernel {
   SceneVersions seen;
   bool compiled = false;
   std::vector<CompiledRobot> robots;
+  // Inflation (inflate()): the margins in force, and each robot's exact shapes without them.
+  BodyMargins margins;
+  bool inflated = false;
+  std::vector<std::vector<collision::ExactShape>> exact_base;
+  std::vector<std::vector<float>> applied;  // [robot][part]: the margin its radii carry
   // Checked part pairs of robots a < b, at [a * N + b].
   std::vector<collision::PartnerBits> part_pairs;
   std::vector<SphereBuffer> local, world;
@@ -92,6 +98,7 @@ class Kernel final : public collision::SimdKernel {
     if (!compiled || v.lineage != seen.lineage || v.attachments != seen.attachments ||
         v.filters != seen.filters) {
       rebuild();
+      if (inflated) apply_margins();
     } else {
       for (int r = 0; r < n(); ++r)
         if (v.bases[r] != seen.bases[r] || v.obstacles != seen.obstacles) {
@@ -146,7 +153,49 @@ class Kernel final : public collision::SimdKernel {
       single_world[r] = single_base[r];
     }
     frozen_ready.assign(count, 0);
+    exact_base.clear();
+    applied.clear();
+    for (const CompiledRobot& cr : robots) {
+      exact_base.push_back(cr.exact);
+      applied.emplace_back(cr.parts.size(), 0.0f);
+    }
     compiled = true;
+  }
+
+  // Radii (and attached shapes) of every part: compiled value plus its margin, or none.
+  void apply_margins() {
+    for (int r = 0; r < n(); ++r) {
+      CompiledRobot& cr = robots[r];
+      for (size_t p = 0; p < cr.parts.size(); ++p) {
+        const collision::Part& part = cr.parts[p];
+        float m = 0;
+        if (inflated)
+          m = static_cast<float>(part.link >= 0 ? margins.link[r][part.link]
+                                                : margins.attachment[part.attachment]);
+        if (m == applied[r][p]) continue;
+        applied[r][p] = m;
+        for (int s = part.first; s < part.first + part.count; ++s) cr.sphere_r[s] = Vf(cr.sr[s] + m);
+        cr.bound_r[p] = Vf(part.bound[3] + m);
+        if (part.exact >= 0) {
+          // Grown boxes and cylinders contain the shape's m-neighbourhood, as FCL's twin does.
+          collision::ExactShape e = exact_base[r][part.exact];
+          switch (e.type) {
+            case ShapeType::kBox:
+              for (float& h : e.half) h += m;
+              break;
+            case ShapeType::kCylinder:
+              e.half[2] += m;
+              e.r += m;
+              break;
+            case ShapeType::kSphere:
+            case ShapeType::kCapsule:
+              e.r += m;
+              break;
+          }
+          cr.exact[part.exact] = e;
+        }
+      }
+    }
   }
 
   // Lanes take configurations 0..count-1; spare lanes repeat the last one.
@@ -515,9 +564,17 @@ class Kernel final : public collision::SimdKernel {
   }
 };
 
+void Kernel::inflate(const BodyMargins* m) {
+  sync();
+  if (!m && !inflated) return;
+  inflated = m != nullptr;
+  if (m) margins = *m;
+  apply_margins();
+}
+
 bool Kernel::valid(const double* q) {
   sync();
-  if (single_ok) return !single_collides(q);
+  if (single_ok && !inflated) return !single_collides(q);
   return valid_batch(q, 1);
 }
 
@@ -538,7 +595,7 @@ bool Kernel::motion_valid(const double* a, const double* b, double resolution) {
 
 bool Kernel::robot_valid(int robot, const double* q) {
   sync();
-  if (single_ok) return !single_robot_collides(robot, q);
+  if (single_ok && !inflated) return !single_robot_collides(robot, q);
   return robot_valid_batch(robot, q, 1);
 }
 

@@ -191,7 +191,8 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
     const double c = Eigen::Vector3d(p.bound[0], p.bound[1], p.bound[2]).norm();
     reach = std::max(reach, origin_bound[p.frame] + c + p.bound[3]);
   }
-  cr.reach = static_cast<float>(reach + 1e-3);
+  // Certified motion checks inflate the moving parts by up to half a sweep step.
+  cr.reach = static_cast<float>(reach + 0.5 * CollisionChecker::kMaxSweepStep + 1e-3);
   return cr;
 }
 

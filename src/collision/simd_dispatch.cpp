@@ -96,8 +96,11 @@ bool SimdChecker::valid(const double* q) {
 bool SimdChecker::valid_batch(const double* qs, std::size_t count) {
   return kernel_->valid_batch(qs, count);
 }
-bool SimdChecker::motion_valid(const double* a, const double* b) {
+bool SimdChecker::discrete_motion_valid(const double* a, const double* b) {
   return kernel_->motion_valid(a, b, resolution());
+}
+void SimdChecker::inflate(const BodyMargins* margins) {
+  kernel_->inflate(margins);
 }
 bool SimdChecker::robot_valid(int robot, const double* q) {
   return kernel_->robot_valid(robot, q);
@@ -105,7 +108,7 @@ bool SimdChecker::robot_valid(int robot, const double* q) {
 bool SimdChecker::robot_valid_batch(int robot, const double* qs, std::size_t count) {
   return kernel_->robot_valid_batch(robot, qs, count);
 }
-bool SimdChecker::robot_motion_valid(int robot, const double* a, const double* b) {
+bool SimdChecker::discrete_robot_motion_valid(int robot, const double* a, const double* b) {
   return kernel_->robot_motion_valid(robot, a, b, resolution());
 }
 std::vector<char> SimdChecker::colliding_pairs(const double* qs, std::size_t count,

@@ -18,6 +18,9 @@ class SimdKernel {
   virtual bool valid(const double* q) = 0;
   virtual bool valid_batch(const double* qs, std::size_t count) = 0;
   virtual bool motion_valid(const double* a, const double* b, double resolution) = 0;
+  // Every body inflated by its margin (nullptr: none) for the batch queries that follow; the
+  // single-configuration kernels are not used meanwhile.
+  virtual void inflate(const BodyMargins* margins) = 0;
   virtual bool robot_valid(int robot, const double* q) = 0;
   virtual bool robot_valid_batch(int robot, const double* qs, std::size_t count) = 0;
   virtual bool robot_motion_valid(int robot, const double* a, const double* b,
@@ -37,7 +40,8 @@ inline std::size_t layout_fingerprint() {
   std::size_t f = 0;
   for (const std::size_t s :
        {sizeof(Scene), sizeof(SceneRobot), sizeof(RobotModel), sizeof(Obstacle), sizeof(Attachment),
-        sizeof(Shape), sizeof(Pose), alignof(Pose), sizeof(Contact), sizeof(Eigen::Vector4d)})
+        sizeof(Shape), sizeof(Pose), alignof(Pose), sizeof(Contact), sizeof(Eigen::Vector4d),
+        sizeof(BodyMargins)})
     f = f * 1000003u + s;
   return f;
 }

@@ -31,7 +31,11 @@ void ConflictDetector::evaluate(CtNode& node) {
         std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset, dof,
                     robot_qs_.data() + static_cast<std::size_t>(k) * dof);
       ++stats_.state_checks;
-      if (checker_.robot_valid_batch(r, robot_qs_.data(), static_cast<std::size_t>(n))) continue;
+      const bool free =
+          checker_.discrete()
+              ? checker_.robot_valid_batch(r, robot_qs_.data(), static_cast<std::size_t>(n))
+              : checker_.robot_motion_valid(r, a.data() + offset, b.data() + offset);
+      if (free) continue;
       ++node.conflicts;
       if (!found) {
         found = true;
@@ -41,8 +45,22 @@ void ConflictDetector::evaluate(CtNode& node) {
     // Robot-robot: every pair, counted once a timestep; a hit on the last sample is a vertex
     // conflict at t + 1, earlier ones an edge conflict.
     ++stats_.state_checks;
-    const auto hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(n), all_pairs_);
     std::vector<char> pair_hit(all_pairs_.size(), 0);
+    if (!checker_.discrete()) {
+      // Certified: anywhere on the timestep's motion, its end included, is an edge conflict
+      // (an avoid-edge constraint checks the whole edge the same way).
+      pair_hit = checker_.colliding_pairs_along(a.data(), b.data(), all_pairs_);
+      for (std::size_t p = 0; p < all_pairs_.size(); ++p) {
+        if (!pair_hit[p]) continue;
+        ++node.conflicts;
+        if (!found) {
+          found = true;
+          node.first = Conflict{t, true, all_pairs_[p].a, all_pairs_[p].b, n, false};
+        }
+      }
+      continue;
+    }
+    const auto hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(n), all_pairs_);
     for (int k = 0; k < n; ++k)
       for (std::size_t p = 0; p < all_pairs_.size(); ++p) {
         if (!hits[static_cast<std::size_t>(k) * all_pairs_.size() + p]) continue;

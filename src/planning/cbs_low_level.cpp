@@ -134,12 +134,15 @@ bool LowLevel::allowed_edge(int r, int v, int w, int t, const ByTime& at) {
                                   l1_distance(oa, ob, timeline_.dof(c->other)));
     const int own = std::max(1, timeline_.samples(worst));
     if (collides(r, qv, qw, c->other, oa, ob, own)) return false;
-    if (c->samples != own && collides(r, qv, qw, c->other, oa, ob, c->samples)) return false;
+    if (checker_.discrete() && c->samples != own &&
+        collides(r, qv, qw, c->other, oa, ob, c->samples))
+      return false;
   }
   return true;
 }
 
-// Does robot r moving ra -> rb collide with robot o moving oa -> ob, sampled at k / n?
+// Does robot r moving ra -> rb collide with robot o moving oa -> ob: anywhere (certified) or
+// sampled at k / n (discrete)?
 bool LowLevel::collides(int r, const double* ra, const double* rb, int o, const double* oa,
                         const double* ob, int n) {
   std::vector<double> a(timeline_.start()), b(timeline_.start()), qs;
@@ -147,10 +150,14 @@ bool LowLevel::collides(int r, const double* ra, const double* rb, int o, const 
   std::copy(rb, rb + timeline_.dof(r), b.begin() + timeline_.offset(r));
   std::copy(oa, oa + timeline_.dof(o), a.begin() + timeline_.offset(o));
   std::copy(ob, ob + timeline_.dof(o), b.begin() + timeline_.offset(o));
+  const RobotPair pair{std::min(r, o), std::max(r, o)};
+  if (!checker_.discrete()) {
+    ++stats_.state_checks;
+    return checker_.colliding_pairs_along(a.data(), b.data(), {pair})[0] != 0;
+  }
   Timeline::interpolate(a, b, n, qs);
   ++stats_.state_checks;
-  const auto hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(n),
-                                             {RobotPair{std::min(r, o), std::max(r, o)}});
+  const auto hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(n), {pair});
   return std::any_of(hits.begin(), hits.end(), [](char c) { return c != 0; });
 }
 

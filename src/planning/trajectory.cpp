@@ -63,23 +63,17 @@ Trajectory time_parametrize(const std::vector<std::vector<double>>& waypoints, d
 bool trajectory_valid(CollisionChecker& checker, const Trajectory& trajectory) {
   const auto& points = trajectory.points;
   if (points.empty()) return false;
-  const Scene& scene = checker.scene();
-  const std::size_t dof = static_cast<std::size_t>(scene.dof());
-  // Every sample in batches (a lane each), then a motion check only between samples further
-  // apart than the resolution: closer ones have no state between them to check.
+  const std::size_t dof = static_cast<std::size_t>(checker.scene().dof());
   std::vector<double> flat;
   flat.reserve(points.size() * dof);
   for (const auto& q : points) {
     if (q.size() != dof) return false;
     flat.insert(flat.end(), q.begin(), q.end());
   }
-  if (!checker.valid_batch(flat.data(), points.size())) return false;
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const double *a = &flat[k * dof], *b = &flat[(k + 1) * dof];
-    if (motion_state_count(scene, a, b, checker.resolution()) > 1 && !checker.motion_valid(a, b))
-      return false;
-  }
-  return true;
+  // Every sample first, in batches (a lane each): the cheapest way to find a bad one. Then the
+  // motions between consecutive samples, certified or at the checker's resolution.
+  return checker.valid_batch(flat.data(), points.size()) &&
+         checker.path_valid(flat.data(), points.size());
 }
 
 namespace {

@@ -10,8 +10,9 @@ namespace armada {
 namespace {
 
 // New states first..first+count-1 of a candidate, between the unchanged samples `prev` and (when
-// given) `next`: every state with the full check, and a motion check wherever consecutive states
-// are further apart than the checker's resolution (otherwise the state checks cover the motion).
+// given) `next`: every state with the full check, then the motions between consecutive states
+// (certified: all of them; discrete: where consecutive states are further apart than the
+// checker's resolution, since otherwise the state checks cover the motion).
 bool states_valid(CollisionChecker& checker, WorkingTrajectory& w, const double* prev,
                   const double* states, int count, const double* next) {
   const Scene& scene = checker.scene();
@@ -19,6 +20,17 @@ bool states_valid(CollisionChecker& checker, WorkingTrajectory& w, const double*
   w.count_checked(count);
   if (count > 0 && !checker.valid_batch(states, count)) return false;
   const double res = checker.resolution();
+  if (!checker.discrete()) {
+    // Certified: prev, the new states and next as one path, whose parts share batches. The
+    // cost counted is the discrete one, so that DTS makes the same choices in both modes.
+    std::vector<double> path(prev, prev + dof);
+    path.insert(path.end(), states, states + static_cast<std::ptrdiff_t>(count) * dof);
+    if (next) path.insert(path.end(), next, next + dof);
+    const std::size_t points = path.size() / dof;
+    for (std::size_t i = 0; i + 1 < points; ++i)
+      w.count_checked(motion_state_count(scene, &path[i * dof], &path[(i + 1) * dof], res));
+    return checker.path_valid(path.data(), points);
+  }
   for (int i = 0; i <= count; ++i) {
     const double* from = i == 0 ? prev : states + (i - 1) * dof;
     const double* to = i < count ? states + i * dof : next;
@@ -101,8 +113,9 @@ bool try_composite(CollisionChecker& checker, WorkingTrajectory& w, int a, int b
   auto& buf = w.scratch();
   buf.resize(static_cast<std::size_t>(n) * dof);
   for (int k = 1; k <= n; ++k) lerp(qa, qb, static_cast<double>(k) / n, dof, &buf[(k - 1) * dof]);
-  // When the checker's states are the samples, its rake finds a collision sooner.
-  if (motion_state_count(scene, qa, qb, checker.resolution()) == n) {
+  // When the checker's states are the samples (or it certifies the whole line, which covers
+  // them), one motion check: its rake finds a collision sooner.
+  if (!checker.discrete() || motion_state_count(scene, qa, qb, checker.resolution()) == n) {
     w.count_checked(n);
     if (!checker.motion_valid(qa, qb)) return false;
   } else if (!states_valid(checker, w, qa, buf.data(), n, nullptr)) {

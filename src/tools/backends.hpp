@@ -1,8 +1,10 @@
 #pragma once
 // Checkers and planners by the names the command line uses.
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <set>
 #include <string>
 
 #include "armada/baseline/fcl_checker.hpp"
@@ -26,6 +28,51 @@ inline std::unique_ptr<Planner> make_planner(const Args& args, const std::string
   if (name == "rrt") return std::make_unique<RrtConnect>();
   if (name == "cbs") return std::make_unique<Cbs>();
   args.fail("unknown planner '" + name + "' (available: rrt, cbs)");
+}
+
+// The motion-check options every tool that checks motions takes.
+inline const std::set<std::string> kMotionOptions = {"--resolution", "--sweep-step"};
+inline const std::set<std::string> kMotionFlags = {"--discrete"};
+inline std::set<std::string> with_motion_options(std::set<std::string> s) {
+  s.insert(kMotionOptions.begin(), kMotionOptions.end());
+  return s;
+}
+inline std::set<std::string> with_motion_flags(std::set<std::string> s) {
+  s.insert(kMotionFlags.begin(), kMotionFlags.end());
+  return s;
+}
+
+// --discrete [--resolution R] (the paper's states R rad apart) or certified [--sweep-step M].
+inline void configure_motion(const Args& args, CollisionChecker& checker) {
+  auto number = [&](const std::string& key, double lo, double hi) {
+    const std::string text = args.get(key);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi)
+      args.fail(key + " needs a number in (" + std::to_string(lo) + ", " + std::to_string(hi) +
+                "], got '" + text + "'");
+    return v;
+  };
+  checker.set_discrete(args.has("--discrete"));
+  if (args.has("--resolution")) {
+    if (!args.has("--discrete")) args.fail("--resolution applies to --discrete motion checks");
+    checker.set_resolution(number("--resolution", 0, 10));
+  }
+  if (args.has("--sweep-step")) {
+    if (args.has("--discrete")) args.fail("--sweep-step applies to certified motion checks");
+    checker.set_sweep_step(number("--sweep-step", 0, CollisionChecker::kMaxSweepStep));
+  }
+}
+
+// "certified (sweep step 0.04 m)" or "discrete (resolution 0.1 rad)": for benchmark headers.
+inline std::string motion_mode(const CollisionChecker& checker) {
+  char text[96];
+  if (checker.discrete())
+    std::snprintf(text, sizeof text, "discrete (states %g rad apart, L1 per robot)",
+                  checker.resolution());
+  else
+    std::snprintf(text, sizeof text, "certified (sweep step %g m)", checker.sweep_step());
+  return text;
 }
 
 // A number of seconds > 0 (>= 0 when zero_ok).

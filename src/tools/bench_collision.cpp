@@ -10,14 +10,16 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "backends.hpp"
 #include "cli.hpp"
 
 namespace {
 
 const char* kUsage =
     "usage: armada bench collision [--samples N] [--env A,B,..] [--csv FILE]\n"
-    "  Checks N random composite configurations (default 10000) and N random motions at\n"
-    "  0.1 rad resolution with the FCL baseline and with armada's SIMD checker.\n"
+    "  Checks N random composite configurations (default 10000) and N random motions with the\n"
+    "  FCL baseline and with armada's SIMD checker; motions both certified (motion: the whole\n"
+    "  line, sweep step 0.04 m) and discrete (motion_d: states 0.1 rad apart, the paper's).\n"
     "  Default scenes: panda_two_rod, panda_four, panda_four_bins, panda_single.\n"
     "  Our kernels: AVX-512 where the CPU runs it, else AVX2; ARMADA_SIMD=avx2|avx512 forces "
     "one.\n";
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
       args.get("--env", "panda_two_rod,panda_four,panda_four_bins,panda_single"), ',');
   std::vector<Row> rows;
   std::string isa;  // our kernels' instruction set, for the table and the CSV
+  std::string sweep, resolution;  // the two motion modes
   try {
     for (const auto& name : scenes) {
       const armada::Scene scene = armada::load_scene(name);
@@ -116,19 +119,25 @@ int main(int argc, char** argv) {
           [&](int i) { return ours.valid_batch(q + 8 * i * dof, 8); });
       rows.push_back({scene.name(), "batch8", batch.fcl, batch.ours});
 
-      const Timings motion = time_both(
-          samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); },
-          [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
-      rows.push_back({scene.name(), "motion", motion.fcl, motion.ours});
+      // Both motion modes in one run: certified (the default) and the paper's discrete states.
+      sweep = armada::cli::motion_mode(ours);
+      for (const bool discrete : {false, true}) {
+        ours.set_discrete(discrete);
+        fcl.set_discrete(discrete);
+        const Timings motion = time_both(
+            samples, [&](int i) { return fcl.motion_valid(q + i * dof, e + i * dof); },
+            [&](int i) { return ours.motion_valid(q + i * dof, e + i * dof); });
+        rows.push_back({scene.name(), discrete ? "motion_d" : "motion", motion.fcl, motion.ours});
+      }
+      resolution = armada::cli::motion_mode(ours);
     }
   } catch (const armada::Error& err) {
     args.fail(err.what());
   }
 
   std::cout << "\nCollision checking, microseconds per call (" << samples
-            << " random samples, the same for both, timed in alternating blocks; resolution 0.1 "
-               "rad; our kernels: "
-            << isa << ")\n";
+            << " random samples, the same for both, timed in alternating blocks; our kernels: "
+            << isa << ")\nmotion: " << sweep << "; motion_d: " << resolution << "\n";
   std::cout << std::left << std::setw(18) << "scene" << std::setw(8) << "check" << std::right
             << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
             << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours"

@@ -27,7 +27,9 @@ const char* kUsage =
     "  by default each planner (rrt, cbs) runs on each backend (simd, fcl) with a budget of\n"
     "  60 s. --limit K: the first K instances of each scene. --problems FILE: a YAML list\n"
     "  of {name, env, start, goal} (pose names or one joint list per robot). --quick: 3\n"
-    "  instances per scene with a 5 s budget.\n";
+    "  instances per scene with a 5 s budget. --mode certified,discrete: motion checks along\n"
+    "  the whole line (certified, default; --sweep-step M) and/or the paper's discrete states\n"
+    "  (--resolution R), in one run; discrete rows are labelled planner/d.\n";
 
 using armada::cli::paper_instances;
 using armada::cli::Problem;
@@ -39,6 +41,7 @@ struct SceneProblems {
 
 struct Run {
   std::string scene, planner, backend, instance, status;
+  std::string mode;  // "certified" or "discrete"
   double time = 0, makespan = 0;
   long ct_expansions = -1;  // cbs only
 };
@@ -98,7 +101,9 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   armada::cli::Args args(
       argc, argv, "bench planning",
-      {"--env", "--planner", "--backend", "--time", "--limit", "--problems", "--csv"}, {"--quick"});
+      {"--env", "--planner", "--backend", "--time", "--limit", "--problems", "--csv", "--mode",
+       "--sweep-step", "--resolution"},
+      {"--quick"});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -108,11 +113,16 @@ int main(int argc, char** argv) {
   const long limit = args.integer("--limit", quick ? 3 : 1000000);
   const auto planners = armada::cli::split(args.get("--planner", "rrt,cbs"), ',');
   for (const auto& p : planners) armada::cli::make_planner(args, p);  // fails on unknown names
+  const auto modes = armada::cli::split(args.get("--mode", "certified"), ',');
+  for (const auto& m : modes)
+    if (m != "certified" && m != "discrete")
+      args.fail("unknown mode '" + m + "' (certified, discrete)");
   const auto backends = armada::cli::split(args.get("--backend", "simd,fcl"), ',');
   for (const auto& b : backends)
     if (b != "simd" && b != "fcl") args.fail("unknown backend '" + b + "' (simd, fcl)");
 
   std::vector<Run> runs;
+  std::string sweep_mode, discrete_mode;
   try {
     std::vector<SceneProblems> sets;
     if (args.has("--problems")) {
@@ -127,14 +137,25 @@ int main(int argc, char** argv) {
       armada::SimdChecker simd(scene);
       armada::FclChecker fcl(scene);
       fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
+      for (armada::CollisionChecker* c : {static_cast<armada::CollisionChecker*>(&simd),
+                                          static_cast<armada::CollisionChecker*>(&fcl)}) {
+        if (args.has("--sweep-step")) c->set_sweep_step(armada::cli::seconds(args, "--sweep-step", ""));
+        if (args.has("--resolution")) c->set_resolution(armada::cli::seconds(args, "--resolution", ""));
+      }
+      sweep_mode = armada::cli::motion_mode(simd);
+      simd.set_discrete(true);
+      discrete_mode = armada::cli::motion_mode(simd);
+      simd.set_discrete(false);
       if (set.problems.empty()) set.problems = paper_instances(scene, simd);
       if (static_cast<long>(set.problems.size()) > limit) set.problems.resize(limit);
       std::cerr << "bench planning: " << scene.name() << ", " << set.problems.size()
                 << " instances\n";
+      for (const auto& mode : modes)
       for (const auto& planner_name : planners)
         for (const auto& backend : backends) {
           armada::CollisionChecker& checker =
               backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
+          checker.set_discrete(mode == "discrete");
           const auto planner = armada::cli::make_planner(args, planner_name);
           for (size_t i = 0; i < set.problems.size(); ++i) {
             const Problem& p = set.problems[i];
@@ -145,7 +166,7 @@ int main(int argc, char** argv) {
             request.seed = i + 1;  // the same seed for both backends
             const armada::PlanOutcome r = planner->plan(checker, request);
             runs.push_back({scene.name(), planner_name, backend, p.name,
-                            armada::plan_status_name(r.status), r.planning_time,
+                            armada::plan_status_name(r.status), mode, r.planning_time,
                             r.trajectory.makespan(),
                             planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1});
           }
@@ -157,6 +178,7 @@ int main(int argc, char** argv) {
 
   // Summary per scene and planner: each backend, then the ratio of median times.
   std::cout << "\nPlanning, budget " << budget << " s (same instances and seeds per backend)\n"
+            << "motion checks: " << sweep_mode << "; planner/d: " << discrete_mode << "\n"
             << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"
             << std::setw(14) << "mean_s" << std::setw(12) << "fcl/ours"
@@ -194,11 +216,12 @@ int main(int argc, char** argv) {
   if (args.has("--csv")) {
     std::ofstream csv(args.get("--csv"));
     if (!csv) args.fail(args.get("--csv") + ": cannot write");
-    csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions\n";
+    csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions,mode\n";
     for (const auto& r : runs)
       csv << r.scene << "," << r.planner << "," << r.backend << "," << r.instance << "," << r.status
           << "," << r.time << "," << r.makespan << ","
-          << (r.ct_expansions >= 0 ? std::to_string(r.ct_expansions) : std::string()) << "\n";
+          << (r.ct_expansions >= 0 ? std::to_string(r.ct_expansions) : std::string()) << ","
+          << r.mode << "\n";
   }
   return 0;
 }

@@ -22,7 +22,7 @@ namespace {
 const char* kUsage =
     "usage: armada bench shortcut [--env A,B,..] [--planner rrt,cbs] [--limit K] [--time S]\n"
     "                             [--fcl-time S] [--plan-time S] [--method M] [--csv FILE]\n"
-    "                             [--quick]\n"
+    "                             [--quick] [--sweep-step M | --discrete [--resolution R]]\n"
     "  Initial trajectories: each planner (on our checker) on the paper's instances of each\n"
     "  scene (default panda_two_rod, panda_four, panda_four_bins); each is shortcut with our\n"
     "  checker for --time (default 1 s) and with FCL for --fcl-time (default 60 s), same seed.\n"
@@ -35,6 +35,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // One shortcutting run: the makespan after each change.
 struct Run {
   std::string scene, planner, backend, instance;
+  std::string mode = "certified";
   double initial = 0;
   std::vector<std::pair<double, double>> curve;  // (seconds, makespan)
 
@@ -107,8 +108,9 @@ std::string seconds_text(double s) {
 int main(int argc, char** argv) {
   armada::cli::Args args(
       argc, argv, "bench shortcut",
-      {"--env", "--planner", "--limit", "--time", "--fcl-time", "--plan-time", "--method", "--csv"},
-      {"--quick"});
+      armada::cli::with_motion_options({"--env", "--planner", "--limit", "--time", "--fcl-time",
+                                        "--plan-time", "--method", "--csv"}),
+      armada::cli::with_motion_flags({"--quick"}));
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -127,6 +129,7 @@ int main(int argc, char** argv) {
 
   std::vector<Run> runs;
   std::vector<std::string> unplanned;
+  std::string motion_mode;
   try {
     for (const auto& env :
          armada::cli::split(args.get("--env", "panda_two_rod,panda_four,panda_four_bins"), ',')) {
@@ -134,6 +137,9 @@ int main(int argc, char** argv) {
       armada::SimdChecker simd(scene);
       armada::FclChecker fcl(scene);
       fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
+      armada::cli::configure_motion(args, simd);
+      armada::cli::configure_motion(args, fcl);
+      motion_mode = armada::cli::motion_mode(simd);
       auto problems = armada::cli::paper_instances(scene, simd);
       if (static_cast<long>(problems.size()) > limit) problems.resize(limit);
       for (const auto& planner_name : planners) {
@@ -167,6 +173,7 @@ int main(int argc, char** argv) {
                     planner_name,
                     backend,
                     problems[i].name,
+                    simd.discrete() ? "discrete" : "certified",
                     plan.trajectory.makespan(),
                     {}};
             for (const auto& p : result.log) run.curve.emplace_back(p.time, p.makespan);
@@ -184,7 +191,7 @@ int main(int argc, char** argv) {
   const auto& order = groups.order;
   std::cout << "\nShortcutting (method " << armada::shortcut_method_name(method) << "), ours "
             << ours_budget << " s, FCL " << fcl_budget
-            << " s, same initial trajectories and seeds\n"
+            << " s, same initial trajectories and seeds; motion checks: " << motion_mode << "\n"
             << "Improvement = fraction of the initial makespan removed, averaged over instances.\n"
             << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::right
             << std::setw(4) << "n" << std::setw(12) << "ours@0.1s" << std::setw(12) << "ours@end"

@@ -19,18 +19,22 @@ const char* kUsage =
     "usage: armada plan --env SCENE --start NAME|VALUES --goal NAME|VALUES [--planner rrt|cbs]\n"
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
     "                   [--shortcut S [--method dts|composite|prioritized|path|rr]]\n"
+    "                   [--sweep-step M | --discrete [--resolution R]]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
     "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n"
-    "  --shortcut S: then shortcut the trajectory for S seconds (written instead to --out).\n";
+    "  --shortcut S: then shortcut the trajectory for S seconds (written instead to --out).\n"
+    "  Motions are collision-free along their whole length (certified, sweep step M metres,\n"
+    "  default 0.04); --discrete checks only states R rad apart (the paper's; default 0.1).\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "plan",
-                         {"--env", "--start", "--goal", "--planner", "--time", "--seed",
-                          "--backend", "--poses", "--out", "--shortcut", "--method"},
-                         {});
+                         armada::cli::with_motion_options(
+                             {"--env", "--start", "--goal", "--planner", "--time", "--seed",
+                              "--backend", "--poses", "--out", "--shortcut", "--method"}),
+                         armada::cli::kMotionFlags);
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -53,6 +57,7 @@ int main(int argc, char** argv) {
       args.fail("unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
 
     auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
+    armada::cli::configure_motion(args, *checker);
     auto planner = armada::cli::make_planner(args, args.get("--planner", "rrt"));
 
     const armada::PlanOutcome result = planner->plan(*checker, request);

@@ -19,7 +19,8 @@ template <class Run>
 RunGroups<Run> group_runs(const std::vector<Run>& runs) {
   RunGroups<Run> g;
   for (const auto& r : runs) {
-    const auto key = std::make_pair(r.scene, r.planner);
+    // Discrete-mode runs apart from certified ones, labelled "planner/d".
+    const auto key = std::make_pair(r.scene, r.mode == "discrete" ? r.planner + "/d" : r.planner);
     if (!g.by.count(key)) g.order.push_back(key);
     g.by[key][r.backend].push_back(&r);
   }

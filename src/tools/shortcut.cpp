@@ -15,17 +15,19 @@ namespace {
 const char* kUsage =
     "usage: armada shortcut --env SCENE --in TRAJ.csv [--time S]\n"
     "                       [--method dts|composite|prioritized|path|rr] [--backend simd|fcl]\n"
-    "                       [--seed N] [--out FILE]\n"
+    "                       [--seed N] [--out FILE] [--sweep-step M | --discrete [--resolution R]]\n"
     "  TRAJ.csv: t, then one column per joint (robot_joint, scene order), samples every dt.\n"
     "  --time: shortcutting budget in seconds (default 1). Prints makespan and path length\n"
-    "  before and after; --out writes the shortcut trajectory as CSV.\n";
+    "  before and after; --out writes the shortcut trajectory as CSV.\n"
+    "  Motions are checked along their whole length (certified) unless --discrete (see plan).\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "shortcut",
-                         {"--env", "--in", "--time", "--method", "--backend", "--seed", "--out"},
-                         {});
+                         armada::cli::with_motion_options(
+                             {"--env", "--in", "--time", "--method", "--backend", "--seed", "--out"}),
+                         armada::cli::kMotionFlags);
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
     if (!armada::parse_shortcut_method(method, options.method))
       args.fail("unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
     auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
+    armada::cli::configure_motion(args, *checker);
 
     const armada::ShortcutOutcome result = armada::shortcut_trajectory(*checker, input, options);
     if (result.status == armada::ShortcutStatus::kInvalidInput)

@@ -336,8 +336,9 @@ TEST_F(FclMotion, MotionThroughACollidingStateFails) {
   EXPECT_TRUE(checker.motion_valid(a, b));
 }
 
-TEST_F(FclMotion, StartIsNotCheckedAndEndIs) {
+TEST_F(FclMotion, DiscreteStartIsNotCheckedAndEndIs) {
   ASSERT_TRUE(checker.valid(b));
+  checker.set_discrete(true);
   // The ball blocks joint 1 offsets of about 0.4 to 0.9; in steps of 0.5 from the colliding
   // `mid` (+0.6) the edge checks only +1.1 and +1.6.
   checker.set_resolution(0.5);
@@ -348,6 +349,11 @@ TEST_F(FclMotion, StartIsNotCheckedAndEndIs) {
   // An edge longer than the ball but sampled too coarsely to hit it is reported free.
   checker.set_resolution(10.0);
   EXPECT_TRUE(checker.motion_valid(a, b));
+  // Certified, the whole line counts, its start included.
+  checker.set_discrete(false);
+  EXPECT_FALSE(checker.motion_valid(a, b));
+  EXPECT_FALSE(checker.motion_valid(mid, b));
+  EXPECT_FALSE(checker.robot_motion_valid(0, mid.data(), b.data()));
 }
 
 TEST(FclChecker, CollidingPairsAndRobotValidAgainst) {

@@ -1143,7 +1143,8 @@ TEST_F(SimdMotion, MotionThroughACollidingStateFails) {
   EXPECT_FALSE(checker.motion_valid(a, b));
 }
 
-TEST_F(SimdMotion, StartIsNotCheckedAndEndIs) {
+TEST_F(SimdMotion, DiscreteStartIsNotCheckedAndEndIs) {
+  checker.set_discrete(true);
   // A zero-length edge checks its end, which is its start.
   EXPECT_TRUE(checker.motion_valid(a, a));
   EXPECT_FALSE(checker.motion_valid(mid, mid));
@@ -1166,10 +1167,16 @@ TEST_F(SimdMotion, StartIsNotCheckedAndEndIs) {
   checker.set_resolution(10.0);
   EXPECT_TRUE(checker.motion_valid(a, b));
   EXPECT_FALSE(checker.motion_valid(a, mid));
+  // Certified, the whole line counts, its start included.
+  checker.set_discrete(false);
+  EXPECT_FALSE(checker.motion_valid(a, b));
+  EXPECT_FALSE(checker.motion_valid(mid, b));
+  EXPECT_FALSE(checker.robot_motion_valid(0, mid.data(), b.data()));
 }
 
 // Long edges: more states than lanes, so the rake takes several passes.
 TEST_F(SimdMotion, LongEdgesCheckEveryState) {
+  checker.set_discrete(true);
   checker.set_resolution(0.01);  // 160 states from a to b
   EXPECT_FALSE(checker.motion_valid(a, b));
   EXPECT_FALSE(checker.robot_motion_valid(0, a.data(), b.data()));

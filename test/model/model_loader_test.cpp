@@ -18,6 +18,7 @@
 #include "armada/common/error.hpp"
 #include "armada/model/robot_model.hpp"
 #include "support/temp_files.hpp"
+#include "support/toy_robot.hpp"
 
 namespace armada {
 namespace {
@@ -321,56 +322,10 @@ TEST(PandaModel, MatchesReferenceForwardKinematics) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// A toy robot exercising what the Panda does not: non-z and negative axes, prismatic and
-// continuous joints, a branch and a fixed tip.
+// The toy robot (support/toy_robot.hpp).
 
-const char* const kToyUrdf = R"(<?xml version="1.0"?>
-<robot name="toy">
-  <link name="base">
-    <collision><origin xyz="0 0 0.1"/><geometry><sphere radius="0.05"/></geometry></collision>
-  </link>
-  <link name="upper">
-    <collision><origin xyz="0.1 0.2 0.3" rpy="0.4 0 0"/><geometry><sphere radius="0.02"/></geometry></collision>
-    <collision><origin xyz="-0.1 0 0.05"/><geometry><sphere radius="0.03"/></geometry></collision>
-  </link>
-  <link name="slider">
-    <collision><origin xyz="0.05 -0.02 0"/><geometry><sphere radius="0.04"/></geometry></collision>
-  </link>
-  <link name="wrist">
-    <collision><origin xyz="0 0.03 0.07"/><geometry><sphere radius="0.01"/></geometry></collision>
-  </link>
-  <link name="tip">
-    <collision><origin xyz="0.01 0.02 0.03"/><geometry><sphere radius="0.015"/></geometry></collision>
-  </link>
-  <link name="side">
-    <collision><origin xyz="0 0 0.2"/><geometry><sphere radius="0.025"/></geometry></collision>
-  </link>
-  <joint name="a_shoulder" type="revolute">
-    <parent link="base"/><child link="upper"/>
-    <origin xyz="0 0 0.5" rpy="0.3 -0.2 0.1"/><axis xyz="0 1 0"/>
-    <limit lower="-1" upper="2" velocity="1.5" effort="1"/>
-  </joint>
-  <joint name="b_slide" type="prismatic">
-    <parent link="upper"/><child link="slider"/>
-    <origin xyz="0.2 0 0" rpy="0 0.5 0"/><axis xyz="1 1 0"/>
-    <limit lower="0" upper="0.3" velocity="0.5" effort="1"/>
-  </joint>
-  <joint name="c_wrist" type="continuous">
-    <parent link="slider"/><child link="wrist"/>
-    <origin xyz="0 0 0.1" rpy="1.0 0.2 -0.3"/><axis xyz="0 0 -1"/>
-  </joint>
-  <joint name="d_tip" type="fixed">
-    <parent link="wrist"/><child link="tip"/>
-    <origin xyz="0 0.1 0" rpy="0 0 1"/>
-  </joint>
-  <joint name="e_side" type="revolute">
-    <parent link="base"/><child link="side"/>
-    <origin xyz="0.3 0 0.1"/><axis xyz="-1 0 0"/>
-    <limit lower="-0.5" upper="0.5" velocity="1" effort="1"/>
-  </joint>
-</robot>
-)";
-const char* const kEmptySrdf = "<?xml version=\"1.0\"?>\n<robot name=\"toy\"/>\n";
+const char* const kEmptySrdf = armada_test::kToyEmptySrdf;
+using armada_test::kToyUrdf;
 
 TEST(ToyModel, JointKindsAxesAndBranches) {
   TempDir dir;

@@ -62,6 +62,8 @@ TEST_P(CbsFallback, RrtConnectJoinsTheEnds) {
   const FallbackCase& c = GetParam();
   SimdChecker simd(load_scene("panda_four_bins"));
   FclChecker fcl(load_scene("panda_four_bins"));
+  discrete_for_bins(simd);
+  discrete_for_bins(fcl);
   const Scene& scene = simd.scene();
   PlanRequest req;
   req.start = named_pose(scene, "panda_four_bins", c.start);

@@ -69,6 +69,8 @@ TEST_P(CbsScenes, SimdPlansAreValidForFcl) {
   const std::string env = GetParam();
   SimdChecker simd(load_scene(env));
   FclChecker fcl(load_scene(env));
+  discrete_for_bins(simd);
+  discrete_for_bins(fcl);
   const auto list = instances(env, simd, fcl, 3);
   ASSERT_GE(list.size(), 3u);
   Cbs cbs(small_options());
@@ -88,6 +90,8 @@ TEST_P(CbsScenes, FclPlansAreValidForSimd) {
   const std::string env = GetParam();
   SimdChecker simd(load_scene(env));
   FclChecker fcl(load_scene(env));
+  discrete_for_bins(simd);
+  discrete_for_bins(fcl);
   const auto list = instances(env, simd, fcl, 2);
   ASSERT_GE(list.size(), 2u);
   Cbs cbs(small_options(300));
@@ -95,7 +99,9 @@ TEST_P(CbsScenes, FclPlansAreValidForSimd) {
     PlanRequest req;
     req.start = list[i].start;
     req.goal = list[i].goal;
-    req.time_budget = 20.0;
+    // panda_two's twist_left -> twist_right takes 156 CT expansions: about 7 s on FCL with
+    // discrete motion checks, about 25 s certified.
+    req.time_budget = 60.0;
     req.seed = 1 + i;
     expect_solved(cbs.plan(fcl, req), list[i], fcl, simd);
   }

@@ -57,6 +57,8 @@ TEST_P(RrtConnectScenes, SimdPlansAreValidForFcl) {
   const std::string env = GetParam();
   SimdChecker simd(load_scene(env));
   FclChecker fcl(load_scene(env));
+  discrete_for_bins(simd);
+  discrete_for_bins(fcl);
   const auto list = instances(env, simd, fcl);
   ASSERT_GE(list.size(), 4u);
   RrtConnect rrt;
@@ -74,6 +76,8 @@ TEST_P(RrtConnectScenes, FclPlansAreValidForSimd) {
   const std::string env = GetParam();
   SimdChecker simd(load_scene(env));
   FclChecker fcl(load_scene(env));
+  discrete_for_bins(simd);
+  discrete_for_bins(fcl);
   const auto list = instances(env, simd, fcl);
   ASSERT_GE(list.size(), 2u);
   RrtConnect rrt;
@@ -297,6 +301,7 @@ TEST_F(RrtConnectRequests, StopFlagEndsPlanning) {
 
 TEST(RrtConnectSeeds, SameSeedSamePathAndTrajectory) {
   SimdChecker simd(load_scene("panda_four_bins"));
+  discrete_for_bins(simd);
   PlanRequest req;
   req.start = named_pose(simd.scene(), "panda_four_bins", "up");
   req.goal = named_pose(simd.scene(), "panda_four_bins", "four_bins_1");

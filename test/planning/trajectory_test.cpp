@@ -136,6 +136,7 @@ TEST_F(TrajectoryTest, TinyLastSegmentStillEndsAtTheGoal) {
 
 TEST_F(TrajectoryTest, PlannedTrajectoriesRespectTheVelocityBound) {
   SimdChecker simd(load_scene("panda_four_bins"));
+  discrete_for_bins(simd);
   RrtConnect rrt;
   for (double dt : {0.1, 0.05}) {
     for (double vmax : {1.0, 0.4}) {

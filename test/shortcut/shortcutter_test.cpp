@@ -51,6 +51,8 @@ TEST_P(ShortcutScenes, DtsShortensAndStaysValidForBothBackends) {
   const Case c = GetParam();
   SimdChecker simd(load_scene(c.scene));
   FclChecker fcl(load_scene(c.scene));
+  discrete_for_bins(simd);
+  discrete_for_bins(fcl);
   const Trajectory initial = planned_trajectory(simd, c.start, c.goal, 11);
   ASSERT_FALSE(HasFailure());
   for (bool ours : {true, false}) {

@@ -82,6 +82,10 @@ struct StrategyTest : ::testing::TestWithParam<const char*> {
   SimdChecker simd{scene};
   FclChecker fcl{scene};
   std::mt19937_64 rng{7};
+  StrategyTest() {
+    discrete_for_bins(simd);
+    discrete_for_bins(fcl);
+  }
 
   void pick(int steps, int& a, int& b) {
     std::uniform_int_distribution<int> d(0, steps);
@@ -97,6 +101,14 @@ struct StrategyTest : ::testing::TestWithParam<const char*> {
     for (const auto& q : states)
       if (!fcl.valid(q)) return false;
     return true;
+  }
+  // What FCL makes of a candidate: `path` is the unchanged state before it, then its new
+  // states. Discrete: the new states; certified: the motions through them too.
+  bool fcl_free(const States& path) {
+    if (fcl.discrete()) return fcl_states_free(States(path.begin() + 1, path.end()));
+    std::vector<double> flat;
+    for (const auto& q : path) flat.insert(flat.end(), q.begin(), q.end());
+    return fcl.path_valid(flat.data(), path.size());
   }
   // 150 attempts at random samples a < b (and a random robot) on a working copy of `initial`,
   // each change applied when taken; then what every strategy must show: changes taken and
@@ -130,7 +142,9 @@ TEST_P(StrategyTest, CompositeTakesExactlyTheFreeStraightSegmentsThatSaveSteps) 
     States line;
     for (int k = 1; k <= n; ++k) line.push_back(lerp(before[a], before[b], double(k) / n));
     const bool saves = n < b - a;
-    const bool free = saves && fcl_states_free(line);
+    States path{before[a]};
+    path.insert(path.end(), line.begin(), line.end());
+    const bool free = saves && fcl_free(path);
     const bool took = try_composite(simd, w, a, b);
     const States after = w.to_trajectory().points;
     if (!o.record(saves, free, took, before, after)) return;
@@ -158,7 +172,7 @@ TEST_P(StrategyTest, PrioritizedMovesOneRobotStraightAndTheRestOfItsTrajectoryEa
           want.push_back(with_robot(scene, before[t], r, mine));
         }
         const bool saves = saved > 0;
-        const bool free = saves && fcl_states_free(States(want.begin() + a + 1, want.end()));
+        const bool free = saves && fcl_free(States(want.begin() + a, want.end()));
         const bool took = try_prioritized(simd, w, r, a, b);
         const States after = w.to_trajectory().points;
         if (!o.record(saves, free, took, before, after)) return;
@@ -181,7 +195,7 @@ TEST_P(StrategyTest, PathStraightensOneRobotKeepingItsTimingThenRetimes) {
           want[t] = with_robot(scene, before[t], r, lerp(ra, rb, double(t - a) / (b - a)));
         const bool shorter = l1_distance(ra, rb) < travelled - 1e-9;
         const bool free = shorter && fcl.robot_motion_valid(r, ra.data(), rb.data()) &&
-                          fcl_states_free(States(want.begin() + a + 1, want.begin() + b));
+                          fcl_free(States(want.begin() + a, want.begin() + b + 1));
         const bool took = try_path(simd, w, r, a, b);
         const States after = w.to_trajectory().points;
         if (!o.record(shorter, free, took, before, after)) return;

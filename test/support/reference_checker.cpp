@@ -285,6 +285,7 @@ struct Body {
   WorldShape exact;  // attachments only
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0;
+  double margin = 0;  // inflation (ReferenceChecker::inflate)
   void bound() {
     centre.setZero();
     for (const auto& s : spheres) centre += s.head<3>();
@@ -320,6 +321,8 @@ struct ReferenceChecker::Impl {
   std::vector<std::vector<char>> may_touch;    // [attachment][link]
   std::vector<RobotState> states;
   std::vector<Pose> nodes;
+  const BodyMargins* margins = nullptr;  // inflate()
+  BodyMargins margins_copy;
 
   explicit Impl(ReferenceChecker& s) : self(s) {
     for (const auto& r : s.scene().robots())
@@ -366,6 +369,7 @@ struct ReferenceChecker::Impl {
       Body& b = st.links[n++];
       b.robot = robot;
       b.link = static_cast<int>(l);
+      b.margin = margins ? margins->link[robot][l] : 0.0;
       b.spheres.clear();
       for (const auto& s : node.spheres)
         b.spheres.push_back(transform(nodes[tree.model_to_node[l]], s));
@@ -382,6 +386,7 @@ struct ReferenceChecker::Impl {
       Body& b = st.attachments[n++];
       b.robot = robot;
       b.attachment = static_cast<int>(i);
+      b.margin = margins ? margins->attachment[i] : 0.0;
       b.spheres.clear();
       for (const auto& s : covers[i].spheres) b.spheres.push_back(transform(pose, s));
       b.exact = world_shape(a.shape, pose);
@@ -471,16 +476,19 @@ struct ReferenceChecker::Impl {
 
     // Two bodies. Link spheres meet an attachment's exact shape; two attachments meet shape to
     // shape.
+    // Distances are measured between the bodies as they are and then reduced by their margins,
+    // so the cuts on the way grow by the margins.
     void body_body(const Body& a, const Body& b, ContactKind kind) {
       if (stopped) return;
-      if ((a.centre - b.centre).norm() - a.radius - b.radius > cut()) return;
+      const double m = a.margin + b.margin, cut_m = cut() + m;
+      if ((a.centre - b.centre).norm() - a.radius - b.radius > cut_m) return;
       double d = kInf;
       if (a.attachment >= 0 && b.attachment >= 0) {
         // As against obstacles: the covers first, the exact shapes only within the cut.
         for (const auto& s : a.spheres)
           for (const auto& t : b.spheres)
             d = std::min(d, (s.head<3>() - t.head<3>()).norm() - s.w() - t.w());
-        if (d <= cut()) d = shape_distance(a.exact, b.exact);
+        if (d <= cut_m) d = shape_distance(a.exact, b.exact);
       } else if (b.attachment >= 0) {
         for (const auto& s : a.spheres)
           d = std::min(d, point_distance(b.exact, s.head<3>()) - s.w());
@@ -492,19 +500,20 @@ struct ReferenceChecker::Impl {
           for (const auto& t : b.spheres)
             d = std::min(d, (s.head<3>() - t.head<3>()).norm() - s.w() - t.w());
       }
-      record(d, kind, a, &b, -1);
+      record(d - m, kind, a, &b, -1);
     }
 
     // Link spheres, or an attachment's exact shape, against an obstacle's exact shape.
     void body_obstacle(const Body& a, const WorldShape& o) {
       if (stopped) return;
-      if (point_distance(o, a.centre) - a.radius > cut()) return;
+      const double cut_m = cut() + a.margin;
+      if (point_distance(o, a.centre) - a.radius > cut_m) return;
       double d = kInf;
       for (const auto& s : a.spheres) d = std::min(d, point_distance(o, s.head<3>()) - s.w());
       // An attachment's cover contains its shape, so the shape is no closer than the cover:
       // only a cover within the cut needs the exact distance.
-      if (a.attachment >= 0 && d <= cut()) d = shape_distance(a.exact, o);
-      record(d, ContactKind::kEnvironment, a, nullptr, o.index);
+      if (a.attachment >= 0 && d <= cut_m) d = shape_distance(a.exact, o);
+      record(d - a.margin, ContactKind::kEnvironment, a, nullptr, o.index);
     }
 
     void self_and_env(const RobotState& st, int robot) {
@@ -618,7 +627,16 @@ std::vector<std::vector<double>> ReferenceChecker::motion_states(const double* a
   return out;
 }
 
-bool ReferenceChecker::motion_valid(const double* a, const double* b) {
+void ReferenceChecker::inflate(const BodyMargins* margins) {
+  if (margins) impl_->margins_copy = *margins;
+  impl_->margins = margins ? &impl_->margins_copy : nullptr;
+}
+
+int ReferenceChecker::sweep_rake_lanes() const {
+  return simd::kLanes;
+}
+
+bool ReferenceChecker::discrete_motion_valid(const double* a, const double* b) {
   for (const auto& q : motion_states(a, b))
     if (!valid(q.data())) return false;
   return true;
@@ -635,7 +653,7 @@ bool ReferenceChecker::robot_valid_batch(int robot, const double* qs, std::size_
   return true;
 }
 
-bool ReferenceChecker::robot_motion_valid(int robot, const double* a, const double* b) {
+bool ReferenceChecker::discrete_robot_motion_valid(int robot, const double* a, const double* b) {
   const auto& model = *scene().robots()[robot].model;
   const int n = robot_motion_state_count(model, a, b, resolution());
   std::vector<double> q(model.dof());

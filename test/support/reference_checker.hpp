@@ -39,16 +39,13 @@ class ReferenceChecker final : public CollisionChecker {
 
   bool valid(const double* q) override;
   bool valid_batch(const double* qs, std::size_t count) override;
-  bool motion_valid(const double* a, const double* b) override;
   bool robot_valid(int robot, const double* q) override;
   bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
-  bool robot_motion_valid(int robot, const double* a, const double* b) override;
   std::vector<char> colliding_pairs(const double* qs, std::size_t count,
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
                            bool with_self_and_env) override;
   std::vector<Contact> contacts(const double* q, bool all) override;
-  using CollisionChecker::motion_valid;
   using CollisionChecker::valid;
 
   // Minimum signed distance over every pair the full check (a) tests: negative = penetration,
@@ -75,8 +72,18 @@ class ReferenceChecker final : public CollisionChecker {
   // World poses of every link of one robot, indexed like RobotModel::links.
   std::vector<Pose> link_poses(int robot, const double* q);
 
-  // The interpolated states motion_valid checks, in checking order (start excluded).
+  // The interpolated states the discrete motion check visits, in checking order (start
+  // excluded).
   std::vector<std::vector<double>> motion_states(const double* a, const double* b) const;
+
+ protected:
+  bool discrete_motion_valid(const double* a, const double* b) override;
+  bool discrete_robot_motion_valid(int robot, const double* a, const double* b) override;
+  // Inflation here is exact: a pair's signed distance less its two margins (the backends grow
+  // attached boxes and cylinders, which contains that).
+  void inflate(const BodyMargins* margins) override;
+  int sweep_batch() const override { return 1; }
+  int sweep_rake_lanes() const override;
 
  private:
   struct Impl;

@@ -8,6 +8,10 @@
 
 namespace armada {
 
+void discrete_for_bins(CollisionChecker& checker) {
+  if (checker.scene().name() == "panda_four_bins") checker.set_discrete(true);
+}
+
 std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng) {
   std::vector<double> q(model.dof());
   for (int j = 0; j < model.dof(); ++j)

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "armada/collision/checker.hpp"
 #include "armada/scene/scene.hpp"
 
 namespace armada {
@@ -29,6 +30,11 @@ std::vector<double> named_pose(const Scene& scene, const std::string& file,
                                const std::string& name);
 // A configuration of one robot, uniform within its joint limits.
 std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng);
+
+// panda_four_bins plans in the paper's discrete mode in tests: its named poses clear the bins'
+// walls by 28 um to 0.3 mm, and certified planning between them rarely succeeds within a test's
+// budget (README, "Between samples"). Other scenes keep certified motion checks.
+void discrete_for_bins(CollisionChecker& checker);
 
 // Composite configuration q with robot r's joints replaced by q_robot.
 std::vector<double> with_robot(const Scene& scene, std::vector<double> q, int r,

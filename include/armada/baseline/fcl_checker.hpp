@@ -18,10 +18,8 @@ class FclChecker final : public CollisionChecker {
 
   bool valid(const double* q) override;
   bool valid_batch(const double* qs, std::size_t count) override;
-  bool motion_valid(const double* a, const double* b) override;
   bool robot_valid(int robot, const double* q) override;
   bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
-  bool robot_motion_valid(int robot, const double* a, const double* b) override;
   std::vector<char> colliding_pairs(const double* qs, std::size_t count,
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
@@ -40,8 +38,15 @@ class FclChecker final : public CollisionChecker {
   // same order.
   void set_rake_lanes(int lanes);
 
-  using CollisionChecker::motion_valid;
   using CollisionChecker::valid;
+
+ protected:
+  bool discrete_motion_valid(const double* a, const double* b) override;
+  bool discrete_robot_motion_valid(int robot, const double* a, const double* b) override;
+  void inflate(const BodyMargins* margins) override;
+  // One state at a time: a failing state is refined alone (no batch to share it with).
+  int sweep_batch() const override { return 1; }
+  int sweep_rake_lanes() const override;
 
  private:
   struct Impl;

@@ -10,9 +10,11 @@
 // Scene changes go through scene(): the checker sees the version counters move and refreshes
 // only the caches that depend on what changed.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "armada/collision/sweep.hpp"
 #include "armada/scene/scene.hpp"
 
 namespace armada {
@@ -43,8 +45,24 @@ class CollisionChecker {
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
 
-  // Motion validation resolution: the largest L1 joint distance per robot between consecutive
-  // checked states of an edge.
+  // Motion checks come in two modes.
+  // Certified (the default): a motion is valid only when every state on the straight line
+  // between its ends is collision-free. The line is cut into parts in which no point of any body
+  // travels further than sweep_step() (collision/sweep.hpp bounds the travel); each part's middle
+  // state is checked with every body inflated by half its travel over the part, which covers
+  // the part. A part that fails so is checked at its middle without inflation (a collision
+  // there ends the check) and else split in two, down to a margin of kFinestMargin: a motion
+  // that comes closer than that to contact is refused.
+  // Discrete (the paper's setting): only interpolated states no more than resolution() apart
+  // (L1 per robot) are checked; the motion between them is not.
+  bool discrete() const { return discrete_; }
+  void set_discrete(bool d) { discrete_ = d; }
+  static constexpr double kMaxSweepStep = 0.1;
+  static constexpr double kFinestMargin = 1e-5;
+  double sweep_step() const { return sweep_step_; }
+  void set_sweep_step(double s);  // metres, in (0, kMaxSweepStep]; throws Error otherwise
+  // Discrete mode: the largest L1 joint distance per robot between consecutive checked states
+  // of an edge.
   double resolution() const { return resolution_; }
   void set_resolution(double r) { resolution_ = r; }
 
@@ -54,18 +72,24 @@ class CollisionChecker {
   // (a) Full check (self, environment, robot-robot, attachments) of composite configurations.
   virtual bool valid(const double* q) = 0;
   virtual bool valid_batch(const double* qs, std::size_t count) = 0;
-  // Every interpolated state from a (exclusive; assumed already valid) to b (inclusive).
-  virtual bool motion_valid(const double* a, const double* b) = 0;
+  // The straight motion a -> b. Certified: all of it, a and b included. Discrete: every
+  // interpolated state from a (exclusive; assumed already valid) to b (inclusive).
+  bool motion_valid(const double* a, const double* b);
 
   // (b) One robot alone against itself and the environment (roadmap construction).
   virtual bool robot_valid(int robot, const double* q) = 0;
   virtual bool robot_valid_batch(int robot, const double* qs, std::size_t count) = 0;
-  virtual bool robot_motion_valid(int robot, const double* a, const double* b) = 0;
+  bool robot_motion_valid(int robot, const double* a, const double* b);
 
   // (c) Robot-robot only, for chosen pairs: result[c * pairs.size() + p] is 1 when pair p
   // collides in composite configuration c.
   virtual std::vector<char> colliding_pairs(const double* qs, std::size_t count,
                                             const std::vector<RobotPair>& pairs) = 0;
+  // The same along the straight motion a -> b (composite configurations): result[p] is 1 when
+  // pair p may collide anywhere on it (certified), or at one of its interpolated states from a
+  // (exclusive) to b (discrete).
+  std::vector<char> colliding_pairs_along(const double* a, const double* b,
+                                          const std::vector<RobotPair>& pairs);
 
   // (d) One robot's configurations against the other robots frozen at `others` (a composite
   // configuration; the moving robot's entries in it are ignored). Robot-robot only unless
@@ -76,15 +100,65 @@ class CollisionChecker {
   // What collides in one composite configuration: the first contact found, or all of them.
   virtual std::vector<Contact> contacts(const double* q, bool all) = 0;
 
+  // Every straight motion between consecutive ones of `count` composite configurations, as
+  // motion_valid would check them one by one (discrete: the first point too). Certified, their
+  // parts share batches.
+  bool path_valid(const double* points, std::size_t count);
+
   // Convenience overloads.
   bool valid(const std::vector<double>& q) { return valid(q.data()); }
   bool motion_valid(const std::vector<double>& a, const std::vector<double>& b) {
     return motion_valid(a.data(), b.data());
   }
 
+ protected:
+  // The backends' discrete motion checks (their own interpolation and rake).
+  virtual bool discrete_motion_valid(const double* a, const double* b) = 0;
+  virtual bool discrete_robot_motion_valid(int robot, const double* a, const double* b) = 0;
+  // Every body inflated by its margin for the batch queries (valid_batch, robot_valid_batch,
+  // colliding_pairs) that follow, until inflate(nullptr). Robot spheres grow by the margin,
+  // attached shapes by at least it; obstacles do not change.
+  virtual void inflate(const BodyMargins* margins) = 0;
+  // Certified checks hand the backend this many states at a time, and visit a motion's parts
+  // in the rake order of rake_lanes() lanes (motion.hpp), so that every backend meets them in
+  // the same order.
+  virtual int sweep_batch() const = 0;
+  virtual int sweep_rake_lanes() const = 0;
+
  private:
+  // One part of a line to certify: line `line` (points line and line + 1), middle t, half
+  // width h (parameters in [0, 1] along the line).
+  struct SweepPart {
+    int line;
+    double t, h;
+  };
+  using SweepQuery = std::function<bool(const std::vector<SweepPart>&)>;
+  // The certified check of `lines` straight lines whose bodies travel sweep_.travel[l] along
+  // line l: free(parts) runs the query on the parts' middle states (states_at) under the
+  // margins inflate() has set.
+  bool certify(std::size_t lines, const SweepQuery& free);
+  const SweepRates& rates();
+  // The parts' middle states, points[line] + t (points[line + 1] - points[line]) of `dof`
+  // joints each, in sweep_.states.
+  const double* states_at(const double* points, int dof, const std::vector<SweepPart>& parts);
+  void set_ends(const double* a, const double* b, int dof);  // sweep_.ends = {a, b}
+
   Scene scene_;
   double resolution_ = 0.1;
+  double sweep_step_ = 0.04;
+  bool discrete_ = false;
+  SweepRates rates_;
+  SceneVersions rates_seen_;
+  bool rates_ready_ = false;
+  // Buffers of the certified checks, kept between queries (no allocation per motion).
+  struct SweepBuffers {
+    std::vector<BodyMargins> travel;  // per line
+    BodyMargins margins;
+    std::vector<SweepPart> level, next, batch;
+    std::vector<double> states, ends;
+    std::vector<int> rake;  // rake_order(rake_n, rake_lanes)
+    int rake_n = 0, rake_lanes = 0;
+  } sweep_;
 };
 
 }  // namespace armada

@@ -15,15 +15,12 @@ class SimdChecker final : public CollisionChecker {
   explicit SimdChecker(Scene scene);
   ~SimdChecker() override;
   const char* backend_name() const override { return "simd"; }
-  using CollisionChecker::motion_valid;
   using CollisionChecker::valid;
 
   bool valid(const double* q) override;
   bool valid_batch(const double* qs, std::size_t count) override;
-  bool motion_valid(const double* a, const double* b) override;
   bool robot_valid(int robot, const double* q) override;
   bool robot_valid_batch(int robot, const double* qs, std::size_t count) override;
-  bool robot_motion_valid(int robot, const double* a, const double* b) override;
   std::vector<char> colliding_pairs(const double* qs, std::size_t count,
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
@@ -56,6 +53,13 @@ class SimdChecker final : public CollisionChecker {
     double excess = 0;
   };
   static Cover cover_shape(const Shape& shape);
+
+ protected:
+  bool discrete_motion_valid(const double* a, const double* b) override;
+  bool discrete_robot_motion_valid(int robot, const double* a, const double* b) override;
+  void inflate(const BodyMargins* margins) override;
+  int sweep_batch() const override { return lanes(); }
+  int sweep_rake_lanes() const override { return lanes(); }
 
  private:
   std::unique_ptr<collision::SimdKernel> kernel_;
