@@ -47,6 +47,9 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       plan_server_(nh, "plan", false),
       shortcut_server_(nh, "shortcut", false),
       queue_(settings_.max_queued_goals) {
+  checker_.set_discrete(settings_.discrete);
+  checker_.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
+  checker_.set_resolution(settings_.resolution);
   plan_server_.registerGoalCallback(
       [this](PlanServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan); });
   plan_server_.registerCancelCallback(

@@ -26,6 +26,11 @@ struct ActionSettings {
   double default_time_budget = 10;
   double max_time_budget = 300;
   std::size_t max_queued_goals = 50;
+  // Motion checks (CollisionChecker): certified with this sweep step, or the paper's discrete
+  // states `resolution` apart.
+  bool discrete = false;
+  double sweep_step = 0.04;
+  double resolution = 0.1;
 };
 
 class MotionActions {

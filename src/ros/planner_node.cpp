@@ -197,6 +197,13 @@ int main(int argc, char** argv) {
   private_nh.param<std::string>("default_planner", settings.default_planner, "rrt");
   private_nh.param("default_time_budget", settings.default_time_budget, 10.0);
   private_nh.param("max_time_budget", settings.max_time_budget, 300.0);
+  private_nh.param("discrete", settings.discrete, false);
+  private_nh.param("sweep_step", settings.sweep_step, 0.04);
+  private_nh.param("resolution", settings.resolution, 0.1);
+  if (!(settings.resolution > 0 && settings.resolution <= 10)) {
+    ROS_FATAL("armada_planner: ~resolution must be in (0, 10] rad, got %g", settings.resolution);
+    return 1;
+  }
   int max_queued = 50;
   private_nh.param("max_queued_goals", max_queued, 50);
   settings.max_queued_goals = static_cast<std::size_t>(std::max(1, max_queued));
@@ -218,7 +225,8 @@ int main(int argc, char** argv) {
     }
     node = std::make_unique<armada_ros::PlannerNode>(private_nh, std::move(scene), std::move(poses),
                                                      settings);
-    ROS_INFO_STREAM(summary << "; collision kernels " << node->kernels() << "; serving "
+    ROS_INFO_STREAM(summary << "; collision kernels " << node->kernels() << "; motion checks "
+                            << (settings.discrete ? "discrete" : "certified") << "; serving "
                             << private_nh.resolveName("plan") << ", "
                             << private_nh.resolveName("shortcut") << " and the scene services");
   } catch (const std::exception& e) {

@@ -28,7 +28,9 @@ PROBLEMS = {
     'panda_two': ('ready', 'twist_left'),
     'panda_two_rod': ('ready_pose', 'left_up'),
     'panda_four': ('ready', 'front'),
-    'panda_four_bins': ('ready_pose', 'purple_yellow_1'),
+    # Outside the bins: the bin poses clear the walls by 28 um to 0.3 mm (README, "Between
+    # samples"), and certified planning into them rarely succeeds within a test's budget.
+    'panda_four_bins': ('ready_pose', 'blue'),
     'panda_single': (SINGLE_START, SINGLE_GOAL),
 }
 # Named poses in collision, and a free one to pair them with.
