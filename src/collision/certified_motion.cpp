@@ -2,6 +2,7 @@
 // once here so that every backend runs the same algorithm) or the backend's discrete ones.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "armada/collision/checker.hpp"
 #include "armada/collision/motion.hpp"
@@ -55,61 +56,115 @@ void CollisionChecker::set_ends(const double* a, const double* b, int dof) {
   sweep_.ends.insert(sweep_.ends.end(), b, b + dof);
 }
 
-bool CollisionChecker::certify(std::size_t lines, const SweepQuery& free) {
+namespace {
+
+// Level 0 of certify(): each line's parts in rake order (lane k takes the k-th of `lanes` equal
+// stretches, each pass steps every lane back by one part), line after line, a part at a time.
+struct RakeCursor {
+  std::size_t lines;
+  const std::vector<int>* parts;  // per line; 0: the line does not move
+  int lanes;
+  std::size_t line = 0;
+  int pass = 0, lane = 0;
+
+  bool next(CollisionChecker::SweepPart& out) {
+    while (line < lines) {
+      const int n = (*parts)[line];
+      if (n == 0) {  // a still line: its one state, exactly
+        out = {static_cast<int>(line++), 1.0, 0.0};
+        pass = lane = 0;
+        return true;
+      }
+      const int m = (n + lanes - 1) / lanes;
+      while (pass < m) {
+        const int s = lane * m + m - pass;
+        if (++lane == lanes) {
+          lane = 0;
+          ++pass;
+        }
+        if (s <= n) {
+          out = {static_cast<int>(line), (s - 0.5) / n, 0.5 / n};
+          return true;
+        }
+      }
+      ++line;
+      pass = lane = 0;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+template <class Free>
+bool CollisionChecker::certify(std::size_t lines, Free&& free) {
   SweepBuffers& w = sweep_;
   const std::size_t batch = static_cast<std::size_t>(std::max(1, sweep_batch()));
-  const int lanes = sweep_rake_lanes();
-  // Level 0: each line in parts no body travels further than the sweep step along, their
-  // middles in rake order, line after line. A single line gets at least a batch of parts:
-  // they cost what fewer would, and smaller parts need smaller margins.
-  w.level.clear();
+  // Parts per line: none travels further than the sweep step. A single line gets at least a
+  // batch of parts: they cost what fewer would, and smaller parts need smaller margins.
+  w.top.resize(lines);
+  w.parts.resize(lines);
   for (std::size_t l = 0; l < lines; ++l) {
-    const double top = largest(w.travel[l]);
-    if (!(top > 0)) {  // nothing moves: the one state, exactly
-      w.level.push_back({static_cast<int>(l), 1.0, 0.0});
-      continue;
+    w.top[l] = largest(w.travel[l]);
+    int n = 0;
+    if (w.top[l] > 0) {
+      n = static_cast<int>(std::clamp(std::ceil(w.top[l] / sweep_step_ - 1e-9), 1.0, 1e6));
+      if (lines == 1) n = static_cast<int>((n + batch - 1) / batch * batch);
     }
-    int n = static_cast<int>(std::clamp(std::ceil(top / sweep_step_ - 1e-9), 1.0, 1e6));
-    if (lines == 1) n = static_cast<int>((n + batch - 1) / batch * batch);
-    if (w.rake_n != n || w.rake_lanes != lanes) {
-      w.rake = rake_order(n, lanes);
-      w.rake_n = n;
-      w.rake_lanes = lanes;
-    }
-    for (const int s : w.rake) w.level.push_back({static_cast<int>(l), (s - 0.5) / n, 0.5 / n});
+    w.parts[l] = n;
   }
   bool inflated = false;
   const Deflate deflate{[&] {
     if (inflated) inflate(nullptr);
   }};
-  while (!w.level.empty()) {
+  // One batch: inflated, then (when that fails) exactly; a batch free only exactly is halved
+  // into w.next, which halves its margins, down to the finest one.
+  auto check = [&]() {
+    // One margin per body for the batch: the largest its parts need.
+    zero_margins(w.travel[0], w.margins);
+    double widest = 0;  // the batch's largest margin
+    int last_line = -1;
+    double last_h = -1;
+    for (const SweepPart& p : w.batch) {
+      if (p.line == last_line && p.h == last_h) continue;
+      last_line = p.line;
+      last_h = p.h;
+      raise_margins(w.travel[p.line], p.h, w.margins);
+      widest = std::max(widest, w.top[p.line] * p.h);
+    }
+    inflate(&w.margins);
+    inflated = true;
+    if (free(w.batch)) return true;
+    inflate(nullptr);
+    inflated = false;
+    if (!free(w.batch)) return false;  // a collision at a checked state
+    // A part that shares a batch with wider ones is halved with them.
+    if (widest < 2 * kFinestMargin) return false;
+    for (const SweepPart& p : w.batch) {
+      w.next.push_back({p.line, p.t - 0.5 * p.h, 0.5 * p.h});
+      w.next.push_back({p.line, p.t + 0.5 * p.h, 0.5 * p.h});
+    }
+    return true;
+  };
+  // Level 0 a batch at a time: most colliding motions end in their first batch.
+  w.next.clear();
+  RakeCursor cursor{lines, &w.parts, sweep_rake_lanes()};
+  for (;;) {
+    w.batch.clear();
+    SweepPart part;
+    while (w.batch.size() < batch && cursor.next(part)) w.batch.push_back(part);
+    if (w.batch.empty()) break;
+    if (!check()) return false;
+  }
+  while (!w.next.empty()) {
+    w.level.swap(w.next);
     w.next.clear();
     for (std::size_t i = 0; i < w.level.size(); i += batch) {
       const auto first = w.level.begin() + static_cast<std::ptrdiff_t>(i);
       w.batch.assign(first,
                      first + static_cast<std::ptrdiff_t>(std::min(batch, w.level.size() - i)));
-      // One margin per body for the batch: the largest its parts need.
-      zero_margins(w.travel[0], w.margins);
-      double widest = 0;  // the batch's largest margin
-      for (const SweepPart& p : w.batch) {
-        raise_margins(w.travel[p.line], p.h, w.margins);
-        widest = std::max(widest, largest(w.travel[p.line]) * p.h);
-      }
-      inflate(&w.margins);
-      inflated = true;
-      if (free(w.batch)) continue;
-      inflate(nullptr);
-      inflated = false;
-      if (!free(w.batch)) return false;  // a collision at a checked state
-      // Halving the parts halves the margins; below the finest one, give up (refuse). A part
-      // that shares a batch with wider ones is halved with them.
-      if (widest < 2 * kFinestMargin) return false;
-      for (const SweepPart& p : w.batch) {
-        w.next.push_back({p.line, p.t - 0.5 * p.h, 0.5 * p.h});
-        w.next.push_back({p.line, p.t + 0.5 * p.h, 0.5 * p.h});
-      }
+      if (!check()) return false;
     }
-    w.level.swap(w.next);
   }
   return true;
 }

@@ -61,10 +61,18 @@ class Kernel final : public collision::SimdKernel {
   bool compiled = false;
   std::vector<CompiledRobot> robots;
   // Inflation (inflate()): the margins in force, and each robot's exact shapes without them.
+  // While inflated, each robot's radii and shapes with the margins are the ones the kernels
+  // read, and its exact ones wait in `spare`; turning inflation off or on swaps them (no copy),
+  // and new margins rewrite only the parts whose margin changed (`applied`).
+  struct Tables {
+    std::vector<Vf> sphere_r, bound_r;
+    std::vector<collision::ExactShape> exact;
+  };
   BodyMargins margins;
   bool inflated = false;
+  std::vector<Tables> spare;
   std::vector<std::vector<collision::ExactShape>> exact_base;
-  std::vector<std::vector<float>> applied;  // [robot][part]: the margin its radii carry
+  std::vector<std::vector<float>> applied;  // [robot][part]: the margin the inflated radii carry
   // Checked part pairs of robots a < b, at [a * N + b].
   std::vector<collision::PartnerBits> part_pairs;
   std::vector<SphereBuffer> local, world;
@@ -98,7 +106,10 @@ class Kernel final : public collision::SimdKernel {
     if (!compiled || v.lineage != seen.lineage || v.attachments != seen.attachments ||
         v.filters != seen.filters) {
       rebuild();
-      if (inflated) apply_margins();
+      if (inflated) {
+        swap_tables();
+        apply_margins();
+      }
     } else {
       for (int r = 0; r < n(); ++r)
         if (v.bases[r] != seen.bases[r] || v.obstacles != seen.obstacles) {
@@ -155,23 +166,34 @@ class Kernel final : public collision::SimdKernel {
     frozen_ready.assign(count, 0);
     exact_base.clear();
     applied.clear();
+    spare.clear();
     for (const CompiledRobot& cr : robots) {
       exact_base.push_back(cr.exact);
       applied.emplace_back(cr.parts.size(), 0.0f);
+      spare.push_back({cr.sphere_r, cr.bound_r, cr.exact});
     }
+    swapped = false;
     compiled = true;
   }
 
-  // Radii (and attached shapes) of every part: compiled value plus its margin, or none.
+  bool swapped = false;  // the inflated tables are the ones in `robots`
+  void swap_tables() {
+    for (int r = 0; r < n(); ++r) {
+      robots[r].sphere_r.swap(spare[r].sphere_r);
+      robots[r].bound_r.swap(spare[r].bound_r);
+      robots[r].exact.swap(spare[r].exact);
+    }
+    swapped = !swapped;
+  }
+
+  // The inflated tables (in place): compiled radius and shape plus the part's margin.
   void apply_margins() {
     for (int r = 0; r < n(); ++r) {
       CompiledRobot& cr = robots[r];
       for (size_t p = 0; p < cr.parts.size(); ++p) {
         const collision::Part& part = cr.parts[p];
-        float m = 0;
-        if (inflated)
-          m = static_cast<float>(part.link >= 0 ? margins.link[r][part.link]
-                                                : margins.attachment[part.attachment]);
+        const float m = static_cast<float>(part.link >= 0 ? margins.link[r][part.link]
+                                                          : margins.attachment[part.attachment]);
         if (m == applied[r][p]) continue;
         applied[r][p] = m;
         for (int s = part.first; s < part.first + part.count; ++s) cr.sphere_r[s] = Vf(cr.sr[s] + m);
@@ -566,9 +588,14 @@ class Kernel final : public collision::SimdKernel {
 
 void Kernel::inflate(const BodyMargins* m) {
   sync();
-  if (!m && !inflated) return;
-  inflated = m != nullptr;
-  if (m) margins = *m;
+  if (!m) {
+    if (swapped) swap_tables();
+    inflated = false;
+    return;
+  }
+  if (&margins != m) margins = *m;
+  inflated = true;
+  if (!swapped) swap_tables();
   apply_margins();
 }
 

@@ -10,7 +10,6 @@
 // Scene changes go through scene(): the checker sees the version counters move and refreshes
 // only the caches that depend on what changed.
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -125,18 +124,20 @@ class CollisionChecker {
   virtual int sweep_batch() const = 0;
   virtual int sweep_rake_lanes() const = 0;
 
- private:
+ public:
   // One part of a line to certify: line `line` (points line and line + 1), middle t, half
   // width h (parameters in [0, 1] along the line).
   struct SweepPart {
-    int line;
-    double t, h;
+    int line = 0;
+    double t = 0, h = 0;
   };
-  using SweepQuery = std::function<bool(const std::vector<SweepPart>&)>;
+
+ private:
   // The certified check of `lines` straight lines whose bodies travel sweep_.travel[l] along
   // line l: free(parts) runs the query on the parts' middle states (states_at) under the
-  // margins inflate() has set.
-  bool certify(std::size_t lines, const SweepQuery& free);
+  // margins inflate() has set. Defined (and only used) in certified_motion.cpp.
+  template <class Free>
+  bool certify(std::size_t lines, Free&& free);
   const SweepRates& rates();
   // The parts' middle states, points[line] + t (points[line + 1] - points[line]) of `dof`
   // joints each, in sweep_.states.
@@ -156,8 +157,8 @@ class CollisionChecker {
     BodyMargins margins;
     std::vector<SweepPart> level, next, batch;
     std::vector<double> states, ends;
-    std::vector<int> rake;  // rake_order(rake_n, rake_lanes)
-    int rake_n = 0, rake_lanes = 0;
+    std::vector<double> top;  // per line: the largest travel
+    std::vector<int> parts;   // per line: level-0 parts (0: it does not move)
   } sweep_;
 };
 
