@@ -272,10 +272,11 @@ std::string default_roadmap_cache_dir() {
 std::string roadmap_cache_path(const CollisionChecker& checker, int robot,
                                const std::string& cache_dir) {
   const Scene& scene = checker.scene();
-  // One file per backend too: their roadmaps differ, and sharing a file would rebuild each
-  // whenever the other ran.
+  // One file per backend and motion mode too: their roadmaps differ, and sharing a file would
+  // rebuild each whenever the other ran.
   return cache_dir + "/" + sanitized(scene.name()) + "_" + std::to_string(robot) + "_" +
-         sanitized(scene.robots().at(robot).name) + "_" + checker.backend_name() + ".roadmap";
+         sanitized(scene.robots().at(robot).name) + "_" + checker.backend_name() +
+         (checker.discrete() ? "_discrete" : "") + ".roadmap";
 }
 
 bool save_roadmap(const Roadmap& rm, const std::string& path, std::string& error) {

@@ -282,6 +282,15 @@ TEST(Roadmap, CacheMissesExactlyWhenRobotAffected) {
   expect_miss_then_hit("another sample count");
   simd.set_resolution(0.05);
   expect_miss_then_hit("another resolution");
+  simd.set_sweep_step(0.02);
+  expect_miss_then_hit("another sweep step");
+  // Each motion mode keeps its own file: switching back finds the certified roadmap again.
+  const std::string certified = roadmap_cache_path(simd, 0, dir.path());
+  simd.set_discrete(true);
+  EXPECT_NE(roadmap_cache_path(simd, 0, dir.path()), certified);
+  expect_miss_then_hit("discrete motion checks");
+  simd.set_discrete(false);
+  expect_hit("back to certified motion checks");
 
   // The other backend never reuses this one's roadmap.
   FclChecker fcl{Scene(s)};

@@ -118,15 +118,15 @@ class CollisionChecker {
   // colliding_pairs) that follow, until inflate(nullptr). Robot spheres grow by the margin,
   // attached shapes by at least it; obstacles do not change.
   virtual void inflate(const BodyMargins* margins) = 0;
-  // Certified checks hand the backend this many states at a time, and visit a motion's parts
-  // in the rake order of rake_lanes() lanes (motion.hpp), so that every backend meets them in
-  // the same order.
+  // Certified checks hand the backend sweep_batch() states at a time, and visit a motion's
+  // parts in the rake order of sweep_rake_lanes() lanes (motion.hpp), so that every backend
+  // meets them in the same order.
   virtual int sweep_batch() const = 0;
   virtual int sweep_rake_lanes() const = 0;
 
  public:
   // One part of a line to certify: line `line` (points line and line + 1), middle t, half
-  // width h (parameters in [0, 1] along the line).
+  // width h (parameters in [0, 1] along the line). Public for certified_motion.cpp's helpers.
   struct SweepPart {
     int line = 0;
     double t = 0, h = 0;
