@@ -138,9 +138,11 @@ bool CollisionChecker::certify(std::size_t lines, Free&& free) {
     inflate(nullptr);
     inflated = false;
     if (!free(w.batch)) return false;  // a collision at a checked state
-    // A part that shares a batch with wider ones is halved with them.
+    // A part that shares a batch with wider ones is halved with them; a still line's one state
+    // has just passed exactly, so it is done.
     if (widest < 2 * kFinestMargin) return false;
     for (const SweepPart& p : w.batch) {
+      if (p.h == 0) continue;
       w.next.push_back({p.line, p.t - 0.5 * p.h, 0.5 * p.h});
       w.next.push_back({p.line, p.t + 0.5 * p.h, 0.5 * p.h});
     }
