@@ -9,6 +9,18 @@ ConflictDetector::ConflictDetector(CollisionChecker& checker, const Timeline& ti
     for (int b = a + 1; b < timeline.robots(); ++b) all_pairs_.push_back({a, b});
 }
 
+bool ConflictDetector::robot_free(int r, const std::vector<double>& a,
+                                  const std::vector<double>& b, const std::vector<double>& qs,
+                                  int n) {
+  const int offset = timeline_.offset(r), dof = timeline_.dof(r);
+  if (!checker_.discrete()) return checker_.robot_motion_valid(r, a.data() + offset, b.data() + offset);
+  robot_qs_.resize(static_cast<std::size_t>(n) * dof);
+  for (int k = 0; k < n; ++k)
+    std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset, dof,
+                robot_qs_.data() + static_cast<std::size_t>(k) * dof);
+  return checker_.robot_valid_batch(r, robot_qs_.data(), static_cast<std::size_t>(n));
+}
+
 void ConflictDetector::evaluate(CtNode& node) {
   int length = 0;
   for (const auto& p : node.paths) length = std::max(length, static_cast<int>(p.size()));
@@ -21,21 +33,14 @@ void ConflictDetector::evaluate(CtNode& node) {
     timeline_.composite(node.paths, t + 1, b);
     const int n = timeline_.samples(a, b);
     if (n == 0) continue;
-    Timeline::interpolate(a, b, n, qs);
-    // Solo: each moving robot's own samples against itself and the scene.
+    // The samples only for discrete checks: certified ones take the timestep's line.
+    if (checker_.discrete()) Timeline::interpolate(a, b, n, qs);
+    // Solo: each moving robot's own motion against itself and the scene.
     for (int r = 0; r < timeline_.robots(); ++r) {
       const int offset = timeline_.offset(r), dof = timeline_.dof(r);
       if (l1_distance(a.data() + offset, b.data() + offset, dof) == 0) continue;
-      robot_qs_.resize(static_cast<std::size_t>(n) * dof);
-      for (int k = 0; k < n; ++k)
-        std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset, dof,
-                    robot_qs_.data() + static_cast<std::size_t>(k) * dof);
       ++stats_.state_checks;
-      const bool free =
-          checker_.discrete()
-              ? checker_.robot_valid_batch(r, robot_qs_.data(), static_cast<std::size_t>(n))
-              : checker_.robot_motion_valid(r, a.data() + offset, b.data() + offset);
-      if (free) continue;
+      if (robot_free(r, a, b, qs, n)) continue;
       ++node.conflicts;
       if (!found) {
         found = true;

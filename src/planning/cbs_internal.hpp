@@ -126,6 +126,9 @@ class ConflictDetector {
   PlanStats& stats_;
   std::vector<RobotPair> all_pairs_;
   std::vector<double> robot_qs_;
+  // Robot r alone from a to b (composite; qs: the timestep's n samples, discrete checks only).
+  bool robot_free(int r, const std::vector<double>& a, const std::vector<double>& b,
+                  const std::vector<double>& qs, int n);
 };
 
 // The children's new constraints for node's first conflict, {robot, constraint} each: an

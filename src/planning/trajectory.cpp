@@ -70,10 +70,9 @@ bool trajectory_valid(CollisionChecker& checker, const Trajectory& trajectory) {
     if (q.size() != dof) return false;
     flat.insert(flat.end(), q.begin(), q.end());
   }
-  // Every sample first, in batches (a lane each): the cheapest way to find a bad one. Then the
-  // motions between consecutive samples, certified or at the checker's resolution.
-  return checker.valid_batch(flat.data(), points.size()) &&
-         checker.path_valid(flat.data(), points.size());
+  // The samples and the motions between them, certified or at the checker's resolution
+  // (path_valid checks the samples themselves too).
+  return checker.path_valid(flat.data(), points.size());
 }
 
 namespace {

@@ -42,25 +42,28 @@ inline std::set<std::string> with_motion_flags(std::set<std::string> s) {
   return s;
 }
 
+// The value of a number option in (lo, hi]; anything else fails the command.
+inline double number_in(const Args& args, const std::string& key, double lo, double hi) {
+  const std::string text = args.get(key);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi)
+    args.fail(key + " needs a number in (" + std::to_string(lo) + ", " + std::to_string(hi) +
+              "], got '" + text + "'");
+  return v;
+}
+inline constexpr double kMaxResolution = 10;  // rad
+
 // --discrete [--resolution R] (the paper's states R rad apart) or certified [--sweep-step M].
 inline void configure_motion(const Args& args, CollisionChecker& checker) {
-  auto number = [&](const std::string& key, double lo, double hi) {
-    const std::string text = args.get(key);
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v) || !(v > lo) || v > hi)
-      args.fail(key + " needs a number in (" + std::to_string(lo) + ", " + std::to_string(hi) +
-                "], got '" + text + "'");
-    return v;
-  };
   checker.set_discrete(args.has("--discrete"));
   if (args.has("--resolution")) {
     if (!args.has("--discrete")) args.fail("--resolution applies to --discrete motion checks");
-    checker.set_resolution(number("--resolution", 0, 10));
+    checker.set_resolution(number_in(args, "--resolution", 0, kMaxResolution));
   }
   if (args.has("--sweep-step")) {
     if (args.has("--discrete")) args.fail("--sweep-step applies to certified motion checks");
-    checker.set_sweep_step(number("--sweep-step", 0, CollisionChecker::kMaxSweepStep));
+    checker.set_sweep_step(number_in(args, "--sweep-step", 0, CollisionChecker::kMaxSweepStep));
   }
 }
 

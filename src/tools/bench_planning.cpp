@@ -139,8 +139,12 @@ int main(int argc, char** argv) {
       fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
       for (armada::CollisionChecker* c : {static_cast<armada::CollisionChecker*>(&simd),
                                           static_cast<armada::CollisionChecker*>(&fcl)}) {
-        if (args.has("--sweep-step")) c->set_sweep_step(armada::cli::seconds(args, "--sweep-step", ""));
-        if (args.has("--resolution")) c->set_resolution(armada::cli::seconds(args, "--resolution", ""));
+        if (args.has("--sweep-step"))
+          c->set_sweep_step(armada::cli::number_in(args, "--sweep-step", 0,
+                                                   armada::CollisionChecker::kMaxSweepStep));
+        if (args.has("--resolution"))
+          c->set_resolution(
+              armada::cli::number_in(args, "--resolution", 0, armada::cli::kMaxResolution));
       }
       sweep_mode = armada::cli::motion_mode(simd);
       simd.set_discrete(true);
