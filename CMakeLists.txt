@@ -42,7 +42,7 @@ catkin_package(
 # ROS-free core: one folder per layer of the pipeline.
 file(GLOB ARMADA_CORE_SOURCES CONFIGURE_DEPENDS
   src/model/*.cpp src/scene/*.cpp src/collision/*.cpp src/baseline/*.cpp
-  src/planning/*.cpp src/shortcut/*.cpp)
+  src/common/*.cpp src/planning/*.cpp src/shortcut/*.cpp src/tpg/*.cpp)
 add_library(armada_core ${ARMADA_CORE_SOURCES})
 target_include_directories(armada_core PUBLIC include)
 target_include_directories(armada_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
@@ -67,7 +67,7 @@ target_link_libraries(armada_simd_avx512 PRIVATE armada_core)
 target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
 # Command-line tools wrapped by scripts/armada.
-foreach(tool check plan shortcut bench_collision bench_planning bench_shortcut)
+foreach(tool check plan shortcut tpg bench_collision bench_planning bench_shortcut)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)
@@ -88,7 +88,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # One gtest binary per core layer: test/<layer>/*.cpp.
   file(GLOB test_support CONFIGURE_DEPENDS test/support/*.cpp)
-  foreach(layer model scene collision baseline planning shortcut)
+  foreach(layer model scene collision baseline planning shortcut tpg)
     file(GLOB layer_tests CONFIGURE_DEPENDS test/${layer}/*.cpp)
     if(layer_tests)
       catkin_add_gtest(test_${layer} ${layer_tests} ${test_support}

@@ -244,6 +244,9 @@ struct FclChecker::Impl {
     return p;
   }
   void place(int robot, const double* q);
+  // place() in two steps: the FK frames in the world, and the objects moved to them.
+  std::vector<Pose> frames_of(int robot, const double* q) const;
+  void place_frames(int robot, const std::vector<Pose>& frames);
   void check_robot(int robot, Probe& p);
   void check_pair(int a, int b, Probe& p);
   void check_composite(const double* q, Probe& p);
@@ -436,10 +439,18 @@ void FclChecker::Impl::apply_margins() {
 }
 
 void FclChecker::Impl::place(int robot, const double* q) {
+  place_frames(robot, frames_of(robot, q));
+}
+
+std::vector<Pose> FclChecker::Impl::frames_of(int robot, const double* q) const {
   const SceneRobot& sr = scene.robots()[robot];
-  RobotBodies& rb = *robots[robot];
   std::vector<Pose> frames = sr.model->frame_poses(q);
   for (Pose& f : frames) f = sr.base * f;
+  return frames;
+}
+
+void FclChecker::Impl::place_frames(int robot, const std::vector<Pose>& frames) {
+  RobotBodies& rb = *robots[robot];
   for (SphereBody& s : rb.spheres) {
     s.object->setTranslation(frames[s.frame] * s.centre);
     s.object->computeAABB();
@@ -588,6 +599,27 @@ bool FclChecker::robot_valid_against(int robot, const double* qs, std::size_t co
     if (p.hit) return false;
   }
   return true;
+}
+
+bool FclChecker::groups_collide(int a, const double* qa, std::size_t na, int b,
+                                const double* qb, std::size_t nb) {
+  const int n = scene().robot_count();
+  if (a == b || a < 0 || b < 0 || a >= n || b >= n || na == 0 || nb == 0) return false;
+  impl_->sync();
+  if (!scene().robot_pair_enabled(a, b)) return false;
+  const int da = scene().robots()[a].model->dof(), db = scene().robots()[b].model->dof();
+  std::vector<std::vector<Pose>> frames_b(nb);
+  for (std::size_t y = 0; y < nb; ++y) frames_b[y] = impl_->frames_of(b, qb + y * db);
+  for (std::size_t x = 0; x < na; ++x) {
+    impl_->place(a, qa + x * da);
+    for (std::size_t y = 0; y < nb; ++y) {
+      impl_->place_frames(b, frames_b[y]);
+      Probe p = impl_->probe();
+      impl_->check_pair(a, b, p);
+      if (p.hit) return true;
+    }
+  }
+  return false;
 }
 
 std::vector<Contact> FclChecker::contacts(const double* q, bool all) {

@@ -52,6 +52,8 @@ class Kernel final : public collision::SimdKernel {
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
                            bool with_self_and_env) override;
+  bool groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                      std::size_t nb) override;
   std::vector<Contact> contacts(const double* q, bool all) override;
   std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q) override;
 
@@ -94,6 +96,8 @@ class Kernel final : public collision::SimdKernel {
   std::vector<double> frozen_q;
   std::vector<char> frozen_ready;
   std::vector<SphereBuffer> frozen_world;
+  // groups_collide: one robot's batch complete in lanes, and one of its lanes broadcast.
+  SphereBuffer group_lanes, group_one;
 
   int n() const { return static_cast<int>(robots.size()); }
 
@@ -568,6 +572,34 @@ class Kernel final : public collision::SimdKernel {
     return true;
   }
 
+  // Lane `lane` of a complete buffer (complete_world) in every lane of `out`.
+  static void broadcast_lane(const SphereBuffer& in, int lane, SphereBuffer& out) {
+    alignas(64) float t[kLanes];
+    const auto pick = [&](const Vf& v) {
+      v.store(t);
+      return Vf(t[lane]);
+    };
+    out.x.resize(in.x.size());
+    out.y.resize(in.y.size());
+    out.z.resize(in.z.size());
+    for (size_t i = 0; i < in.x.size(); ++i) {
+      out.x[i] = pick(in.x[i]);
+      out.y[i] = pick(in.y[i]);
+      out.z[i] = pick(in.z[i]);
+    }
+    out.shapes.resize(in.shapes.size());
+    for (size_t e = 0; e < in.shapes.size(); ++e)
+      for (int k = 0; k < 3; ++k) {
+        out.shapes[e].c[k] = pick(in.shapes[e].c[k]);
+        for (int m = 0; m < 3; ++m) out.shapes[e].axes[k][m] = pick(in.shapes[e].axes[k][m]);
+      }
+    for (int k = 0; k < 3; ++k) {
+      out.box.lo[k] = pick(in.box.lo[k]);
+      out.box.hi[k] = pick(in.box.hi[k]);
+    }
+    out.ready.assign(in.ready.size(), 1);
+  }
+
   void freeze_others(int robot, const double* others) {
     if (frozen_q.size() != static_cast<size_t>(scene.dof())) frozen_q.assign(scene.dof(), 0.0);
     for (int r = 0; r < n(); ++r) {
@@ -690,6 +722,38 @@ bool Kernel::robot_valid_against(int robot, const double* qs, std::size_t count,
     }
   }
   return true;
+}
+
+bool Kernel::groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                            std::size_t nb) {
+  sync();
+  if (a == b || a < 0 || b < 0 || a >= n() || b >= n() || na == 0 || nb == 0 ||
+      !scene.robot_pair_enabled(a, b))
+    return false;
+  if (nb > na) {
+    std::swap(a, b);
+    std::swap(qa, qb);
+    std::swap(na, nb);
+  }
+  const int da = robots[a].dof, db = robots[b].dof;
+  group_lanes.resize(world[b].x.size(), world[b].shapes.size(), world[b].ready.size());
+  for (size_t j = 0; j < nb; j += kLanes) {
+    const size_t count_b = std::min<size_t>(kLanes, nb - j);
+    load_robot(b, qb + j * db, count_b);
+    fk(b);
+    complete_world(b, group_lanes);
+    for (size_t i = 0; i < na; i += kLanes) {
+      load_robot(a, qa + i * da, std::min<size_t>(kLanes, na - i));
+      fk(a);
+      collision::bounds_to_world(robots[a], local[a], world[a]);
+      for (size_t l = 0; l < count_b; ++l) {
+        broadcast_lane(group_lanes, static_cast<int>(l), group_one);
+        // Spare lanes repeat a's last state: a hit there is a hit of that state.
+        if (pair_hit(a, world[a], b, group_one, false, kAllLanes, nullptr)) return true;
+      }
+    }
+  }
+  return false;
 }
 
 std::vector<Contact> Kernel::contacts(const double* q, bool all) {

@@ -119,6 +119,10 @@ bool SimdChecker::robot_valid_against(int robot, const double* qs, std::size_t c
                                       const double* others, bool with_self_and_env) {
   return kernel_->robot_valid_against(robot, qs, count, others, with_self_and_env);
 }
+bool SimdChecker::groups_collide(int a, const double* qa, std::size_t na, int b,
+                                 const double* qb, std::size_t nb) {
+  return kernel_->groups_collide(a, qa, na, b, qb, nb);
+}
 std::vector<Contact> SimdChecker::contacts(const double* q, bool all) {
   return kernel_->contacts(q, all);
 }

@@ -29,6 +29,8 @@ class SimdKernel {
                                             const std::vector<RobotPair>& pairs) = 0;
   virtual bool robot_valid_against(int robot, const double* qs, std::size_t count,
                                    const double* others, bool with_self_and_env) = 0;
+  virtual bool groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                              std::size_t nb) = 0;
   virtual std::vector<Contact> contacts(const double* q, bool all) = 0;
   virtual std::vector<Eigen::Vector4d> robot_spheres(int robot, const double* q) = 0;
 };

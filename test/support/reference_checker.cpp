@@ -692,6 +692,22 @@ bool ReferenceChecker::robot_valid_against(int robot, const double* qs, std::siz
   return true;
 }
 
+bool ReferenceChecker::groups_collide(int a, const double* qa, std::size_t na, int b,
+                                      const double* qb, std::size_t nb) {
+  const int n = scene().robot_count();
+  if (a == b || a < 0 || b < 0 || a >= n || b >= n || !scene().robot_pair_enabled(a, b))
+    return false;
+  const int da = scene().robots()[a].model->dof(), db = scene().robots()[b].model->dof();
+  std::vector<const double*> rq(n, nullptr);
+  for (std::size_t x = 0; x < na; ++x)
+    for (std::size_t y = 0; y < nb; ++y) {
+      rq[a] = qa + x * da;
+      rq[b] = qb + y * db;
+      if (impl_->evaluate(rq, {}, {{a, b}}, Mode::kFirst, nullptr) <= 0) return true;
+    }
+  return false;
+}
+
 std::vector<Contact> ReferenceChecker::contacts(const double* q, bool all) {
   std::vector<ContactDistance> found;
   impl_->full(q, all ? Mode::kAll : Mode::kFirst, &found);

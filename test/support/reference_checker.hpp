@@ -45,6 +45,8 @@ class ReferenceChecker final : public CollisionChecker {
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
                            bool with_self_and_env) override;
+  bool groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                      std::size_t nb) override;
   std::vector<Contact> contacts(const double* q, bool all) override;
   using CollisionChecker::valid;
 

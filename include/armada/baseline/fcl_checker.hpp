@@ -24,6 +24,10 @@ class FclChecker final : public CollisionChecker {
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
                            bool with_self_and_env) override;
+  // Each state's FK once; every pair then places both robots' objects from those frames and
+  // runs the broadphase pair test.
+  bool groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                      std::size_t nb) override;
   std::vector<Contact> contacts(const double* q, bool all) override;
 
   // Smallest signed distance over every pair valid() checks, with the same filters:

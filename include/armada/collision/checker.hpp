@@ -96,6 +96,23 @@ class CollisionChecker {
   virtual bool robot_valid_against(int robot, const double* qs, std::size_t count,
                                    const double* others, bool with_self_and_env) = 0;
 
+  // (e) Two robots' groups of configurations, every one of robot a's qa[0..na) against every
+  // one of robot b's qb[0..nb) (each holds only its robot's joints): true when some pair
+  // collides, robot-robot only (attachments included), stopping at the first. False for a
+  // disabled pair or a == b. The temporal plan graph's grouped checks (tpg/) rest on it.
+  virtual bool groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                              std::size_t nb) = 0;
+  // Whether any state on robot a's stretch may collide with any state on robot b's stretch,
+  // robot-robot only. A stretch is a polyline of its robot's configurations: the straight
+  // lines between consecutive ones (a single configuration: that state).
+  // Certified: every pair of states on the two polylines is covered (parts of both inflated by
+  // half their travel, failing pairs of parts checked exactly and halved); a pair that comes
+  // closer than kFinestMargin to contact counts as colliding, as does a search that would need
+  // more than kMaxStretchPairs pairs of parts at once. Discrete: the configurations only.
+  static constexpr std::size_t kMaxStretchPairs = 1u << 16;
+  bool stretches_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                         std::size_t nb);
+
   // What collides in one composite configuration: the first contact found, or all of them.
   virtual std::vector<Contact> contacts(const double* q, bool all) = 0;
 
@@ -143,6 +160,9 @@ class CollisionChecker {
   // joints each, in sweep_.states.
   const double* states_at(const double* points, int dof, const std::vector<SweepPart>& parts);
   void set_ends(const double* a, const double* b, int dof);  // sweep_.ends = {a, b}
+  // stretches_collide's certified search (certified_stretches.cpp).
+  bool certified_stretches_collide(int a, const double* qa, std::size_t na, int b,
+                                   const double* qb, std::size_t nb);
 
   Scene scene_;
   double resolution_ = 0.1;

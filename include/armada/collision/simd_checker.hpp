@@ -25,6 +25,10 @@ class SimdChecker final : public CollisionChecker {
                                     const std::vector<RobotPair>& pairs) override;
   bool robot_valid_against(int robot, const double* qs, std::size_t count, const double* others,
                            bool with_self_and_env) override;
+  // The larger group in lanes, the other's states one at a time broadcast across them: the FK
+  // of each state is computed once.
+  bool groups_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
+                      std::size_t nb) override;
   std::vector<Contact> contacts(const double* q, bool all) override;
 
   // The kernels' instruction set, chosen once per process: "avx512" (16 lanes) where the CPU

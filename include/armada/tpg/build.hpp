@@ -1,0 +1,73 @@
+#pragma once
+// Building the temporal plan graph (graph.hpp) of a synchronized trajectory.
+//
+// Every pair of phases of different robots whose segments may collide (the checker's
+// stretches_collide, certified unless the checker is discrete) is ordered by an edge. Two ways
+// to find those pairs:
+// - pointwise (APEX-MR): one check per pair of phases;
+// - transit (the paper): k consecutive phases of a robot form a transit node, and one grouped
+//   check per pair of transit nodes of different robots says whether any state of one may touch
+//   any state of the other. A colliding pair of transit nodes with at least one transit node
+//   between them in time is ordered whole, from the earlier to the later (the plan's timing
+//   satisfies that order with k steps to spare). Transit nodes at the same or adjacent times (or
+//   where the earlier one holds its robot's last phase, which never ends) are refined to their
+//   phases: ordering them whole would make one arm wait out the other's k steps, orders of
+//   adjacent pairs in both directions would close cycles, and skipping them (as the reference
+//   does for pairs at the same time) would break the invariant.
+// Orders follow the plan's timing; pairs at the same step go lower robot first. An order that
+// would close a cycle is flipped; a pair that can be ordered neither way is refused.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "armada/collision/checker.hpp"
+#include "armada/planning/trajectory.hpp"
+#include "armada/tpg/graph.hpp"
+
+namespace armada {
+
+enum class TpgMethod { kTransit, kPointwise };
+const char* tpg_method_name(TpgMethod m);  // "transit", "pointwise"
+bool parse_tpg_method(const std::string& name, TpgMethod& out);
+
+struct TpgBuildOptions {
+  TpgMethod method = TpgMethod::kTransit;
+  int group = 8;  // phases per transit node (the tools default to the SIMD lane count)
+};
+
+struct TpgBuildStats {
+  std::vector<int> nodes;  // per robot
+  std::size_t edges_before = 0, edges_after = 0;  // type-2, before and after the reduction
+  std::uint64_t checks = 0;        // stretches_collide queries
+  std::uint64_t colliding = 0;     // of them, how many collided
+  std::uint64_t refined = 0;       // transit node pairs refined to phases
+  std::uint64_t flipped = 0;       // orders flipped against the plan's timing (cycles)
+  double build_seconds = 0;        // wall time of the whole build
+  double trajectory_makespan = 0;  // seconds
+  double makespan = 0;             // the graph's earliest schedule
+  int threads = 1;
+};
+
+enum class TpgBuildStatus { kSuccess, kInvalidTrajectory, kCollision, kTargetConflict,
+                            kStartConflict, kUnorderable };
+const char* tpg_build_status_name(TpgBuildStatus s);
+
+struct TpgBuildOutcome {
+  TpgBuildStatus status = TpgBuildStatus::kInvalidTrajectory;
+  std::string message;
+  TemporalPlanGraph graph;
+  TpgBuildStats stats;
+};
+
+// Builds the graph of `trajectory` (composite samples on its dt grid; every checker holds the
+// same scene, one thread per checker). The trajectory is refused, with a message naming the
+// cause, when a sample has the wrong size, it collides (samples or motions between them), or two
+// arms end in collision with each other's final poses (no order of execution is safe).
+TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
+                          const Trajectory& trajectory, const TpgBuildOptions& options);
+
+// The nodes of each robot: its samples up to its last moving one.
+std::vector<std::vector<std::vector<double>>> tpg_nodes(const Scene& scene,
+                                                        const Trajectory& trajectory);
+
+}  // namespace armada

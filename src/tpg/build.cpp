@@ -1,0 +1,249 @@
+// build_tpg: find the colliding pairs of phases (pointwise or grouped in transit nodes, over
+// threads), then order them (tpg_order.cpp) and reduce the graph.
+#include "armada/tpg/build.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+#include <thread>
+
+#include "tpg_internal.hpp"
+
+namespace armada {
+
+const char* tpg_method_name(TpgMethod m) {
+  return m == TpgMethod::kTransit ? "transit" : "pointwise";
+}
+
+bool parse_tpg_method(const std::string& name, TpgMethod& out) {
+  if (name == "transit") out = TpgMethod::kTransit;
+  else if (name == "pointwise") out = TpgMethod::kPointwise;
+  else return false;
+  return true;
+}
+
+const char* tpg_build_status_name(TpgBuildStatus s) {
+  switch (s) {
+    case TpgBuildStatus::kSuccess: return "success";
+    case TpgBuildStatus::kInvalidTrajectory: return "invalid_trajectory";
+    case TpgBuildStatus::kCollision: return "collision";
+    case TpgBuildStatus::kTargetConflict: return "target_conflict";
+    case TpgBuildStatus::kStartConflict: return "start_conflict";
+    case TpgBuildStatus::kUnorderable: return "unorderable";
+  }
+  return "unknown";
+}
+
+std::vector<std::vector<std::vector<double>>> tpg_nodes(const Scene& scene,
+                                                        const Trajectory& trajectory) {
+  std::vector<std::vector<std::vector<double>>> out(scene.robot_count());
+  for (int r = 0; r < scene.robot_count(); ++r) {
+    const int offset = scene.robots()[r].offset, dof = scene.robots()[r].model->dof();
+    const auto joints = [&](std::size_t k) {
+      const auto& p = trajectory.points[k];
+      return std::vector<double>(p.begin() + offset, p.begin() + offset + dof);
+    };
+    std::size_t last = 0;
+    for (std::size_t k = 1; k < trajectory.points.size(); ++k)
+      if (joints(k) != joints(k - 1)) last = k;
+    for (std::size_t k = 0; k <= last && k < trajectory.points.size(); ++k)
+      out[r].push_back(joints(k));
+  }
+  return out;
+}
+
+namespace tpg {
+
+Polylines::Polylines(const TemporalPlanGraph& g) {
+  for (const auto& robot : g.nodes) {
+    flat.emplace_back();
+    dof.push_back(robot.empty() ? 0 : static_cast<int>(robot[0].size()));
+    count.push_back(static_cast<int>(robot.size()));
+    for (const auto& q : robot) flat.back().insert(flat.back().end(), q.begin(), q.end());
+  }
+}
+
+bool phases_collide(CollisionChecker& checker, const Polylines& p, int i, int a0, int a1, int j,
+                    int b0, int b1) {
+  const int ea = std::min(a1 + 1, p.count[i] - 1), eb = std::min(b1 + 1, p.count[j] - 1);
+  return checker.stretches_collide(i, p.at(i, a0), static_cast<std::size_t>(ea - a0 + 1), j,
+                                   p.at(j, b0), static_cast<std::size_t>(eb - b0 + 1));
+}
+
+}  // namespace tpg
+
+namespace {
+
+using tpg::UnitPair;
+
+// One unit of work: robot pair (i, j), one of i's phases (pointwise) or transit nodes.
+struct Task {
+  int i = 0, j = 0, row = 0;
+};
+
+struct TaskResult {
+  std::vector<UnitPair> pairs;
+  std::uint64_t checks = 0, colliding = 0, refined = 0;
+};
+
+void run_task(CollisionChecker& checker, const tpg::Polylines& p, const TpgBuildOptions& o,
+              const Task& t, TaskResult& out) {
+  const int ni = p.count[t.i], nj = p.count[t.j];
+  const auto check = [&](int a0, int a1, int b0, int b1) {
+    ++out.checks;
+    const bool hit = tpg::phases_collide(checker, p, t.i, a0, a1, t.j, b0, b1);
+    out.colliding += hit;
+    return hit;
+  };
+  if (o.method == TpgMethod::kPointwise) {
+    for (int b = 0; b < nj; ++b)
+      if (check(t.row, t.row, b, b)) out.pairs.push_back({t.i, t.row, t.row, t.j, b, b});
+    return;
+  }
+  const int k = o.group;
+  const int g = t.row, a0 = g * k, a1 = std::min(a0 + k, ni) - 1;
+  for (int h = 0; h * k < nj; ++h) {
+    const int b0 = h * k, b1 = std::min(b0 + k, nj) - 1;
+    if (!check(a0, a1, b0, b1)) continue;
+    // Ordered whole only when a transit node lies between them: the plan's own timing then
+    // satisfies the order with k steps to spare, so it delays nobody in the plan and cannot
+    // close a cycle with another. Nearer pairs are refined to their phases.
+    const bool whole = (g + 1 < h && a1 + 1 < ni) || (h + 1 < g && b1 + 1 < nj);
+    if (whole) {
+      out.pairs.push_back({t.i, a0, a1, t.j, b0, b1});
+      continue;
+    }
+    ++out.refined;
+    for (int a = a0; a <= a1; ++a)
+      for (int b = b0; b <= b1; ++b)
+        if (check(a, a, b, b)) out.pairs.push_back({t.i, a, a, t.j, b, b});
+  }
+}
+
+// Where the trajectory first collides, for the refusal message.
+std::string first_collision(CollisionChecker& checker, const Trajectory& t) {
+  std::ostringstream s;
+  for (std::size_t k = 0; k < t.points.size(); ++k)
+    if (!checker.valid(t.points[k])) {
+      s << "sample " << k << " (t = " << k * t.dt << " s) is in collision";
+      const auto c = checker.contacts(t.points[k].data(), false);
+      if (!c.empty()) s << ": " << c[0].first << " - " << c[0].second;
+      return s.str();
+    }
+  for (std::size_t k = 0; k + 1 < t.points.size(); ++k)
+    if (!checker.motion_valid(t.points[k], t.points[k + 1])) {
+      s << "the motion from sample " << k << " to " << k + 1 << " (t = " << k * t.dt
+        << " s) is not collision-free";
+      return s.str();
+    }
+  return "it is not collision-free";
+}
+
+}  // namespace
+
+TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
+                          const Trajectory& trajectory, const TpgBuildOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  TpgBuildOutcome out;
+  const auto refuse = [&](TpgBuildStatus s, const std::string& m) {
+    out.status = s;
+    out.message = m;
+    return out;
+  };
+  if (checkers.empty() || !checkers[0]) return refuse(TpgBuildStatus::kInvalidTrajectory, "no checker");
+  CollisionChecker& checker = *checkers[0];
+  const Scene& scene = checker.scene();
+  if (options.group < 1 || options.group > 4096)
+    return refuse(TpgBuildStatus::kInvalidTrajectory,
+                  "group size must be in [1, 4096], got " + std::to_string(options.group));
+  if (trajectory.points.empty())
+    return refuse(TpgBuildStatus::kInvalidTrajectory, "the trajectory has no samples");
+  if (!(trajectory.dt > 0 && std::isfinite(trajectory.dt)))
+    return refuse(TpgBuildStatus::kInvalidTrajectory, "dt must be a positive number");
+  for (std::size_t k = 0; k < trajectory.points.size(); ++k) {
+    const auto& q = trajectory.points[k];
+    if (static_cast<int>(q.size()) != scene.dof())
+      return refuse(TpgBuildStatus::kInvalidTrajectory,
+                    "sample " + std::to_string(k) + " has " + std::to_string(q.size()) +
+                        " values, the scene has " + std::to_string(scene.dof()) + " joints");
+    for (double v : q)
+      if (!std::isfinite(v))
+        return refuse(TpgBuildStatus::kInvalidTrajectory,
+                      "sample " + std::to_string(k) + " is not finite");
+  }
+  out.graph.dt = trajectory.dt;
+  out.graph.nodes = tpg_nodes(scene, trajectory);
+  const tpg::Polylines lines(out.graph);
+  const int robots = scene.robot_count();
+  // Arms that end touching each other: whichever arrives second meets the other there.
+  for (int i = 0; i < robots; ++i)
+    for (int j = i + 1; j < robots; ++j)
+      if (checker.groups_collide(i, lines.at(i, lines.count[i] - 1), 1, j,
+                                 lines.at(j, lines.count[j] - 1), 1))
+        return refuse(TpgBuildStatus::kTargetConflict,
+                      "target conflict: " + scene.robots()[i].name + " and " +
+                          scene.robots()[j].name +
+                          " collide at their final poses; no order of execution is safe");
+  if (!trajectory_valid(checker, trajectory))
+    return refuse(TpgBuildStatus::kCollision,
+                  "the trajectory collides: " + first_collision(checker, trajectory));
+
+  std::vector<Task> tasks;
+  const int k = options.group;
+  for (int i = 0; i < robots; ++i)
+    for (int j = i + 1; j < robots; ++j) {
+      const int rows = options.method == TpgMethod::kPointwise ? lines.count[i]
+                                                               : (lines.count[i] + k - 1) / k;
+      for (int row = 0; row < rows; ++row) tasks.push_back({i, j, row});
+    }
+  std::vector<TaskResult> results(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  const auto worker = [&](CollisionChecker* c) {
+    try {
+      for (std::size_t t; !failed && (t = next++) < tasks.size();)
+        run_task(*c, lines, options, tasks[t], results[t]);
+    } catch (...) {
+      if (!failed.exchange(true)) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < checkers.size(); ++w) pool.emplace_back(worker, checkers[w]);
+  worker(&checker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  std::vector<UnitPair> pairs;
+  for (const TaskResult& r : results) {
+    pairs.insert(pairs.end(), r.pairs.begin(), r.pairs.end());
+    out.stats.checks += r.checks;
+    out.stats.colliding += r.colliding;
+    out.stats.refined += r.refined;
+  }
+  std::vector<std::string> names;
+  for (const SceneRobot& r : scene.robots()) names.push_back(r.name);
+  const tpg::OrderResult order = tpg::order_pairs(out.graph, pairs, names);
+  if (!order.message.empty())
+    return refuse(order.start_conflict ? TpgBuildStatus::kStartConflict
+                                       : TpgBuildStatus::kUnorderable,
+                  order.message);
+  out.stats.flipped = order.flipped;
+  out.stats.edges_before = out.graph.edges.size();
+  reduce_transitively(out.graph);
+  out.stats.edges_after = out.graph.edges.size();
+  for (const auto& r : out.graph.nodes) out.stats.nodes.push_back(static_cast<int>(r.size()));
+  out.stats.trajectory_makespan = trajectory.makespan();
+  out.stats.makespan = tpg_makespan(out.graph);
+  out.stats.threads = static_cast<int>(checkers.size());
+  out.stats.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  out.status = TpgBuildStatus::kSuccess;
+  out.message = "built";
+  return out;
+}
+
+}  // namespace armada

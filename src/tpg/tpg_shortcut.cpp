@@ -1,0 +1,111 @@
+#include "armada/tpg/tpg_shortcut.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "tpg_internal.hpp"
+
+namespace armada {
+namespace {
+
+// Robot i's nodes ni..nj replaced by `steps` equal steps of the straight line between them;
+// edges into and out of the removed inner nodes moved to the stretch's end.
+TemporalPlanGraph splice(const TemporalPlanGraph& g, int i, int ni, int nj, int steps) {
+  TemporalPlanGraph out;
+  out.dt = g.dt;
+  out.nodes = g.nodes;
+  const auto& old = g.nodes[i];
+  std::vector<std::vector<double>> robot(old.begin(), old.begin() + ni + 1);
+  for (int s = 1; s < steps; ++s) {
+    std::vector<double> q(old[ni].size());
+    const double t = static_cast<double>(s) / steps;
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] = old[ni][j] + t * (old[nj][j] - old[ni][j]);
+    robot.push_back(std::move(q));
+  }
+  robot.insert(robot.end(), old.begin() + nj, old.end());
+  out.nodes[i] = std::move(robot);
+  const int end = ni + steps, shift = nj - end;
+  const auto renumber = [&](int node) { return node <= ni ? node : node >= nj ? node - shift : end; };
+  for (TpgEdge e : g.edges) {
+    if (e.from_robot == i) e.from_node = renumber(e.from_node);
+    if (e.to_robot == i) e.to_node = renumber(e.to_node);
+    out.edges.push_back(e);
+  }
+  return out;
+}
+
+double l1(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) d += std::abs(b[j] - a[j]);
+  return d;
+}
+
+}  // namespace
+
+TpgShortcutStats shortcut_tpg(CollisionChecker& checker, TemporalPlanGraph& graph,
+                              const TpgShortcutOptions& options, const std::atomic<bool>* stop) {
+  const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  TpgShortcutStats stats;
+  double makespan = tpg_makespan(graph);
+  stats.makespan_before = makespan;
+  std::mt19937_64 rng(options.seed);
+  const double step_length = options.max_velocity * graph.dt;
+  std::vector<double> line;
+  while (!(stop && *stop) && elapsed() < options.time_budget &&
+         (options.max_attempts == 0 || stats.attempts < options.max_attempts)) {
+    std::vector<int> movable;
+    for (int r = 0; r < graph.robot_count(); ++r)
+      if (graph.node_count(r) >= 3) movable.push_back(r);
+    if (movable.empty() || !(step_length > 0)) break;
+    ++stats.attempts;
+    const int i = movable[std::uniform_int_distribution<std::size_t>(0, movable.size() - 1)(rng)];
+    const int n = graph.node_count(i);
+    int ni = std::uniform_int_distribution<int>(0, n - 1)(rng);
+    int nj = std::uniform_int_distribution<int>(0, n - 1)(rng);
+    if (ni > nj) std::swap(ni, nj);
+    if (nj - ni < 2) continue;
+    const auto& qa = graph.nodes[i][ni];
+    const auto& qb = graph.nodes[i][nj];
+    const int steps = std::max(1, static_cast<int>(std::ceil(l1(qa, qb) / step_length - 1e-9)));
+    if (steps >= nj - ni) continue;
+    ++stats.checks;
+    if (!checker.robot_motion_valid(i, qa.data(), qb.data())) continue;
+    TemporalPlanGraph candidate = splice(graph, i, ni, nj, steps);
+    if (!tpg_acyclic(candidate)) continue;
+    const TpgReach reach(candidate);
+    const int end = ni + steps;
+    line.assign(qa.begin(), qa.end());
+    line.insert(line.end(), qb.begin(), qb.end());
+    const tpg::Polylines others(candidate);
+    bool free = true;
+    for (int k = 0; k < candidate.robot_count() && free; ++k) {
+      if (k == i) continue;
+      const int nk = candidate.node_count(k);
+      // Phases of k that end before the stretch starts, and those that start after it ends.
+      int lo = 0;
+      while (lo + 1 < nk && reach.reaches(k, lo + 1, i, ni)) ++lo;
+      const int hi = reach.first(i, end, k);
+      if (lo >= hi) continue;
+      const int last = std::min(hi, nk - 1);
+      ++stats.checks;
+      free = !checker.stretches_collide(i, line.data(), 2, k, others.at(k, lo),
+                                        static_cast<std::size_t>(last - lo + 1));
+    }
+    if (!free) continue;
+    const double m = tpg_makespan(candidate);
+    if (m > makespan + 1e-9) continue;
+    reduce_transitively(candidate);
+    graph = std::move(candidate);
+    makespan = m;
+    ++stats.accepted;
+  }
+  stats.makespan_after = makespan;
+  stats.seconds = elapsed();
+  return stats;
+}
+
+}  // namespace armada
