@@ -67,7 +67,7 @@ target_link_libraries(armada_simd_avx512 PRIVATE armada_core)
 target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
 # Command-line tools wrapped by scripts/armada.
-foreach(tool check plan shortcut tpg bench_collision bench_planning bench_shortcut)
+foreach(tool check plan shortcut tpg bench_collision bench_planning bench_shortcut bench_tpg)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)

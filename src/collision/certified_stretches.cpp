@@ -43,9 +43,12 @@ void state_at(const Stretch& s, const Part& p, double* out) {
   for (int j = 0; j < s.dof; ++j) out[j] = p.t >= 1 ? y[j] : x[j] + p.t * (y[j] - x[j]);
 }
 
-std::vector<Part> level_zero(const Stretch& s, double step) {
-  if (s.n == 1) return {Part{0, 0, 0}};
-  std::vector<Part> parts;
+void level_zero(const Stretch& s, double step, std::vector<Part>& parts) {
+  parts.clear();
+  if (s.n == 1) {
+    parts.push_back({0, 0, 0});
+    return;
+  }
   for (std::size_t l = 0; l + 1 < s.n; ++l) {
     const double top = largest(s.travel[l]);
     if (top <= 0) {  // a still line: its one state
@@ -55,11 +58,15 @@ std::vector<Part> level_zero(const Stretch& s, double step) {
     const int m = static_cast<int>(std::clamp(std::ceil(top / step - 1e-9), 1.0, 1e6));
     for (int k = 0; k < m; ++k) parts.push_back({static_cast<int>(l), (k + 0.5) / m, 0.5 / m});
   }
-  return parts;
 }
 
 void raise_for(const Stretch& s, const Part& p, BodyMargins& out) {
   if (s.n > 1 && p.h > 0) raise_margins(s.travel[p.line], p.h, out);
+}
+
+// How far the part's furthest-travelling body strays from its middle state.
+double reach_of(const Stretch& s, const Part& p) {
+  return s.n > 1 && p.h > 0 ? largest(s.travel[p.line]) * p.h : 0.0;
 }
 
 void halves(const Part& p, std::vector<Part>& out) {
@@ -97,7 +104,7 @@ bool CollisionChecker::stretches_collide(int a, const double* qa, std::size_t na
 bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std::size_t na,
                                                    int b, const double* qb, std::size_t nb) {
   const SweepRates& r = rates();
-  Stretch s[2];
+  thread_local Stretch s[2];
   const int robot[2] = {a, b};
   const double* q[2] = {qa, qb};
   const std::size_t n[2] = {na, nb};
@@ -112,21 +119,20 @@ bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std:
       sweep_travel(scene_, r, q[k] + l * s[k].dof, q[k] + (l + 1) * s[k].dof, robot[k],
                    s[k].travel[l]);
   }
-  BodyMargins margins;
-  {
-    BodyMargins shape;
-    sweep_travel(scene_, r, qa, qa, a, shape);
-    zero_margins(shape, margins);
-  }
-  const BodyMargins zero = margins;
+  thread_local BodyMargins margins, zero;
+  sweep_travel(scene_, r, qa, qa, a, zero);  // shaped for the scene, all zero
+  margins = zero;
   Deflate<std::function<void()>> deflate{[this] { inflate(nullptr); }};
 
   // Level 0, every part of one against every part of the other in one grouped query: most
   // pairs of stretches are far apart and end here.
-  const std::vector<Part> parts_a = level_zero(s[0], sweep_step_);
-  const std::vector<Part> parts_b = level_zero(s[1], sweep_step_);
+  thread_local std::vector<Part> parts_a, parts_b;
+  level_zero(s[0], sweep_step_, parts_a);
+  level_zero(s[1], sweep_step_, parts_b);
   {
-    std::vector<double> sa(parts_a.size() * s[0].dof), sb(parts_b.size() * s[1].dof);
+    thread_local std::vector<double> sa, sb;
+    sa.resize(parts_a.size() * s[0].dof);
+    sb.resize(parts_b.size() * s[1].dof);
     for (std::size_t i = 0; i < parts_a.size(); ++i) {
       state_at(s[0], parts_a[i], &sa[i * s[0].dof]);
       raise_for(s[0], parts_a[i], margins);
@@ -145,16 +151,18 @@ bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std:
   // The vertices exactly: stretches that do collide mostly collide there.
   if (groups_collide(a, qa, na, b, qb, nb)) return true;
 
-  // Pairs of parts: those that fail inflated and pass exactly are halved on both sides.
-  std::vector<PartPair> pairs;
-  pairs.reserve(parts_a.size() * parts_b.size());
+  // Pairs of parts: those that fail inflated and pass exactly are halved, the side that
+  // travels further first.
+  thread_local std::vector<PartPair> pairs;
+  pairs.clear();
   for (const Part& pa : parts_a)
     for (const Part& pb : parts_b) pairs.push_back({pa, pb});
   const std::vector<RobotPair> which = {{a, b}};
   const int dof = scene_.dof();
-  std::vector<double> states;
-  std::vector<PartPair> failing, next;
-  std::vector<Part> ha, hb;
+  // Kept between calls (one checker per thread): the search runs thousands of times per graph.
+  thread_local std::vector<double> states, exact;
+  thread_local std::vector<PartPair> failing, next;
+  thread_local std::vector<Part> half;
   while (!pairs.empty()) {
     if (pairs.size() > kMaxStretchPairs) return true;
     margins = zero;
@@ -175,7 +183,7 @@ bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std:
     inflate(nullptr);
     deflate.on = false;
     failing.clear();
-    std::vector<double> exact;
+    exact.clear();
     for (std::size_t k = 0; k < pairs.size(); ++k)
       if (hit[k]) {
         failing.push_back(pairs[k]);
@@ -186,12 +194,13 @@ bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std:
     if (std::find(touch.begin(), touch.end(), 1) != touch.end()) return true;
     // Failing inflated with no margin left would mean an exact collision, found above.
     if (widest <= 0) return false;
+    // Halve the side whose bodies travel further over the part: the pairs double per level
+    // rather than quadruple.
     next.clear();
     for (const PartPair& p : failing) {
-      halves(p.a, ha);
-      halves(p.b, hb);
-      for (const Part& x : ha)
-        for (const Part& y : hb) next.push_back({x, y});
+      const bool split_a = reach_of(s[0], p.a) >= reach_of(s[1], p.b);
+      halves(split_a ? p.a : p.b, half);
+      for (const Part& x : half) next.push_back(split_a ? PartPair{x, p.b} : PartPair{p.a, x});
     }
     pairs.swap(next);
   }

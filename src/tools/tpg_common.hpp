@@ -66,9 +66,15 @@ inline void print_tpg_build(const Scene& scene, const TpgBuildOutcome& b) {
             << "edges: " << b.stats.edges_after << "\n"
             << "checks: " << b.stats.checks << " (" << b.stats.colliding << " colliding, "
             << b.stats.refined << " transit pairs refined, " << b.stats.flipped
-            << " orders flipped)\n"
+            << " ordered against plan time)\n"
             << std::fixed << std::setprecision(6) << "build_time_s: " << b.stats.build_seconds
             << " (" << b.stats.threads << " thread" << (b.stats.threads > 1 ? "s" : "") << ")\n"
+            << std::setprecision(4) << "dt_s: " << b.graph.dt
+            << (b.stats.subdivisions ? " (the trajectory's grid halved " +
+                                           std::to_string(b.stats.subdivisions) +
+                                           " times: no safe order on it)"
+                                     : std::string())
+            << "\n"
             << std::setprecision(2) << "trajectory_makespan_s: " << b.stats.trajectory_makespan
             << "\n"
             << "tpg_makespan_s: " << b.stats.makespan << "\n";

@@ -89,6 +89,22 @@ struct TaskResult {
   std::uint64_t checks = 0, colliding = 0, refined = 0;
 };
 
+// The colliding phase pairs of a colliding pair of phase ranges: halve both ranges and check
+// each quarter as a group, down to single phases (free quarters end their branch).
+template <class Check>
+void refine(int a0, int a1, int b0, int b1, Check& check, const Task& t, TaskResult& out) {
+  if (a0 == a1 && b0 == b1) {
+    out.pairs.push_back({t.i, a0, a0, t.j, b0, b0});
+    return;
+  }
+  const int am = (a0 + a1) / 2, bm = (b0 + b1) / 2;
+  const int ra[2][2] = {{a0, am}, {am + 1, a1}}, rb[2][2] = {{b0, bm}, {bm + 1, b1}};
+  for (int x = 0; x < (a0 == a1 ? 1 : 2); ++x)
+    for (int y = 0; y < (b0 == b1 ? 1 : 2); ++y)
+      if (check(ra[x][0], ra[x][1], rb[y][0], rb[y][1]))
+        refine(ra[x][0], ra[x][1], rb[y][0], rb[y][1], check, t, out);
+}
+
 void run_task(CollisionChecker& checker, const tpg::Polylines& p, const TpgBuildOptions& o,
               const Task& t, TaskResult& out) {
   const int ni = p.count[t.i], nj = p.count[t.j];
@@ -117,9 +133,7 @@ void run_task(CollisionChecker& checker, const tpg::Polylines& p, const TpgBuild
       continue;
     }
     ++out.refined;
-    for (int a = a0; a <= a1; ++a)
-      for (int b = b0; b <= b1; ++b)
-        if (check(a, a, b, b)) out.pairs.push_back({t.i, a, a, t.j, b, b});
+    refine(a0, a1, b0, b1, check, t, out);
   }
 }
 
@@ -140,6 +154,67 @@ std::string first_collision(CollisionChecker& checker, const Trajectory& t) {
       return s.str();
     }
   return "it is not collision-free";
+}
+
+}  // namespace
+
+Trajectory subdivided_trajectory(const Trajectory& t) {
+  Trajectory out;
+  out.dt = t.dt / 2;
+  for (std::size_t k = 0; k < t.points.size(); ++k) {
+    if (k > 0) {
+      std::vector<double> mid(t.points[k].size());
+      for (std::size_t j = 0; j < mid.size(); ++j)
+        mid[j] = (t.points[k - 1][j] + t.points[k][j]) / 2;
+      out.points.push_back(std::move(mid));
+    }
+    out.points.push_back(t.points[k]);
+  }
+  return out;
+}
+
+namespace {
+
+// The colliding pairs of phases of graph's nodes (over the checkers' threads), ordered into its
+// edges.
+tpg::OrderResult order_on_grid(const std::vector<CollisionChecker*>& checkers,
+                               TemporalPlanGraph& graph, const TpgBuildOptions& options,
+                               const std::vector<std::string>& names, TpgBuildStats& stats) {
+  const tpg::Polylines lines(graph);
+  const int robots = graph.robot_count();
+  std::vector<Task> tasks;
+  const int k = options.group;
+  for (int i = 0; i < robots; ++i)
+    for (int j = i + 1; j < robots; ++j) {
+      const int rows = options.method == TpgMethod::kPointwise ? lines.count[i]
+                                                               : (lines.count[i] + k - 1) / k;
+      for (int row = 0; row < rows; ++row) tasks.push_back({i, j, row});
+    }
+  std::vector<TaskResult> results(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  const auto worker = [&](CollisionChecker* c) {
+    try {
+      for (std::size_t t; !failed && (t = next++) < tasks.size();)
+        run_task(*c, lines, options, tasks[t], results[t]);
+    } catch (...) {
+      if (!failed.exchange(true)) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < checkers.size(); ++w) pool.emplace_back(worker, checkers[w]);
+  worker(checkers[0]);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  std::vector<UnitPair> pairs;
+  for (const TaskResult& r : results) {
+    pairs.insert(pairs.end(), r.pairs.begin(), r.pairs.end());
+    stats.checks += r.checks;
+    stats.colliding += r.colliding;
+    stats.refined += r.refined;
+  }
+  return tpg::order_pairs(graph, pairs, names);
 }
 
 }  // namespace
@@ -174,63 +249,45 @@ TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
         return refuse(TpgBuildStatus::kInvalidTrajectory,
                       "sample " + std::to_string(k) + " is not finite");
   }
-  out.graph.dt = trajectory.dt;
-  out.graph.nodes = tpg_nodes(scene, trajectory);
-  const tpg::Polylines lines(out.graph);
   const int robots = scene.robot_count();
-  // Arms that end touching each other: whichever arrives second meets the other there.
-  for (int i = 0; i < robots; ++i)
-    for (int j = i + 1; j < robots; ++j)
-      if (checker.groups_collide(i, lines.at(i, lines.count[i] - 1), 1, j,
-                                 lines.at(j, lines.count[j] - 1), 1))
-        return refuse(TpgBuildStatus::kTargetConflict,
-                      "target conflict: " + scene.robots()[i].name + " and " +
-                          scene.robots()[j].name +
-                          " collide at their final poses; no order of execution is safe");
+  {
+    TemporalPlanGraph ends;
+    ends.nodes = tpg_nodes(scene, trajectory);
+    const tpg::Polylines lines(ends);
+    // Arms that end touching each other: whichever arrives second meets the other there.
+    for (int i = 0; i < robots; ++i)
+      for (int j = i + 1; j < robots; ++j)
+        if (checker.groups_collide(i, lines.at(i, lines.count[i] - 1), 1, j,
+                                   lines.at(j, lines.count[j] - 1), 1))
+          return refuse(TpgBuildStatus::kTargetConflict,
+                        "target conflict: " + scene.robots()[i].name + " and " +
+                            scene.robots()[j].name +
+                            " collide at their final poses; no order of execution is safe");
+  }
   if (!trajectory_valid(checker, trajectory))
     return refuse(TpgBuildStatus::kCollision,
                   "the trajectory collides: " + first_collision(checker, trajectory));
-
-  std::vector<Task> tasks;
-  const int k = options.group;
-  for (int i = 0; i < robots; ++i)
-    for (int j = i + 1; j < robots; ++j) {
-      const int rows = options.method == TpgMethod::kPointwise ? lines.count[i]
-                                                               : (lines.count[i] + k - 1) / k;
-      for (int row = 0; row < rows; ++row) tasks.push_back({i, j, row});
-    }
-  std::vector<TaskResult> results(tasks.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
-  const auto worker = [&](CollisionChecker* c) {
-    try {
-      for (std::size_t t; !failed && (t = next++) < tasks.size();)
-        run_task(*c, lines, options, tasks[t], results[t]);
-    } catch (...) {
-      if (!failed.exchange(true)) failure = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t w = 1; w < checkers.size(); ++w) pool.emplace_back(worker, checkers[w]);
-  worker(&checker);
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-
-  std::vector<UnitPair> pairs;
-  for (const TaskResult& r : results) {
-    pairs.insert(pairs.end(), r.pairs.begin(), r.pairs.end());
-    out.stats.checks += r.checks;
-    out.stats.colliding += r.colliding;
-    out.stats.refined += r.refined;
-  }
   std::vector<std::string> names;
   for (const SceneRobot& r : scene.robots()) names.push_back(r.name);
-  const tpg::OrderResult order = tpg::order_pairs(out.graph, pairs, names);
+
+  // Where no order is safe on the trajectory's grid (two arms pass one region too closely for
+  // whole steps to be kept apart), the same motion on a grid twice as fine may have one.
+  Trajectory grid = trajectory;
+  tpg::OrderResult order;
+  for (int level = 0;; ++level) {
+    out.graph = TemporalPlanGraph{};
+    out.graph.dt = grid.dt;
+    out.graph.nodes = tpg_nodes(scene, grid);
+    out.stats.subdivisions = level;
+    order = order_on_grid(checkers, out.graph, options, names, out.stats);
+    if (order.message.empty() || level == kMaxSubdivisions) break;
+    grid = subdivided_trajectory(grid);
+  }
   if (!order.message.empty())
     return refuse(order.start_conflict ? TpgBuildStatus::kStartConflict
                                        : TpgBuildStatus::kUnorderable,
-                  order.message);
+                  order.message + " (also on a grid " + std::to_string(1 << kMaxSubdivisions) +
+                      " times as fine)");
   out.stats.flipped = order.flipped;
   out.stats.edges_before = out.graph.edges.size();
   reduce_transitively(out.graph);

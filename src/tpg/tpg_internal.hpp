@@ -31,16 +31,18 @@ struct UnitPair {
 };
 
 struct OrderResult {
-  std::uint64_t flipped = 0;
-  std::string message;  // empty on success
+  std::uint64_t flipped = 0;  // pairs ordered against the plan's timing
+  std::string message;        // empty on success
   bool start_conflict = false;
 };
 
-// Adds to graph.edges an order for every pair: the earlier in the plan first (same step: lower
-// robot first), flipped where that would close a cycle. Pairs the plan's own timing already
-// satisfies go first (they cannot close a cycle), then the rest by time. A pair that neither
-// order can separate (one would lead into a start node or out of a last one, the other closes a
-// cycle or is equally impossible) fails with a message naming the robots (`names`).
+// Adds to graph.edges an order for every pair, read off a reference execution in which no two
+// colliding phases overlap in time: robots in a priority order, each on the earliest schedule
+// (waiting where needed) that keeps clear of those before it; every priority order is tried (up
+// to five robots) and the execution that ends first wins. Each pair is ordered the way that
+// execution passes it, so the orders are consistent with one execution and cannot close a
+// cycle. Fails, with a message naming a robot (`names`), when no priority order finds a way: a
+// phase that collides with another robot's start or end, which cannot wait.
 OrderResult order_pairs(TemporalPlanGraph& graph, std::vector<UnitPair> pairs,
                         const std::vector<std::string>& names);
 

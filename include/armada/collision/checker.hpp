@@ -109,7 +109,7 @@ class CollisionChecker {
   // half their travel, failing pairs of parts checked exactly and halved); a pair that comes
   // closer than kFinestMargin to contact counts as colliding, as does a search that would need
   // more than kMaxStretchPairs pairs of parts at once. Discrete: the configurations only.
-  static constexpr std::size_t kMaxStretchPairs = 1u << 16;
+  static constexpr std::size_t kMaxStretchPairs = 1024;
   bool stretches_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
                          std::size_t nb);
 

@@ -14,8 +14,11 @@
 //   phases: ordering them whole would make one arm wait out the other's k steps, orders of
 //   adjacent pairs in both directions would close cycles, and skipping them (as the reference
 //   does for pairs at the same time) would break the invariant.
-// Orders follow the plan's timing; pairs at the same step go lower robot first. An order that
-// would close a cycle is flipped; a pair that can be ordered neither way is refused.
+// Orders are read off one reference execution in which no two colliding phases overlap (a
+// prioritized coordination of the arms, tpg_internal.hpp), so they cannot close a cycle. Ordering
+// pair by pair by the plan's timing does not work: where two arms pass one region at about the
+// same steps, the plan's own synchronous timing overlaps colliding phases, and orders taken from
+// it close cycles.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -41,11 +44,12 @@ struct TpgBuildStats {
   std::uint64_t checks = 0;        // stretches_collide queries
   std::uint64_t colliding = 0;     // of them, how many collided
   std::uint64_t refined = 0;       // transit node pairs refined to phases
-  std::uint64_t flipped = 0;       // orders flipped against the plan's timing (cycles)
+  std::uint64_t flipped = 0;       // pairs ordered against the plan's timing
   double build_seconds = 0;        // wall time of the whole build
   double trajectory_makespan = 0;  // seconds
   double makespan = 0;             // the graph's earliest schedule
   int threads = 1;
+  int subdivisions = 0;  // the grid was halved this many times (see build_tpg)
 };
 
 enum class TpgBuildStatus { kSuccess, kInvalidTrajectory, kCollision, kTargetConflict,
@@ -63,8 +67,17 @@ struct TpgBuildOutcome {
 // same scene, one thread per checker). The trajectory is refused, with a message naming the
 // cause, when a sample has the wrong size, it collides (samples or motions between them), or two
 // arms end in collision with each other's final poses (no order of execution is safe).
+// Where no order keeps every colliding pair of phases apart on the trajectory's grid (two arms
+// pass one region so closely that whole steps of theirs cannot be kept apart), the same motion
+// (the straight lines between samples) is tried on grids up to kMaxSubdivisions times halved:
+// the graph's dt then says which, and stats.subdivisions how often.
+inline constexpr int kMaxSubdivisions = 2;
 TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
                           const Trajectory& trajectory, const TpgBuildOptions& options);
+
+// The same motion (straight lines between samples) on a grid twice as fine: the midpoints
+// inserted, dt halved.
+Trajectory subdivided_trajectory(const Trajectory& trajectory);
 
 // The nodes of each robot: its samples up to its last moving one.
 std::vector<std::vector<std::vector<double>>> tpg_nodes(const Scene& scene,
