@@ -12,6 +12,8 @@
 #include "cli.hpp"
 #include "configuration_args.hpp"
 #include "shortcut_report.hpp"
+#include "armada/tpg/tpg_file.hpp"
+#include "tpg_common.hpp"
 
 namespace {
 
@@ -20,12 +22,14 @@ const char* kUsage =
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
     "                   [--shortcut S [--method dts|composite|prioritized|path|rr]]\n"
     "                   [--sweep-step M | --discrete [--resolution R]]\n"
+    "                   [--tpg FILE.json [--method-tpg transit|pointwise] [--group K]]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
     "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n"
     "  --shortcut S: then shortcut the trajectory for S seconds (written instead to --out).\n"
     "  Motions are collision-free along their whole length (certified, sweep step M metres,\n"
-    "  default 0.04); --discrete checks only states R rad apart (the paper's; default 0.1).\n";
+    "  default 0.04); --discrete checks only states R rad apart (the paper's; default 0.1).\n"
+    "  --tpg: also builds the temporal plan graph of the (shortcut) trajectory (armada tpg).\n";
 
 }  // namespace
 
@@ -33,7 +37,8 @@ int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "plan",
                          armada::cli::with_motion_options(
                              {"--env", "--start", "--goal", "--planner", "--time", "--seed",
-                              "--backend", "--poses", "--out", "--shortcut", "--method"}),
+                              "--backend", "--poses", "--out", "--shortcut", "--method", "--tpg",
+                              "--method-tpg", "--group"}),
                          armada::cli::kMotionFlags);
   if (args.help()) {
     std::cout << kUsage;
@@ -82,6 +87,20 @@ int main(int argc, char** argv) {
       std::ofstream out(args.get("--out"));
       if (!out) args.fail(args.get("--out") + ": cannot write");
       out << armada::trajectory_csv(checker->scene(), trajectory);
+    }
+    if (args.has("--tpg")) {
+      armada::TpgBuildOptions o;
+      const std::string m = args.get("--method-tpg", "transit");
+      if (!armada::parse_tpg_method(m, o.method))
+        args.fail("unknown --method-tpg '" + m + "' (transit, pointwise)");
+      o.group = static_cast<int>(args.integer("--group", armada::cli::simd_lanes(checker->scene())));
+      const armada::TpgBuildOutcome b = armada::build_tpg({checker.get()}, trajectory, o);
+      if (b.status != armada::TpgBuildStatus::kSuccess) args.fail("tpg: " + b.message);
+      armada::cli::print_tpg_build(checker->scene(), b);
+      std::ofstream out(args.get("--tpg"));
+      if (!out) args.fail(args.get("--tpg") + ": cannot write");
+      out << armada::tpg_json(checker->scene(), args.require("--env"), b.graph,
+                              armada::cli::tpg_file_stats(b.stats));
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());

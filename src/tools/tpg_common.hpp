@@ -70,9 +70,8 @@ inline void print_tpg_build(const Scene& scene, const TpgBuildOutcome& b) {
             << std::fixed << std::setprecision(6) << "build_time_s: " << b.stats.build_seconds
             << " (" << b.stats.threads << " thread" << (b.stats.threads > 1 ? "s" : "") << ")\n"
             << std::setprecision(4) << "dt_s: " << b.graph.dt
-            << (b.stats.subdivisions ? " (the trajectory's grid halved " +
-                                           std::to_string(b.stats.subdivisions) +
-                                           " times: no safe order on it)"
+            << (b.stats.subdivisions ? " (no safe order on the trajectory's grid; halved " +
+                                           std::to_string(b.stats.subdivisions) + "x)"
                                      : std::string())
             << "\n"
             << std::setprecision(2) << "trajectory_makespan_s: " << b.stats.trajectory_makespan
