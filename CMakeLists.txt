@@ -24,11 +24,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
 add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
-  RobotInfo.msg)
+  RobotInfo.msg TemporalPlanGraph.msg)
 add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
   MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
   AllowContacts.srv SetCollisionPair.srv)
-add_action_files(FILES Plan.action Shortcut.action)
+add_action_files(FILES Plan.action Shortcut.action BuildTpg.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs shape_msgs trajectory_msgs
   visualization_msgs actionlib_msgs)
 
@@ -106,7 +106,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("gtest" test_collision_avx2 "gtest-test_collision_avx2.xml"
     COMMAND "env ARMADA_SIMD=avx2 $<TARGET_FILE:test_collision> --gtest_output=xml:${avx2_results}"
     DEPENDENCIES test_collision WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  foreach(rostest check_state plan_action scene_services robustness)
+  foreach(rostest check_state plan_action scene_services robustness tpg_action)
     add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
   endforeach()
 endif()

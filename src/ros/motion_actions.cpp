@@ -1,10 +1,14 @@
 #include "motion_actions.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "armada/shortcut/shortcutter.hpp"
+#include "armada/tpg/build.hpp"
+#include "armada/tpg/tpg_shortcut.hpp"
 #include "conversions.hpp"
 #include "request_error.hpp"
+#include "tpg_conversions.hpp"
 #include "trajectory_conversions.hpp"
 
 namespace armada_ros {
@@ -34,6 +38,20 @@ void finish_with_current_exception(GoalHandle& gh, Result& result) {
   finish(gh, result, code, message);
 }
 
+// The result code of a build that did not succeed.
+int tpg_code(armada::TpgBuildStatus s) {
+  switch (s) {
+    case armada::TpgBuildStatus::kSuccess: return Codes::SUCCESS;
+    case armada::TpgBuildStatus::kInvalidTrajectory: return Codes::INVALID_REQUEST;
+    case armada::TpgBuildStatus::kCollision: return Codes::INVALID_MOTION_PLAN;
+    case armada::TpgBuildStatus::kCancelled: return Codes::PREEMPTED;
+    case armada::TpgBuildStatus::kTargetConflict:
+    case armada::TpgBuildStatus::kStartConflict:
+    case armada::TpgBuildStatus::kUnorderable: break;
+  }
+  return Codes::PLANNING_FAILED;
+}
+
 }  // namespace
 
 MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
@@ -46,6 +64,8 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       checker_(scene.snapshot()),
       plan_server_(nh, "plan", false),
       shortcut_server_(nh, "shortcut", false),
+      build_tpg_server_(nh, "build_tpg", false),
+      tpg_markers_(nh.advertise<visualization_msgs::MarkerArray>("tpg_markers", 1, true)),
       queue_(settings_.max_queued_goals) {
   checker_.set_discrete(settings_.discrete);
   checker_.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
@@ -58,8 +78,13 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       [this](ShortcutServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_shortcut); });
   shortcut_server_.registerCancelCallback(
       [this](ShortcutServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+  build_tpg_server_.registerGoalCallback(
+      [this](BuildTpgServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_build_tpg); });
+  build_tpg_server_.registerCancelCallback(
+      [this](BuildTpgServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
   plan_server_.start();
   shortcut_server_.start();
+  build_tpg_server_.start();
 }
 
 template <class Action>
@@ -200,6 +225,22 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
     result.makespan = trajectory.makespan();
     if (stop)  // during shortcutting: the trajectory so far is valid and goes back with the code
       return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
+    if (goal.build_tpg) {
+      armada::PlanFeedback feedback;
+      feedback.stage = "building_tpg";
+      feedback.iterations = result.iterations;
+      feedback.makespan = result.makespan;
+      gh.publishFeedback(feedback);
+      armada::TpgBuildOptions options;
+      options.group = checker_.lanes();
+      const armada::TpgBuildOutcome b = armada::build_tpg({&checker_}, trajectory, options, &stop);
+      result.tpg_build_time = b.stats.build_seconds;
+      if (b.status != armada::TpgBuildStatus::kSuccess)
+        return finish(gh, result, tpg_code(b.status), "tpg: " + b.message);
+      result.tpg = to_msg(b.graph, checker_.scene());
+      tpg_markers_.publish(tpg_markers(b.graph, checker_.scene()));
+      message += "; temporal plan graph built in " + std::to_string(result.tpg_build_time) + " s";
+    }
     if (planned_) planned_(request.goal);
     finish(gh, result, Codes::SUCCESS, message);
   } catch (...) {
@@ -239,6 +280,58 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
     finish(gh, result, Codes::SUCCESS,
            "makespan " + std::to_string(result.makespan_before) + " s -> " +
                std::to_string(result.makespan) + " s");
+  } catch (...) {
+    finish_with_current_exception(gh, result);
+  }
+}
+
+void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop) {
+  armada::BuildTpgResult result;
+  try {
+    scene_.sync(checker_, seen_revision_);
+    const armada::BuildTpgGoal& goal = *gh.getGoal();
+    armada::TpgBuildOptions options;
+    const std::string method = goal.method.empty() ? "transit" : goal.method;
+    if (!armada::parse_tpg_method(method, options.method))
+      throw RequestError(Codes::INVALID_REQUEST, "goal", "method",
+                         "unknown method '" + method + "' (transit, pointwise)");
+    if (goal.group_size < 0 || goal.group_size > 4096)
+      throw RequestError(Codes::INVALID_REQUEST, "goal", "group_size",
+                         "must be in [0, 4096] (0: the SIMD lane count), got " +
+                             std::to_string(goal.group_size));
+    options.group = goal.group_size == 0 ? checker_.lanes() : goal.group_size;
+    const double shortcut_budget = budget(goal.shortcut_time, 0, "shortcut_time");
+    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "goal");
+    const auto started = std::chrono::steady_clock::now();
+    const auto feedback = [&](const char* stage) {
+      armada::BuildTpgFeedback f;
+      f.stage = stage;
+      f.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      gh.publishFeedback(f);
+    };
+    feedback("building");
+    const armada::TpgBuildOutcome b = armada::build_tpg({&checker_}, input, options, &stop);
+    result.build_time = b.stats.build_seconds;
+    if (b.status != armada::TpgBuildStatus::kSuccess)
+      return finish(gh, result, tpg_code(b.status), b.message);
+    armada::Tpg graph = b.graph;
+    result.makespan_before_shortcut = b.stats.makespan;
+    std::string message = "built: " + std::to_string(b.graph.edges.size()) + " edges, makespan " +
+                          std::to_string(b.stats.makespan) + " s";
+    if (shortcut_budget > 0) {
+      feedback("shortcutting");
+      armada::TpgShortcutOptions so;
+      so.time_budget = shortcut_budget;
+      so.seed = goal.seed == 0 ? 1 : goal.seed;
+      const armada::TpgShortcutStats s = armada::shortcut_tpg(checker_, graph, so, &stop);
+      result.shortcut_time = s.seconds;
+      message += "; shortcut to " + std::to_string(s.makespan_after) + " s";
+    }
+    result.graph = to_msg(graph, checker_.scene());
+    tpg_markers_.publish(tpg_markers(graph, checker_.scene()));
+    if (stop)  // during shortcutting: the graph so far is valid and goes back with the code
+      return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
+    finish(gh, result, Codes::SUCCESS, message);
   } catch (...) {
     finish_with_current_exception(gh, result);
   }

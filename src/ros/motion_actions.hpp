@@ -1,8 +1,10 @@
 #pragma once
-// The ~plan and ~shortcut action servers. Goals are queued (job_queue.hpp) and run on the worker
+// The ~plan, ~shortcut and ~build_tpg action servers, and the latched ~tpg_markers of the last
+// graph built. Goals are queued (job_queue.hpp) and run on the worker
 // thread against the worker's own checker, synced to the shared scene when a goal starts, so a
 // running goal keeps the scene it started with.
 #include <actionlib/server/action_server.h>
+#include <armada/BuildTpgAction.h>
 #include <armada/PlanAction.h>
 #include <armada/ShortcutAction.h>
 #include <ros/ros.h>
@@ -42,6 +44,7 @@ class MotionActions {
  private:
   using PlanServer = actionlib::ActionServer<armada::PlanAction>;
   using ShortcutServer = actionlib::ActionServer<armada::ShortcutAction>;
+  using BuildTpgServer = actionlib::ActionServer<armada::BuildTpgAction>;
 
   template <class Action>
   void enqueue(actionlib::ServerGoalHandle<Action> gh,
@@ -49,6 +52,7 @@ class MotionActions {
                                           const std::atomic<bool>&));
   void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop);
+  void run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop);
   // A start or goal: a named pose, or a state; in limits and collision-free.
   std::vector<double> end_state(const std::string& pose, const sensor_msgs::JointState& state,
                                 const std::string& field, int collision_code);
@@ -66,6 +70,8 @@ class MotionActions {
 
   PlanServer plan_server_;
   ShortcutServer shortcut_server_;
+  BuildTpgServer build_tpg_server_;
+  ros::Publisher tpg_markers_;
   JobQueue queue_;  // last: destroyed first, so the worker stops before what it uses goes
 };
 

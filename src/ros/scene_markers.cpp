@@ -3,9 +3,6 @@
 #include "scene_conversions.hpp"
 
 namespace armada_ros {
-namespace {
-
-using visualization_msgs::Marker;
 
 std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
   std_msgs::ColorRGBA c;
@@ -16,13 +13,16 @@ std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
   return c;
 }
 
-// One robot colour each, so that arms are told apart at a glance.
 std_msgs::ColorRGBA robot_color(int robot) {
   static const float palette[][3] = {
       {0.95f, 0.55f, 0.15f}, {0.2f, 0.55f, 0.95f}, {0.6f, 0.3f, 0.85f}, {0.9f, 0.25f, 0.35f}};
   const auto& c = palette[robot % 4];
   return rgba(c[0], c[1], c[2], 0.9f);
 }
+
+namespace {
+
+using visualization_msgs::Marker;
 
 Marker base_marker(const std::string& ns, int id) {
   Marker m;

@@ -10,6 +10,10 @@
 
 namespace armada_ros {
 
+std_msgs::ColorRGBA rgba(float r, float g, float b, float a);
+// One colour per robot, so that arms are told apart at a glance.
+std_msgs::ColorRGBA robot_color(int robot);
+
 // Obstacles (namespace "obstacles") and, at state q, robots and attached objects (ns_prefix +
 // "robots", ns_prefix + "attachments"); the first marker deletes every earlier one of those
 // namespaces when `replace_all`.

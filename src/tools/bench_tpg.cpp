@@ -24,8 +24,9 @@ const char* kUsage =
     "  Each is turned into a TPG by ours (transit, K = SIMD lanes; pointwise; one thread) and\n"
     "  by FCL (pointwise; one thread and --threads, default all cores), certified checks; every\n"
     "  graph is TPG-shortcut for --shortcut seconds (default 1) on its own backend.\n"
-    "  --limit K: the first K instances per scene (default 3). Then the first instance at dt\n"
-    "  0.1, 0.05 and 0.025 (the same motion, 2x and 4x the nodes) unless --no-scaling.\n"
+    "  --limit K: K instances per scene, evenly spread over the paper's list (default 3). Then\n"
+    "  the first instance at dt 0.1, 0.05 and 0.025 (the same motion, 2x and 4x the nodes)\n"
+    "  unless --no-scaling.\n"
     "  Prints build times, the ratios, nodes, edges and makespans; --csv writes every run.\n";
 
 struct Run {
@@ -73,7 +74,7 @@ Run build_one(const armada::cli::Args& args, const armada::Scene& scene,
   run.edges = b.graph.edges.size();
   run.makespan = b.stats.makespan;
   run.dt = b.graph.dt;
-  TemporalPlanGraph g = b.graph;
+  Tpg g = b.graph;
   TpgShortcutOptions so;
   so.time_budget = shortcut;
   run.shortcut_makespan = shortcut > 0 ? shortcut_tpg(*checkers[0], g, so).makespan_after
@@ -112,8 +113,11 @@ int main(int argc, char** argv) {
       const Scene scene = load_scene(env);
       SimdChecker simd(scene);
       group = simd.lanes();
-      auto problems = cli::paper_instances(scene, simd);
-      if (static_cast<long>(problems.size()) > limit) problems.resize(limit);
+      // K instances spread over the paper's list (its first ones share a start pose).
+      const auto all = cli::paper_instances(scene, simd);
+      std::vector<cli::Problem> problems;
+      for (long k = 0; k < limit && k < static_cast<long>(all.size()); ++k)
+        problems.push_back(all[k * all.size() / std::min<long>(limit, all.size())]);
       for (const auto& planner_name : planners) {
         const auto planner = cli::make_planner(args, planner_name);
         for (std::size_t i = 0; i < problems.size(); ++i) {

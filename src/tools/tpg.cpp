@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     if (args.has("--shortcut")) shortcut.time_budget = cli::seconds(args, "--shortcut", "");
     shortcut.seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
 
-    TemporalPlanGraph graph;
+    Tpg graph;
     TpgBuildStats stats;
     const std::size_t first = text.find_first_not_of(" \t\r\n");
     if (first != std::string::npos && text[first] == '{') {

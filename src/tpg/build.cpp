@@ -33,6 +33,7 @@ const char* tpg_build_status_name(TpgBuildStatus s) {
     case TpgBuildStatus::kTargetConflict: return "target_conflict";
     case TpgBuildStatus::kStartConflict: return "start_conflict";
     case TpgBuildStatus::kUnorderable: return "unorderable";
+    case TpgBuildStatus::kCancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -57,7 +58,7 @@ std::vector<std::vector<std::vector<double>>> tpg_nodes(const Scene& scene,
 
 namespace tpg {
 
-Polylines::Polylines(const TemporalPlanGraph& g) {
+Polylines::Polylines(const Tpg& g) {
   for (const auto& robot : g.nodes) {
     flat.emplace_back();
     dof.push_back(robot.empty() ? 0 : static_cast<int>(robot[0].size()));
@@ -178,8 +179,9 @@ namespace {
 // The colliding pairs of phases of graph's nodes (over the checkers' threads), ordered into its
 // edges.
 tpg::OrderResult order_on_grid(const std::vector<CollisionChecker*>& checkers,
-                               TemporalPlanGraph& graph, const TpgBuildOptions& options,
-                               const std::vector<std::string>& names, TpgBuildStats& stats) {
+                               Tpg& graph, const TpgBuildOptions& options,
+                               const std::vector<std::string>& names, TpgBuildStats& stats,
+                               const std::atomic<bool>* stop) {
   const tpg::Polylines lines(graph);
   const int robots = graph.robot_count();
   std::vector<Task> tasks;
@@ -196,7 +198,7 @@ tpg::OrderResult order_on_grid(const std::vector<CollisionChecker*>& checkers,
   std::atomic<bool> failed{false};
   const auto worker = [&](CollisionChecker* c) {
     try {
-      for (std::size_t t; !failed && (t = next++) < tasks.size();)
+      for (std::size_t t; !failed && !(stop && *stop) && (t = next++) < tasks.size();)
         run_task(*c, lines, options, tasks[t], results[t]);
     } catch (...) {
       if (!failed.exchange(true)) failure = std::current_exception();
@@ -207,6 +209,7 @@ tpg::OrderResult order_on_grid(const std::vector<CollisionChecker*>& checkers,
   worker(checkers[0]);
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (stop && *stop) return {};
   std::vector<UnitPair> pairs;
   for (const TaskResult& r : results) {
     pairs.insert(pairs.end(), r.pairs.begin(), r.pairs.end());
@@ -220,7 +223,8 @@ tpg::OrderResult order_on_grid(const std::vector<CollisionChecker*>& checkers,
 }  // namespace
 
 TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
-                          const Trajectory& trajectory, const TpgBuildOptions& options) {
+                          const Trajectory& trajectory, const TpgBuildOptions& options,
+                          const std::atomic<bool>* stop) {
   const auto started = std::chrono::steady_clock::now();
   TpgBuildOutcome out;
   const auto refuse = [&](TpgBuildStatus s, const std::string& m) {
@@ -251,7 +255,7 @@ TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
   }
   const int robots = scene.robot_count();
   {
-    TemporalPlanGraph ends;
+    Tpg ends;
     ends.nodes = tpg_nodes(scene, trajectory);
     const tpg::Polylines lines(ends);
     // Arms that end touching each other: whichever arrives second meets the other there.
@@ -275,11 +279,12 @@ TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
   Trajectory grid = trajectory;
   tpg::OrderResult order;
   for (int level = 0;; ++level) {
-    out.graph = TemporalPlanGraph{};
+    out.graph = Tpg{};
     out.graph.dt = grid.dt;
     out.graph.nodes = tpg_nodes(scene, grid);
     out.stats.subdivisions = level;
-    order = order_on_grid(checkers, out.graph, options, names, out.stats);
+    order = order_on_grid(checkers, out.graph, options, names, out.stats, stop);
+    if (stop && *stop) return refuse(TpgBuildStatus::kCancelled, "cancelled while building");
     if (order.message.empty() || level == kMaxSubdivisions) break;
     grid = subdivided_trajectory(grid);
   }

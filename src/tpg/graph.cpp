@@ -16,7 +16,7 @@ struct Flat {
   std::vector<std::vector<int>> out;
   int total = 0;
 
-  explicit Flat(const TemporalPlanGraph& g) {
+  explicit Flat(const Tpg& g) {
     const int robots = g.robot_count();
     base.resize(robots + 1, 0);
     for (int r = 0; r < robots; ++r) base[r + 1] = base[r] + g.node_count(r);
@@ -56,13 +56,13 @@ bool TpgEdge::operator<(const TpgEdge& o) const {
          std::tie(o.from_robot, o.from_node, o.to_robot, o.to_node);
 }
 
-std::size_t TemporalPlanGraph::total_nodes() const {
+std::size_t Tpg::total_nodes() const {
   std::size_t n = 0;
   for (const auto& r : nodes) n += r.size();
   return n;
 }
 
-TpgReach::TpgReach(const TemporalPlanGraph& graph) : robots_(graph.robot_count()) {
+TpgReach::TpgReach(const Tpg& graph) : robots_(graph.robot_count()) {
   const Flat flat(graph);
   const std::vector<int> order = flat.topological();
   if (static_cast<int>(order.size()) != flat.total)
@@ -101,12 +101,12 @@ bool TpgReach::can_co_occur(int i, int a, int j, int b) const {
   return true;
 }
 
-bool tpg_acyclic(const TemporalPlanGraph& graph) {
+bool tpg_acyclic(const Tpg& graph) {
   const Flat flat(graph);
   return static_cast<int>(flat.topological().size()) == flat.total;
 }
 
-void reduce_transitively(TemporalPlanGraph& graph) {
+void reduce_transitively(Tpg& graph) {
   std::sort(graph.edges.begin(), graph.edges.end());
   graph.edges.erase(std::unique(graph.edges.begin(), graph.edges.end()), graph.edges.end());
   const TpgReach reach(graph);
@@ -133,7 +133,7 @@ void reduce_transitively(TemporalPlanGraph& graph) {
   graph.edges.swap(kept);
 }
 
-std::vector<std::vector<int>> earliest_ticks(const TemporalPlanGraph& graph) {
+std::vector<std::vector<int>> earliest_ticks(const Tpg& graph) {
   const Flat flat(graph);
   const std::vector<int> order = flat.topological();
   if (static_cast<int>(order.size()) != flat.total)
@@ -149,14 +149,14 @@ std::vector<std::vector<int>> earliest_ticks(const TemporalPlanGraph& graph) {
   return out;
 }
 
-double tpg_makespan(const TemporalPlanGraph& graph) {
+double tpg_makespan(const Tpg& graph) {
   int last = 0;
   for (const auto& robot : earliest_ticks(graph))
     if (!robot.empty()) last = std::max(last, robot.back());
   return last * graph.dt;
 }
 
-void validate_tpg(const TemporalPlanGraph& graph, const std::vector<int>& dofs,
+void validate_tpg(const Tpg& graph, const std::vector<int>& dofs,
                   const char* source) {
   if (!(graph.dt > 0 && std::isfinite(graph.dt)))
     throw Error(source, "dt", "must be a positive number, got " + std::to_string(graph.dt));

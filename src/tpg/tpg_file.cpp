@@ -32,7 +32,7 @@ int index_of(const Json& v, const std::string& source, const std::string& field)
 }  // namespace
 
 std::string tpg_json(const Scene& scene, const std::string& scene_label,
-                     const TemporalPlanGraph& graph,
+                     const Tpg& graph,
                      const std::vector<std::pair<std::string, double>>& stats) {
   std::ostringstream o;
   o << std::setprecision(std::numeric_limits<double>::max_digits10);
@@ -66,7 +66,7 @@ std::string tpg_json(const Scene& scene, const std::string& scene_label,
   return o.str();
 }
 
-TemporalPlanGraph tpg_from_json(const Scene& scene, const std::string& text,
+Tpg tpg_from_json(const Scene& scene, const std::string& text,
                                 const std::string& source) {
   const Json doc = parse_json(text, source);
   if (doc.type != Json::Type::kObject) throw Error(source, "", "is not a JSON object");
@@ -74,7 +74,7 @@ TemporalPlanGraph tpg_from_json(const Scene& scene, const std::string& text,
   if (format.string != kFormat)
     throw Error(source, "format",
                 "is '" + format.string.substr(0, 40) + "', expected '" + kFormat + "'");
-  TemporalPlanGraph g;
+  Tpg g;
   g.dt = member(doc, "dt", Json::Type::kNumber, source, "").number;
   const Json& robots = member(doc, "robots", Json::Type::kArray, source, "");
   if (static_cast<int>(robots.array.size()) != scene.robot_count())

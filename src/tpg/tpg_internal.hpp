@@ -12,7 +12,7 @@ namespace armada::tpg {
 
 // Each robot's nodes back to back, so that a run of nodes is one polyline for the checker.
 struct Polylines {
-  explicit Polylines(const TemporalPlanGraph& g);
+  explicit Polylines(const Tpg& g);
   std::vector<std::vector<double>> flat;
   std::vector<int> dof, count;
   const double* at(int robot, int node) const {
@@ -43,7 +43,7 @@ struct OrderResult {
 // execution passes it, so the orders are consistent with one execution and cannot close a
 // cycle. Fails, with a message naming a robot (`names`), when no priority order finds a way: a
 // phase that collides with another robot's start or end, which cannot wait.
-OrderResult order_pairs(TemporalPlanGraph& graph, std::vector<UnitPair> pairs,
+OrderResult order_pairs(Tpg& graph, std::vector<UnitPair> pairs,
                         const std::vector<std::string>& names);
 
 }  // namespace armada::tpg

@@ -15,10 +15,10 @@ struct Order {
   bool possible = false;
 };
 
-Order i_first(const TemporalPlanGraph& g, const UnitPair& p) {
+Order i_first(const Tpg& g, const UnitPair& p) {
   return {{p.i, p.a1 + 1, p.j, p.b0}, p.a1 + 1 < g.node_count(p.i) && p.b0 >= 1};
 }
-Order j_first(const TemporalPlanGraph& g, const UnitPair& p) {
+Order j_first(const Tpg& g, const UnitPair& p) {
   return {{p.j, p.b1 + 1, p.i, p.a0}, p.b1 + 1 < g.node_count(p.j) && p.a0 >= 1};
 }
 bool prefer_i(const UnitPair& p) { return p.a0 + p.a1 <= p.b0 + p.b1; }
@@ -36,7 +36,7 @@ std::string steps(int a0, int a1) {
 namespace {
 
 // Orders one pair in one direction: false when impossible or closing a cycle.
-bool apply(TemporalPlanGraph& graph, TpgReach& reach, const UnitPair& p, bool i_goes_first) {
+bool apply(Tpg& graph, TpgReach& reach, const UnitPair& p, bool i_goes_first) {
   const int ni = graph.node_count(p.i), nj = graph.node_count(p.j);
   const bool ordered = (p.a1 + 1 < ni && reach.reaches(p.i, p.a1 + 1, p.j, p.b0)) ||
                        (p.b1 + 1 < nj && reach.reaches(p.j, p.b1 + 1, p.i, p.a0));
@@ -55,7 +55,7 @@ std::string describe(const UnitPair& p, const std::vector<std::string>& names) {
 }  // namespace
 
 // Strategy 1: by plan time, clusters on the diagonal one way each.
-OrderResult order_by_plan_time(TemporalPlanGraph& graph, std::vector<UnitPair> pairs,
+OrderResult order_by_plan_time(Tpg& graph, std::vector<UnitPair> pairs,
                                const std::vector<std::string>& names) {
   OrderResult out;
   // Pairs whose order by plan time the plan's own schedule satisfies with time to spare: in any
@@ -192,7 +192,7 @@ struct Schedule {
 
 class Coordinator {
  public:
-  Coordinator(const TemporalPlanGraph& g, const std::vector<UnitPair>& pairs)
+  Coordinator(const Tpg& g, const std::vector<UnitPair>& pairs)
       : g_(g), robots_(g.robot_count()), collides_(robots_ * robots_) {
     for (int i = 0; i < robots_; ++i)
       for (int j = 0; j < robots_; ++j) {
@@ -278,7 +278,7 @@ class Coordinator {
     return true;
   }
 
-  const TemporalPlanGraph& g_;
+  const Tpg& g_;
   int robots_;
   std::vector<Collides> collides_;
 };
@@ -287,7 +287,7 @@ class Coordinator {
 }  // namespace
 
 // Strategy 2: prioritized coordination.
-OrderResult order_by_coordination(TemporalPlanGraph& graph, const std::vector<UnitPair>& pairs,
+OrderResult order_by_coordination(Tpg& graph, const std::vector<UnitPair>& pairs,
                                   const std::vector<std::string>& names) {
   OrderResult out;
   const int robots = graph.robot_count();
@@ -345,7 +345,7 @@ OrderResult order_by_coordination(TemporalPlanGraph& graph, const std::vector<Un
   return out;
 }
 
-OrderResult order_pairs(TemporalPlanGraph& graph, std::vector<UnitPair> pairs,
+OrderResult order_pairs(Tpg& graph, std::vector<UnitPair> pairs,
                         const std::vector<std::string>& names) {
   const std::vector<TpgEdge> before = graph.edges;
   OrderResult r = order_by_plan_time(graph, pairs, names);

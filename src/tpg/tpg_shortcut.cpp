@@ -11,8 +11,8 @@ namespace {
 
 // Robot i's nodes ni..nj replaced by `steps` equal steps of the straight line between them;
 // edges into and out of the removed inner nodes moved to the stretch's end.
-TemporalPlanGraph splice(const TemporalPlanGraph& g, int i, int ni, int nj, int steps) {
-  TemporalPlanGraph out;
+Tpg splice(const Tpg& g, int i, int ni, int nj, int steps) {
+  Tpg out;
   out.dt = g.dt;
   out.nodes = g.nodes;
   const auto& old = g.nodes[i];
@@ -43,7 +43,7 @@ double l1(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-TpgShortcutStats shortcut_tpg(CollisionChecker& checker, TemporalPlanGraph& graph,
+TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
                               const TpgShortcutOptions& options, const std::atomic<bool>* stop) {
   const auto started = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
@@ -74,7 +74,7 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, TemporalPlanGraph& grap
     if (steps >= nj - ni) continue;
     ++stats.checks;
     if (!checker.robot_motion_valid(i, qa.data(), qb.data())) continue;
-    TemporalPlanGraph candidate = splice(graph, i, ni, nj, steps);
+    Tpg candidate = splice(graph, i, ni, nj, steps);
     if (!tpg_acyclic(candidate)) continue;
     const TpgReach reach(candidate);
     const int end = ni + steps;

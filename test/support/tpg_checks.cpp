@@ -17,7 +17,7 @@ struct Ball {
   double r;
 };
 
-Ball segment_ball(test::ReferenceChecker& ref, const TemporalPlanGraph& g, int robot, int a) {
+Ball segment_ball(test::ReferenceChecker& ref, const Tpg& g, int robot, int a) {
   const auto& p = g.nodes[robot][a];
   const auto& q = g.nodes[robot][std::min(a + 1, g.node_count(robot) - 1)];
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
@@ -40,7 +40,7 @@ Ball segment_ball(test::ReferenceChecker& ref, const TemporalPlanGraph& g, int r
 
 }  // namespace
 
-std::vector<double> composite_of(const Scene& scene, const TemporalPlanGraph& graph,
+std::vector<double> composite_of(const Scene& scene, const Tpg& graph,
                                  const std::vector<int>& nodes) {
   std::vector<double> q(scene.dof());
   for (int r = 0; r < scene.robot_count(); ++r) {
@@ -50,7 +50,7 @@ std::vector<double> composite_of(const Scene& scene, const TemporalPlanGraph& gr
   return q;
 }
 
-std::size_t expect_invariant(test::ReferenceChecker& ref, const TemporalPlanGraph& graph,
+std::size_t expect_invariant(test::ReferenceChecker& ref, const Tpg& graph,
                              int samples) {
   const Scene& scene = ref.scene();
   const TpgReach reach(graph);
@@ -95,7 +95,7 @@ std::size_t expect_invariant(test::ReferenceChecker& ref, const TemporalPlanGrap
   return sampled;
 }
 
-double random_execution_clearance(test::ReferenceChecker& ref, const TemporalPlanGraph& graph,
+double random_execution_clearance(test::ReferenceChecker& ref, const Tpg& graph,
                                   std::uint64_t seed, std::size_t* ticks) {
   const Scene& scene = ref.scene();
   const int robots = graph.robot_count();

@@ -18,7 +18,7 @@ using armada_test::throws_error_mentioning;
 
 struct Built {
   Scene scene = load_scene("panda_two");
-  TemporalPlanGraph graph;
+  Tpg graph;
   Built() {
     SimdChecker simd(scene);
     const Trajectory t = planned_trajectory(simd, "ready", "twist_left", 3);
@@ -30,14 +30,14 @@ struct Built {
 
 TEST(TpgFile, RoundTripsExactly) {
   const Built b;
-  TemporalPlanGraph g = b.graph;
+  Tpg g = b.graph;
   g.edges.push_back({0, 1, 1, 3});  // whatever the build found, the file must carry edges
   reduce_transitively(g);
   const std::string text = tpg_json(b.scene, "panda_two", g, {{"build_s", 0.25}});
   EXPECT_NE(text.find("\"format\": \"armada-tpg-1\""), std::string::npos);
   EXPECT_NE(text.find("\"joints\": [\"panda_joint1\""), std::string::npos);
   EXPECT_NE(text.find("\"build_s\": 0.25"), std::string::npos);
-  const TemporalPlanGraph back = tpg_from_json(b.scene, text, "g.json");
+  const Tpg back = tpg_from_json(b.scene, text, "g.json");
   EXPECT_EQ(back.dt, g.dt);
   EXPECT_EQ(back.nodes, g.nodes);  // 17 significant digits: bit-exact doubles
   EXPECT_EQ(back.edges, g.edges);
@@ -48,7 +48,7 @@ TEST(TpgFile, RoundTripsExactly) {
 
 TEST(TpgFile, RefusesBrokenFilesNamingTheField) {
   const Built b;
-  TemporalPlanGraph g = b.graph;
+  Tpg g = b.graph;
   g.edges = {{0, 1, 1, 2}};
   const std::string good = tpg_json(b.scene, "panda_two", g);
   const auto refused = [&](const std::string& text, const std::vector<std::string>& parts) {

@@ -11,16 +11,16 @@
 namespace armada {
 namespace {
 
-TemporalPlanGraph chains(const std::vector<int>& counts) {
-  TemporalPlanGraph g;
+Tpg chains(const std::vector<int>& counts) {
+  Tpg g;
   g.dt = 0.1;
   for (int n : counts) g.nodes.emplace_back(n, std::vector<double>{0.0});
   return g;
 }
 
 // A random DAG: edges from an earlier to a later tick of random per-node ticks.
-TemporalPlanGraph random_dag(std::mt19937_64& rng) {
-  TemporalPlanGraph g = chains({12, 9, 15});
+Tpg random_dag(std::mt19937_64& rng) {
+  Tpg g = chains({12, 9, 15});
   std::uniform_int_distribution<int> robot(0, 2);
   for (int k = 0; k < 60; ++k) {
     const int i = robot(rng), j = robot(rng);
@@ -32,7 +32,7 @@ TemporalPlanGraph random_dag(std::mt19937_64& rng) {
   return g;
 }
 
-bool same_reachability(const TemporalPlanGraph& x, const TemporalPlanGraph& y) {
+bool same_reachability(const Tpg& x, const Tpg& y) {
   const TpgReach rx(x), ry(y);
   for (int s = 0; s < x.robot_count(); ++s)
     for (int c = 0; c < x.node_count(s); ++c)
@@ -42,7 +42,7 @@ bool same_reachability(const TemporalPlanGraph& x, const TemporalPlanGraph& y) {
 }
 
 TEST(TpgGraph, ReachabilityFollowsChainsAndEdges) {
-  TemporalPlanGraph g = chains({4, 4});
+  Tpg g = chains({4, 4});
   g.edges.push_back({0, 1, 1, 2});
   const TpgReach r(g);
   EXPECT_TRUE(r.reaches(0, 0, 0, 3));
@@ -58,7 +58,7 @@ TEST(TpgGraph, ReachabilityFollowsChainsAndEdges) {
 }
 
 TEST(TpgGraph, AddRefusesAnEdgeThatClosesACycle) {
-  TemporalPlanGraph g = chains({4, 4});
+  Tpg g = chains({4, 4});
   g.edges.push_back({0, 1, 1, 2});
   TpgReach r(g);
   EXPECT_FALSE(r.add({1, 2, 0, 1}));
@@ -74,8 +74,8 @@ TEST(TpgGraph, AddRefusesAnEdgeThatClosesACycle) {
 TEST(TpgGraph, IncrementalReachMatchesRebuilt) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 20; ++trial) {
-    const TemporalPlanGraph full = random_dag(rng);
-    TemporalPlanGraph grown = chains({12, 9, 15});
+    const Tpg full = random_dag(rng);
+    Tpg grown = chains({12, 9, 15});
     TpgReach r(grown);
     for (const TpgEdge& e : full.edges) ASSERT_TRUE(r.add(e));
     const TpgReach rebuilt(full);
@@ -88,14 +88,14 @@ TEST(TpgGraph, IncrementalReachMatchesRebuilt) {
 TEST(TpgGraph, ReductionKeepsReachabilityAndLeavesNoImpliedEdge) {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 50; ++trial) {
-    const TemporalPlanGraph g = random_dag(rng);
-    TemporalPlanGraph reduced = g;
+    const Tpg g = random_dag(rng);
+    Tpg reduced = g;
     reduce_transitively(reduced);
     EXPECT_LE(reduced.edges.size(), g.edges.size());
     EXPECT_TRUE(same_reachability(g, reduced));
     // Minimal: dropping any kept edge loses some reachability.
     for (std::size_t k = 0; k < reduced.edges.size(); ++k) {
-      TemporalPlanGraph less = reduced;
+      Tpg less = reduced;
       less.edges.erase(less.edges.begin() + k);
       EXPECT_FALSE(same_reachability(reduced, less)) << "edge " << k << " is implied";
     }
@@ -103,7 +103,7 @@ TEST(TpgGraph, ReductionKeepsReachabilityAndLeavesNoImpliedEdge) {
 }
 
 TEST(TpgGraph, ReductionDropsDuplicatesAndChainImpliedEdges) {
-  TemporalPlanGraph g = chains({5, 5});
+  Tpg g = chains({5, 5});
   g.edges = {{0, 1, 1, 3}, {0, 1, 1, 3}, {0, 2, 1, 3}, {0, 1, 1, 4}, {0, 0, 1, 2}};
   reduce_transitively(g);
   // (0,2)->(1,3) implies (0,1)->(1,3) and (0,1)->(1,4); (0,0)->(1,2) stays.
@@ -113,7 +113,7 @@ TEST(TpgGraph, ReductionDropsDuplicatesAndChainImpliedEdges) {
 }
 
 TEST(TpgGraph, EarliestScheduleWaitsOneStepAfterTheLastSource) {
-  TemporalPlanGraph g = chains({3, 5});
+  Tpg g = chains({3, 5});
   g.edges.push_back({0, 2, 1, 2});
   const auto t = earliest_ticks(g);
   EXPECT_EQ(t[0], (std::vector<int>{0, 1, 2}));
@@ -125,27 +125,27 @@ TEST(TpgGraph, EarliestScheduleWaitsOneStepAfterTheLastSource) {
 
 TEST(TpgGraph, ValidationNamesTheBrokenRule) {
   const auto broken = [](auto edit, const std::string& part) {
-    TemporalPlanGraph g = chains({3, 3});
+    Tpg g = chains({3, 3});
     edit(g);
     return armada_test::throws_error_mentioning([&] { validate_tpg(g, {1, 1}, "graph.json"); },
                                                 {"graph.json", part});
   };
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.dt = -1; }, "dt"));
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.nodes[1].clear(); }, "is empty"));
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.nodes[0][1] = {1, 2}; }, "2 values"));
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.nodes[0][1] = {NAN}; }, "not finite"));
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.edges.push_back({0, 5, 1, 1}); },
+  EXPECT_TRUE(broken([](Tpg& g) { g.dt = -1; }, "dt"));
+  EXPECT_TRUE(broken([](Tpg& g) { g.nodes[1].clear(); }, "is empty"));
+  EXPECT_TRUE(broken([](Tpg& g) { g.nodes[0][1] = {1, 2}; }, "2 values"));
+  EXPECT_TRUE(broken([](Tpg& g) { g.nodes[0][1] = {NAN}; }, "not finite"));
+  EXPECT_TRUE(broken([](Tpg& g) { g.edges.push_back({0, 5, 1, 1}); },
                      "does not exist"));
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.edges.push_back({0, 1, 0, 2}); }, "itself"));
-  EXPECT_TRUE(broken([](TemporalPlanGraph& g) { g.edges.push_back({0, 1, 1, 0}); },
+  EXPECT_TRUE(broken([](Tpg& g) { g.edges.push_back({0, 1, 0, 2}); }, "itself"));
+  EXPECT_TRUE(broken([](Tpg& g) { g.edges.push_back({0, 1, 1, 0}); },
                      "start node"));
   EXPECT_TRUE(broken(
-      [](TemporalPlanGraph& g) {
+      [](Tpg& g) {
         g.edges.push_back({0, 1, 1, 1});
         g.edges.push_back({1, 1, 0, 1});
       },
       "cycle"));
-  TemporalPlanGraph g = chains({3, 3});
+  Tpg g = chains({3, 3});
   EXPECT_TRUE(armada_test::throws_error_mentioning([&] { validate_tpg(g, {1}, "f"); },
                                                    {"2 robots"}));
   EXPECT_NO_THROW(validate_tpg(g, {1, 1}, "f"));

@@ -88,7 +88,7 @@ TEST_P(TpgInvariant, HoldsForEveryMethodBackendAndAfterShortcutting) {
       EXPECT_GE(out.stats.makespan, out.stats.trajectory_makespan - 1e-9);
       EXPECT_GT(expect_invariant(ref, out.graph), 0u) << "nothing was near enough to sample";
       if (b.method != TpgMethod::kTransit || b.checkers[0] != &simd) continue;
-      TemporalPlanGraph g = out.graph;
+      Tpg g = out.graph;
       TpgShortcutOptions so;
       so.time_budget = 1e9;
       so.max_attempts = 300;

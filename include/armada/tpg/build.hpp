@@ -19,6 +19,7 @@
 // pair by pair by the plan's timing does not work: where two arms pass one region at about the
 // same steps, the plan's own synchronous timing overlaps colliding phases, and orders taken from
 // it close cycles.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -53,13 +54,13 @@ struct TpgBuildStats {
 };
 
 enum class TpgBuildStatus { kSuccess, kInvalidTrajectory, kCollision, kTargetConflict,
-                            kStartConflict, kUnorderable };
+                            kStartConflict, kUnorderable, kCancelled };
 const char* tpg_build_status_name(TpgBuildStatus s);
 
 struct TpgBuildOutcome {
   TpgBuildStatus status = TpgBuildStatus::kInvalidTrajectory;
   std::string message;
-  TemporalPlanGraph graph;
+  Tpg graph;
   TpgBuildStats stats;
 };
 
@@ -72,8 +73,10 @@ struct TpgBuildOutcome {
 // (the straight lines between samples) is tried on grids up to kMaxSubdivisions times halved:
 // the graph's dt then says which, and stats.subdivisions how often.
 inline constexpr int kMaxSubdivisions = 2;
+// `stop` set: the build ends soon after with kCancelled.
 TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
-                          const Trajectory& trajectory, const TpgBuildOptions& options);
+                          const Trajectory& trajectory, const TpgBuildOptions& options,
+                          const std::atomic<bool>* stop = nullptr);
 
 // The same motion (straight lines between samples) on a grid twice as fine: the midpoints
 // inserted, dt halved.

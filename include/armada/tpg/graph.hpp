@@ -33,7 +33,7 @@ struct TpgEdge {
   bool operator<(const TpgEdge& o) const;
 };
 
-struct TemporalPlanGraph {
+struct Tpg {
   double dt = 0.1;
   // [robot][node]: that robot's configuration (its joints only).
   std::vector<std::vector<std::vector<double>>> nodes;
@@ -50,7 +50,7 @@ struct TemporalPlanGraph {
 class TpgReach {
  public:
   // Throws armada::Error when the graph has a cycle.
-  explicit TpgReach(const TemporalPlanGraph& graph);
+  explicit TpgReach(const Tpg& graph);
   int first(int robot, int node, int of_robot) const {
     return first_[(base_[robot] + node) * robots_ + of_robot];
   }
@@ -68,21 +68,21 @@ class TpgReach {
 };
 
 // False when the type-2 edges close a cycle.
-bool tpg_acyclic(const TemporalPlanGraph& graph);
+bool tpg_acyclic(const Tpg& graph);
 
 // Removes duplicate edges and every edge implied by another path (the graph must be acyclic).
-void reduce_transitively(TemporalPlanGraph& graph);
+void reduce_transitively(Tpg& graph);
 
 // The earliest schedule: ticks[r][c] (in units of dt) at which robot r reaches node c. Throws
 // armada::Error on a cycle.
-std::vector<std::vector<int>> earliest_ticks(const TemporalPlanGraph& graph);
+std::vector<std::vector<int>> earliest_ticks(const Tpg& graph);
 // Seconds until the last robot reaches its last node in the earliest schedule.
-double tpg_makespan(const TemporalPlanGraph& graph);
+double tpg_makespan(const Tpg& graph);
 
 // The structural rules: at least one node per robot, every configuration of its robot's size
 // (`dofs`), edges between different robots, in range, none into a node 0, no cycle. Throws
 // armada::Error naming the first broken rule (`source` names the graph in the message).
-void validate_tpg(const TemporalPlanGraph& graph, const std::vector<int>& dofs,
+void validate_tpg(const Tpg& graph, const std::vector<int>& dofs,
                   const char* source);
 
 }  // namespace armada

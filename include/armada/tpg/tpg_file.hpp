@@ -17,12 +17,12 @@ namespace armada {
 
 // `stats`: name and value pairs written into "stats" (numbers).
 std::string tpg_json(const Scene& scene, const std::string& scene_label,
-                     const TemporalPlanGraph& graph,
+                     const Tpg& graph,
                      const std::vector<std::pair<std::string, double>>& stats = {});
 
 // Reads the format back for `scene`: robots and joints must be the scene's, in its order, and the
 // graph must pass validate_tpg. Throws armada::Error naming `source` and the field.
-TemporalPlanGraph tpg_from_json(const Scene& scene, const std::string& text,
+Tpg tpg_from_json(const Scene& scene, const std::string& text,
                                 const std::string& source);
 
 }  // namespace armada

@@ -33,7 +33,7 @@ struct TpgShortcutStats {
 
 // Shortcuts `graph` in place (it must be valid for the checker's scene: validate_tpg, and
 // satisfy the invariant) until the budget or the attempts run out or `stop` is set.
-TpgShortcutStats shortcut_tpg(CollisionChecker& checker, TemporalPlanGraph& graph,
+TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
                               const TpgShortcutOptions& options,
                               const std::atomic<bool>* stop = nullptr);
 

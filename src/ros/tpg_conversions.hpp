@@ -1,0 +1,20 @@
+#pragma once
+// Temporal plan graphs -> armada/TemporalPlanGraph messages and RViz markers.
+#include <armada/TemporalPlanGraph.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "armada/scene/scene.hpp"
+#include "armada/tpg/graph.hpp"
+
+namespace armada_ros {
+
+// Per robot its nodes as a JointTrajectory (joints "robot/joint"; time_from_start = the node's
+// time in the earliest schedule), the edges flattened four numbers each.
+armada::TemporalPlanGraph to_msg(const armada::Tpg& graph, const armada::Scene& scene);
+
+// Each robot's end-effector path through its nodes as a line strip (namespace "tpg_paths"), and
+// every type-2 edge as an arrow from the source node's end-effector position to the target's
+// ("tpg_edges"); the first marker deletes the previous graph's.
+visualization_msgs::MarkerArray tpg_markers(const armada::Tpg& graph, const armada::Scene& scene);
+
+}  // namespace armada_ros
