@@ -163,8 +163,11 @@ bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std:
   thread_local std::vector<double> states, exact;
   thread_local std::vector<PartPair> failing, next;
   thread_local std::vector<Part> half;
+  // Beyond the first level, a search that needs more pairs at once than kMaxStretchPairs (or
+  // the first level's count) gives up: the stretches then count as colliding.
+  const std::size_t cap = std::max(kMaxStretchPairs, pairs.size());
   while (!pairs.empty()) {
-    if (pairs.size() > kMaxStretchPairs) return true;
+    if (pairs.size() > cap) return true;
     margins = zero;
     for (const PartPair& p : pairs) {
       raise_for(s[0], p.a, margins);
@@ -198,6 +201,8 @@ bool CollisionChecker::certified_stretches_collide(int a, const double* qa, std:
     // rather than quadruple.
     next.clear();
     for (const PartPair& p : failing) {
+      // Two single states, exactly free (checked above): nothing left to cover.
+      if (reach_of(s[0], p.a) <= 0 && reach_of(s[1], p.b) <= 0) continue;
       const bool split_a = reach_of(s[0], p.a) >= reach_of(s[1], p.b);
       halves(split_a ? p.a : p.b, half);
       for (const Part& x : half) next.push_back(split_a ? PartPair{x, p.b} : PartPair{p.a, x});

@@ -1,7 +1,8 @@
 // armada_planner: the long-running planning service. Loads the scene named by ~scene and keeps it
 // (robot models, per-base obstacle caches, roadmaps) for its lifetime; serves ~check_state,
-// ~get_state_markers, the scene services and the ~plan / ~shortcut actions; publishes the bases
-// as static transforms and the scene as latched markers. A thin adapter over the core.
+// ~get_state_markers, the scene services and the ~plan / ~shortcut / ~build_tpg actions;
+// publishes the bases as static transforms and the scene as latched markers. A thin adapter over
+// the core.
 #include <armada/CheckState.h>
 #include <armada/ErrorCodes.h>
 #include <armada/GetStateMarkers.h>
@@ -228,7 +229,8 @@ int main(int argc, char** argv) {
     ROS_INFO_STREAM(summary << "; collision kernels " << node->kernels() << "; motion checks "
                             << (settings.discrete ? "discrete" : "certified") << "; serving "
                             << private_nh.resolveName("plan") << ", "
-                            << private_nh.resolveName("shortcut") << " and the scene services");
+                            << private_nh.resolveName("shortcut") << ", "
+                            << private_nh.resolveName("build_tpg") << " and the scene services");
   } catch (const std::exception& e) {
     ROS_FATAL("armada_planner: cannot start with scene '%s': %s", scene_arg.c_str(), e.what());
     return 1;

@@ -217,7 +217,35 @@ tpg::OrderResult order_on_grid(const std::vector<CollisionChecker*>& checkers,
     stats.colliding += r.colliding;
     stats.refined += r.refined;
   }
-  return tpg::order_pairs(graph, pairs, names);
+  tpg::OrderResult order = tpg::order_pairs(graph, pairs, names, stop);
+  const auto whole = [](const UnitPair& p) { return p.a0 != p.a1 || p.b0 != p.b1; };
+  if (order.message.empty() || (stop && *stop) ||
+      std::none_of(pairs.begin(), pairs.end(), whole))
+    return order;
+  // Transit nodes ordered whole can leave no order that fits them all: refine them to their
+  // phases too and order again.
+  std::vector<UnitPair> phases;
+  TaskResult extra;
+  for (const UnitPair& p : pairs) {
+    if (!whole(p)) {
+      phases.push_back(p);
+      continue;
+    }
+    const Task t{p.i, p.j, 0};
+    const auto check = [&](int a0, int a1, int b0, int b1) {
+      ++extra.checks;
+      const bool hit = tpg::phases_collide(*checkers[0], lines, p.i, a0, a1, p.j, b0, b1);
+      extra.colliding += hit;
+      return hit;
+    };
+    ++extra.refined;
+    refine(p.a0, p.a1, p.b0, p.b1, check, t, extra);
+  }
+  phases.insert(phases.end(), extra.pairs.begin(), extra.pairs.end());
+  stats.checks += extra.checks;
+  stats.colliding += extra.colliding;
+  stats.refined += extra.refined;
+  return tpg::order_pairs(graph, phases, names, stop);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to the tpg layer: the graph's nodes as flat polylines, the phase check, and the
 // ordering of colliding pairs.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -43,7 +44,9 @@ struct OrderResult {
 // execution passes it, so the orders are consistent with one execution and cannot close a
 // cycle. Fails, with a message naming a robot (`names`), when no priority order finds a way: a
 // phase that collides with another robot's start or end, which cannot wait.
+// `stop` set: returns soon with a message (the caller reports the cancellation).
 OrderResult order_pairs(Tpg& graph, std::vector<UnitPair> pairs,
-                        const std::vector<std::string>& names);
+                        const std::vector<std::string>& names,
+                        const std::atomic<bool>* stop = nullptr);
 
 }  // namespace armada::tpg

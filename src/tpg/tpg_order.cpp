@@ -196,6 +196,7 @@ class Coordinator {
       : g_(g), robots_(g.robot_count()), collides_(robots_ * robots_) {
     for (int i = 0; i < robots_; ++i)
       for (int j = 0; j < robots_; ++j) {
+        if (i == j) continue;
         Collides& c = collides_[i * robots_ + j];
         c.count_b = g.node_count(j);
         c.bits.assign(static_cast<std::size_t>(g.node_count(i)) * g.node_count(j), 0);
@@ -251,7 +252,8 @@ class Coordinator {
     reachable[0][0] = 1;
     // stays[t]: the last phase is clear at every tick from t on.
     std::vector<char> stays(horizon + 2, 0);
-    stays[horizon + 1] = clear(k, n - 1, n - 1, settled, placed, s);
+    // From tick `horizon` (past `settled`) on the placed robots occupy only their last phases.
+    stays[horizon + 1] = 1;
     for (int t = horizon; t >= 0; --t) stays[t] = stays[t + 1] && clear(k, n - 1, n - 1, t, placed, s);
     int arrival = -1;
     for (int t = 0; t <= horizon && arrival < 0; ++t) {
@@ -288,7 +290,8 @@ class Coordinator {
 
 // Strategy 2: prioritized coordination.
 OrderResult order_by_coordination(Tpg& graph, const std::vector<UnitPair>& pairs,
-                                  const std::vector<std::string>& names) {
+                                  const std::vector<std::string>& names,
+                                  const std::atomic<bool>* stop) {
   OrderResult out;
   const int robots = graph.robot_count();
   const Coordinator coordinator(graph, pairs);
@@ -309,6 +312,10 @@ OrderResult order_by_coordination(Tpg& graph, const std::vector<UnitPair>& pairs
   std::vector<Schedule> best, trial;
   int best_end = -1, failed = 0;
   for (const auto& o : orders) {
+    if (stop && *stop) {
+      out.message = "cancelled";
+      return out;
+    }
     if (!coordinator.schedule(o, trial, failed)) continue;
     int end = 0;
     for (const Schedule& s : trial) end = std::max(end, s.last());
@@ -346,12 +353,12 @@ OrderResult order_by_coordination(Tpg& graph, const std::vector<UnitPair>& pairs
 }
 
 OrderResult order_pairs(Tpg& graph, std::vector<UnitPair> pairs,
-                        const std::vector<std::string>& names) {
+                        const std::vector<std::string>& names, const std::atomic<bool>* stop) {
   const std::vector<TpgEdge> before = graph.edges;
   OrderResult r = order_by_plan_time(graph, pairs, names);
   if (r.message.empty()) return r;
   graph.edges = before;
-  OrderResult c = order_by_coordination(graph, pairs, names);
+  OrderResult c = order_by_coordination(graph, pairs, names, stop);
   if (c.message.empty()) return c;
   graph.edges = before;
   return c;

@@ -54,7 +54,6 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
   stats.makespan_before = makespan;
   std::mt19937_64 rng(options.seed);
   const double step_length = options.max_velocity * graph.dt;
-  std::vector<double> line;
   while (!(stop && *stop) && elapsed() < options.time_budget &&
          (options.max_attempts == 0 || stats.attempts < options.max_attempts)) {
     std::vector<int> movable;
@@ -78,8 +77,7 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
     if (!tpg_acyclic(candidate)) continue;
     const TpgReach reach(candidate);
     const int end = ni + steps;
-    line.assign(qa.begin(), qa.end());
-    line.insert(line.end(), qb.begin(), qb.end());
+    // The new nodes themselves: a discrete checker sees only the states it is given.
     const tpg::Polylines others(candidate);
     bool free = true;
     for (int k = 0; k < candidate.robot_count() && free; ++k) {
@@ -92,7 +90,8 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
       if (lo >= hi) continue;
       const int last = std::min(hi, nk - 1);
       ++stats.checks;
-      free = !checker.stretches_collide(i, line.data(), 2, k, others.at(k, lo),
+      free = !checker.stretches_collide(i, others.at(i, ni), static_cast<std::size_t>(steps + 1),
+                                        k, others.at(k, lo),
                                         static_cast<std::size_t>(last - lo + 1));
     }
     if (!free) continue;

@@ -108,7 +108,8 @@ class CollisionChecker {
   // Certified: every pair of states on the two polylines is covered (parts of both inflated by
   // half their travel, failing pairs of parts checked exactly and halved); a pair that comes
   // closer than kFinestMargin to contact counts as colliding, as does a search that would need
-  // more than kMaxStretchPairs pairs of parts at once. Discrete: the configurations only.
+  // more than kMaxStretchPairs pairs of parts at once (or more than its first level's pairs).
+  // Discrete: the configurations only.
   static constexpr std::size_t kMaxStretchPairs = 1024;
   bool stretches_collide(int a, const double* qa, std::size_t na, int b, const double* qb,
                          std::size_t nb);

@@ -13,7 +13,8 @@
 //   where the earlier one holds its robot's last phase, which never ends) are refined to their
 //   phases: ordering them whole would make one arm wait out the other's k steps, orders of
 //   adjacent pairs in both directions would close cycles, and skipping them (as the reference
-//   does for pairs at the same time) would break the invariant.
+//   does for pairs at the same time) would break the invariant. Where the whole orders leave no
+//   order that fits (below), those pairs are refined to their phases too.
 // Orders are read off one reference execution in which no two colliding phases overlap (a
 // prioritized coordination of the arms, tpg_internal.hpp), so they cannot close a cycle. Ordering
 // pair by pair by the plan's timing does not work: where two arms pass one region at about the
