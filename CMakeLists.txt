@@ -87,16 +87,22 @@ add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp armada_sim
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # One gtest binary per core layer: test/<layer>/*.cpp.
+  # The helpers every suite shares, compiled once (with main(): test_main.cpp).
   file(GLOB test_support CONFIGURE_DEPENDS test/support/*.cpp)
+  add_library(armada_test_support STATIC EXCLUDE_FROM_ALL ${test_support})
+  target_include_directories(armada_test_support PUBLIC test src)
+  target_include_directories(armada_test_support SYSTEM PUBLIC ${GTEST_INCLUDE_DIRS})
+  target_compile_options(armada_test_support PRIVATE ${ARMADA_WARNINGS})
+  target_link_libraries(armada_test_support PUBLIC armada_core ${GTEST_LIBRARIES})
   foreach(layer model scene collision baseline planning shortcut tpg)
     file(GLOB layer_tests CONFIGURE_DEPENDS test/${layer}/*.cpp)
     if(layer_tests)
-      catkin_add_gtest(test_${layer} ${layer_tests} ${test_support}
+      catkin_add_gtest(test_${layer} ${layer_tests}
         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
       # src too: some tests read a layer's internals (the obstacle cache order).
       target_include_directories(test_${layer} PRIVATE test src)
       target_compile_options(test_${layer} PRIVATE ${ARMADA_WARNINGS})
-      target_link_libraries(test_${layer} armada_core)
+      target_link_libraries(test_${layer} armada_test_support armada_core)
       add_dependencies(test_${layer} armada_simd_avx512)
     endif()
   endforeach()
