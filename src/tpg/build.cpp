@@ -268,6 +268,10 @@ TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
                   "group size must be in [1, 4096], got " + std::to_string(options.group));
   if (trajectory.points.empty())
     return refuse(TpgBuildStatus::kInvalidTrajectory, "the trajectory has no samples");
+  if (trajectory.points.size() > kMaxTpgSamples)
+    return refuse(TpgBuildStatus::kInvalidTrajectory,
+                  "the trajectory has " + std::to_string(trajectory.points.size()) +
+                      " samples; at most " + std::to_string(kMaxTpgSamples) + " are accepted");
   if (!(trajectory.dt > 0 && std::isfinite(trajectory.dt)))
     return refuse(TpgBuildStatus::kInvalidTrajectory, "dt must be a positive number");
   for (std::size_t k = 0; k < trajectory.points.size(); ++k) {
@@ -313,7 +317,9 @@ TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
     out.stats.subdivisions = level;
     order = order_on_grid(checkers, out.graph, options, names, out.stats, stop);
     if (stop && *stop) return refuse(TpgBuildStatus::kCancelled, "cancelled while building");
-    if (order.message.empty() || level == kMaxSubdivisions) break;
+    if (order.message.empty() || level == kMaxSubdivisions ||
+        grid.points.size() > kMaxTpgSamples)
+      break;
     grid = subdivided_trajectory(grid);
   }
   if (!order.message.empty())

@@ -170,7 +170,7 @@ namespace {
 // Which phases of two robots collide: bit a * count_b + b.
 struct Collides {
   int count_b = 0;
-  std::vector<char> bits;
+  std::vector<bool> bits;  // packed: up to 8192 x 8192 phases per robot pair
   bool at(int a, int b) const { return bits[static_cast<std::size_t>(a) * count_b + b]; }
 };
 
@@ -199,13 +199,13 @@ class Coordinator {
         if (i == j) continue;
         Collides& c = collides_[i * robots_ + j];
         c.count_b = g.node_count(j);
-        c.bits.assign(static_cast<std::size_t>(g.node_count(i)) * g.node_count(j), 0);
+        c.bits.assign(static_cast<std::size_t>(g.node_count(i)) * g.node_count(j), false);
       }
     for (const UnitPair& p : pairs)
       for (int a = p.a0; a <= p.a1; ++a)
         for (int b = p.b0; b <= p.b1; ++b) {
-          collides_[p.i * robots_ + p.j].bits[static_cast<std::size_t>(a) * g.node_count(p.j) + b] = 1;
-          collides_[p.j * robots_ + p.i].bits[static_cast<std::size_t>(b) * g.node_count(p.i) + a] = 1;
+          collides_[p.i * robots_ + p.j].bits[static_cast<std::size_t>(a) * g.node_count(p.j) + b] = true;
+          collides_[p.j * robots_ + p.i].bits[static_cast<std::size_t>(b) * g.node_count(p.i) + a] = true;
         }
   }
 

@@ -114,6 +114,11 @@ TEST(TpgBuild, RefusesTargetConflictsCollisionsAndBadSamples) {
   t.dt = 0;
   EXPECT_EQ(build_tpg({&simd}, t, {}).status, TpgBuildStatus::kInvalidTrajectory);
   EXPECT_EQ(build_tpg({&simd}, Trajectory{}, {}).status, TpgBuildStatus::kInvalidTrajectory);
+  t = c.trajectory();
+  t.points.resize(kMaxTpgSamples + 1, t.points.back());
+  b = build_tpg({&simd}, t, {});
+  EXPECT_EQ(b.status, TpgBuildStatus::kInvalidTrajectory);
+  EXPECT_NE(b.message.find("at most 4096"), std::string::npos) << b.message;
   TpgBuildOptions zero;
   zero.group = 0;
   EXPECT_EQ(build_tpg({&simd}, c.trajectory(), zero).status, TpgBuildStatus::kInvalidTrajectory);

@@ -74,6 +74,9 @@ struct TpgBuildOutcome {
 // (the straight lines between samples) is tried on grids up to kMaxSubdivisions times halved:
 // the graph's dt then says which, and stats.subdivisions how often.
 inline constexpr int kMaxSubdivisions = 2;
+// Longer trajectories are refused (the pairs to check grow with the square of the length);
+// grids are subdivided only while they stay within twice this.
+inline constexpr std::size_t kMaxTpgSamples = 4096;
 // `stop` set: the build ends soon after with kCancelled.
 TpgBuildOutcome build_tpg(const std::vector<CollisionChecker*>& checkers,
                           const Trajectory& trajectory, const TpgBuildOptions& options,
