@@ -89,11 +89,8 @@ int main(int argc, char** argv) {
       out << armada::trajectory_csv(checker->scene(), trajectory);
     }
     if (args.has("--tpg")) {
-      armada::TpgBuildOptions o;
-      const std::string m = args.get("--method-tpg", "transit");
-      if (!armada::parse_tpg_method(m, o.method))
-        args.fail("unknown --method-tpg '" + m + "' (transit, pointwise)");
-      o.group = static_cast<int>(args.integer("--group", armada::cli::simd_lanes(checker->scene())));
+      const armada::TpgBuildOptions o =
+          armada::cli::tpg_options(args, checker->scene(), "--method-tpg");
       const armada::TpgBuildOutcome b = armada::build_tpg({checker.get()}, trajectory, o);
       if (b.status != armada::TpgBuildStatus::kSuccess) args.fail("tpg: " + b.message);
       armada::cli::print_tpg_build(checker->scene(), b);

@@ -39,12 +39,14 @@ inline std::vector<CollisionChecker*> raw(const std::vector<std::unique_ptr<Coll
 // The SIMD lane count of this machine: transit nodes of one batch.
 inline int simd_lanes(const Scene& scene) { return SimdChecker(scene).lanes(); }
 
-// --method, --group (default: the lane count), from `args`.
-inline TpgBuildOptions tpg_options(const Args& args, const Scene& scene) {
+// The method (option `method_option`, default transit) and --group (default: the lane count),
+// from `args`.
+inline TpgBuildOptions tpg_options(const Args& args, const Scene& scene,
+                                   const std::string& method_option = "--method") {
   TpgBuildOptions o;
-  const std::string method = args.get("--method", "transit");
+  const std::string method = args.get(method_option, "transit");
   if (!parse_tpg_method(method, o.method))
-    args.fail("unknown method '" + method + "' (transit, pointwise)");
+    args.fail("unknown " + method_option + " '" + method + "' (transit, pointwise)");
   o.group = static_cast<int>(args.integer("--group", simd_lanes(scene)));
   if (o.group > 4096) args.fail("--group must be at most 4096");
   return o;

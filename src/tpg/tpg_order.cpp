@@ -31,10 +31,6 @@ std::string steps(int a0, int a1) {
                   : "steps " + std::to_string(a0) + ".." + std::to_string(a1);
 }
 
-}  // namespace
-
-namespace {
-
 // Orders one pair in one direction: false when impossible or closing a cycle.
 bool apply(Tpg& graph, TpgReach& reach, const UnitPair& p, bool i_goes_first) {
   const int ni = graph.node_count(p.i), nj = graph.node_count(p.j);
