@@ -1,10 +1,12 @@
 // URDF + SRDF -> RobotModel. Fixed joints are folded into constant transforms and every joint
 // axis is rotated onto z, so the FK kernel needs only two kinds of step (see robot_model.hpp).
 #include <tinyxml2.h>
+#include <yaml-cpp/yaml.h>
 
 #include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -143,6 +145,61 @@ void apply_srdf(const std::string& path, RobotModel& model) {
         model.self_pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
 }
 
+// joint_limits.yaml (MoveIt's schema): per joint has_acceleration_limits / max_acceleration and
+// has_velocity_limits / max_velocity. A velocity may only lower the URDF's: the URDF is the
+// drive's rating, the file a deployment's choice.
+void apply_joint_limits(const std::string& path, RobotModel& model) {
+  constexpr double kLargest = 1e4;  // rad/s, rad/s^2: beyond any arm; refuses typos cheaply
+  for (JointInfo& j : model.joints) j.max_acceleration = kDefaultMaxAcceleration;
+  if (!std::filesystem::is_regular_file(path)) return;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw Error(path, "YAML", e.what());
+  }
+  const YAML::Node limits = root["joint_limits"];
+  if (!limits) return;
+  if (!limits.IsMap()) throw Error(path, "joint_limits", "expected a mapping of joint names");
+  auto number = [&](const YAML::Node& n, const std::string& field) {
+    double v = 0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw Error(path, field, "expected a number");
+    }
+    if (!std::isfinite(v) || v <= 0 || v > kLargest)
+      throw Error(path, field, "must be positive and at most 1e4");
+    return v;
+  };
+  auto flag = [&](const YAML::Node& n, const std::string& field) {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw Error(path, field, "expected true or false");
+    }
+  };
+  for (const auto& entry : limits) {
+    const std::string name = entry.first.as<std::string>();
+    const auto joint = std::find_if(model.joints.begin(), model.joints.end(),
+                                    [&](const JointInfo& j) { return j.name == name; });
+    if (joint == model.joints.end())
+      throw Error(path, "joint_limits." + name, "no such movable joint in the URDF");
+    const YAML::Node& e = entry.second;
+    const std::string field = "joint_limits." + name;
+    if (!e.IsMap()) throw Error(path, field, "expected a mapping");
+    if (e["has_acceleration_limits"] && !flag(e["has_acceleration_limits"], field + ".has_acceleration_limits"))
+      continue;
+    if (e["max_acceleration"])
+      joint->max_acceleration = number(e["max_acceleration"], field + ".max_acceleration");
+    const bool velocity = !e["has_velocity_limits"] || flag(e["has_velocity_limits"], field + ".has_velocity_limits");
+    if (velocity && e["max_velocity"]) {
+      const double v = number(e["max_velocity"], field + ".max_velocity");
+      if (joint->max_velocity <= 0 || v < joint->max_velocity) joint->max_velocity = v;
+    }
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
@@ -188,6 +245,8 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
   if (model->joints.empty()) throw Error(urdf_path, "joints", "the robot has no movable joint");
   if (model->sphere_count() == 0) throw Error(urdf_path, "<collision>", "the robot has no spheres");
   apply_srdf(srdf_path, *model);
+  apply_joint_limits(
+      (std::filesystem::path(urdf_path).parent_path() / "joint_limits.yaml").string(), *model);
   return model;
 }
 

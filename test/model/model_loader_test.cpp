@@ -154,6 +154,13 @@ TEST(PandaModel, JointsInOrderWithUrdfLimits) {
   }
 }
 
+TEST(PandaModel, AccelerationLimitsFromJointLimitsYaml) {
+  const auto m = panda();
+  const std::vector<double> expected = {15, 7.5, 10, 12.5, 15, 20, 20};
+  for (size_t j = 0; j < expected.size(); ++j)
+    EXPECT_DOUBLE_EQ(m->joints[j].max_acceleration, expected[j]) << m->joints[j].name;
+}
+
 TEST(PandaModel, SpheresPerLink) {
   const auto m = panda();
   const std::map<std::string, size_t> expected = {
@@ -389,6 +396,43 @@ TEST_F(MalformedModel, UneditedCopiesLoad) {
   const std::string urdf = dir.write("robot.urdf", urdf_text);
   const std::string srdf = dir.write("robot.srdf", srdf_text);
   EXPECT_NO_THROW(load_robot_model(urdf, srdf));
+}
+
+TEST_F(MalformedModel, WithoutJointLimitsYamlTheDefaultAcceleration) {
+  const std::string urdf = dir.write("robot.urdf", urdf_text);
+  const auto m = load_robot_model(urdf, kPandaSrdf);
+  for (const JointInfo& j : m->joints) EXPECT_DOUBLE_EQ(j.max_acceleration, kDefaultMaxAcceleration);
+}
+
+TEST_F(MalformedModel, JointLimitsYamlLowersVelocityOnly) {
+  const std::string urdf = dir.write("robot.urdf", urdf_text);
+  dir.write("joint_limits.yaml",
+            "joint_limits:\n"
+            "  panda_joint1: {max_velocity: 1.0, max_acceleration: 4.0}\n"
+            "  panda_joint2: {max_velocity: 9.0, has_acceleration_limits: false}\n");
+  const auto m = load_robot_model(urdf, kPandaSrdf);
+  EXPECT_DOUBLE_EQ(m->joints[0].max_velocity, 1.0);
+  EXPECT_DOUBLE_EQ(m->joints[0].max_acceleration, 4.0);
+  EXPECT_DOUBLE_EQ(m->joints[1].max_velocity, 2.3925);
+  EXPECT_DOUBLE_EQ(m->joints[1].max_acceleration, kDefaultMaxAcceleration);
+}
+
+TEST_F(MalformedModel, JointLimitsYamlErrorsNameTheField) {
+  const std::string urdf = dir.write("robot.urdf", urdf_text);
+  auto fails = [&](const std::string& text, std::vector<std::string> mentions) {
+    const std::string path = dir.write("joint_limits.yaml", text);
+    mentions.insert(mentions.begin(), path);
+    return throws_error_mentioning([&] { load_robot_model(urdf, kPandaSrdf); }, mentions);
+  };
+  EXPECT_TRUE(fails("joint_limits:\n  elbow: {max_acceleration: 1}\n", {"joint_limits.elbow"}));
+  EXPECT_TRUE(fails("joint_limits:\n  panda_joint3: {max_acceleration: -1}\n",
+                    {"panda_joint3.max_acceleration", "positive"}));
+  EXPECT_TRUE(fails("joint_limits:\n  panda_joint3: {max_acceleration: 1e300}\n",
+                    {"panda_joint3.max_acceleration"}));
+  EXPECT_TRUE(fails("joint_limits:\n  panda_joint3: {max_acceleration: fast}\n",
+                    {"panda_joint3.max_acceleration", "number"}));
+  EXPECT_TRUE(fails("joint_limits: [1, 2]\n", {"joint_limits", "mapping"}));
+  EXPECT_TRUE(fails("joint_limits: {a: [\n", {"YAML"}));
 }
 
 TEST_F(MalformedModel, MissingUrdfFile) {

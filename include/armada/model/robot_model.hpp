@@ -16,8 +16,14 @@ struct JointInfo {
   std::string name;
   JointType type = JointType::kRevolute;
   double lower = 0, upper = 0;  // position limits (rad or m)
-  double max_velocity = 0;
+  double max_velocity = 0;  // URDF <limit velocity>; 0: none given
+  // From joint_limits.yaml beside the URDF (MoveIt's format), else kDefaultMaxAcceleration.
+  double max_acceleration = 0;
 };
+
+// Joint acceleration where a robot's config gives none (rad/s^2, m/s^2 for prismatic joints):
+// slow enough for any industrial arm's drives, so a missing file errs on the safe side.
+constexpr double kDefaultMaxAcceleration = 2.0;
 
 // Forward kinematics runs over "frames": frame 0 is the robot base, frame j+1 moves with joint j.
 // Each joint's axis is rotated onto the frame's z axis at load time, so every step is
@@ -61,7 +67,9 @@ class RobotModel {
   std::vector<Pose> frame_poses(const double* q) const;
 };
 
-// Throws armada::Error naming the file and the element on any malformed input.
+// Throws armada::Error naming the file and the element on any malformed input. An optional
+// joint_limits.yaml in the URDF's folder sets joints' max_acceleration (and may lower
+// max_velocity), in MoveIt's joint_limits.yaml schema.
 std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
                                                    const std::string& srdf_path);
 

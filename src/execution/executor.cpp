@@ -1,0 +1,189 @@
+// The TPG executor: reached nodes from measured states, runs of free nodes to idle arms.
+#include "armada/execution/executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "armada/common/error.hpp"
+
+namespace armada {
+namespace {
+
+double squared_distance(const double* a, const double* b, int dof) {
+  double s = 0;
+  for (int j = 0; j < dof; ++j) s += (a[j] - b[j]) * (a[j] - b[j]);
+  return s;
+}
+
+// Squared distance from q to the segment a..b.
+double squared_distance_to_segment(const double* q, const double* a, const double* b, int dof) {
+  double along = 0, length = 0;
+  for (int j = 0; j < dof; ++j) {
+    along += (q[j] - a[j]) * (b[j] - a[j]);
+    length += (b[j] - a[j]) * (b[j] - a[j]);
+  }
+  const double t = length > 0 ? std::clamp(along / length, 0.0, 1.0) : 0.0;
+  double s = 0;
+  for (int j = 0; j < dof; ++j) {
+    const double d = q[j] - (a[j] + t * (b[j] - a[j]));
+    s += d * d;
+  }
+  return s;
+}
+
+}  // namespace
+
+const char* execution_status_name(ExecutionStatus s) {
+  switch (s) {
+    case ExecutionStatus::kRunning: return "running";
+    case ExecutionStatus::kSucceeded: return "success";
+    case ExecutionStatus::kControlFailed: return "control_failed";
+    case ExecutionStatus::kCancelled: return "cancelled";
+    case ExecutionStatus::kDeadlocked: return "deadlocked";
+    case ExecutionStatus::kCollision: return "collision";
+    case ExecutionStatus::kTimedOut: return "timed_out";
+  }
+  return "unknown";
+}
+
+TpgExecutor::TpgExecutor(Tpg graph, std::vector<JointLimits> limits, ExecutorOptions options)
+    : graph_(std::move(graph)), limits_(std::move(limits)), options_(std::move(options)) {
+  std::vector<int> dofs;
+  for (const JointLimits& l : limits_) dofs.push_back(l.dof());
+  if (static_cast<int>(dofs.size()) != graph_.robot_count())
+    throw Error("execute", "graph", "has " + std::to_string(graph_.robot_count()) +
+                                        " robots, the scene " + std::to_string(dofs.size()));
+  validate_tpg(graph_, dofs, "execute");
+  const double thr = options_.reach_threshold;
+  if (!(thr > 0) || !(thr <= 1)) throw Error("execute", "reach_threshold", "must lie in (0, 1]");
+  if (!(options_.sample_period > 0) || !(options_.sample_period <= 10))
+    throw Error("execute", "sample_period", "must lie in (0, 10] s");
+  sources_.resize(graph_.robot_count());
+  for (int r = 0; r < graph_.robot_count(); ++r) sources_[r].resize(graph_.node_count(r));
+  for (const TpgEdge& e : graph_.edges) sources_[e.to_robot][e.to_node].push_back(e);
+  progress_.resize(graph_.robot_count());
+  planned_makespan_ = tpg_makespan(graph_);
+  options_.robot_names.resize(graph_.robot_count());
+  for (int r = 0; r < graph_.robot_count(); ++r)
+    if (options_.robot_names[r].empty()) options_.robot_names[r] = "robot " + std::to_string(r);
+}
+
+double TpgExecutor::finish_time() const {
+  double last = 0;
+  for (const RobotProgress& p : progress_) {
+    if (p.finish_time < 0) return -1;
+    last = std::max(last, p.finish_time);
+  }
+  return last;
+}
+
+bool TpgExecutor::node_free(int robot, int node, TpgEdge* blocker) const {
+  for (const TpgEdge& e : sources_[robot][node])
+    if (progress_[e.from_robot].reached < e.from_node) {
+      if (blocker) *blocker = e;
+      return false;
+    }
+  return true;
+}
+
+void TpgExecutor::advance(int robot, const std::vector<double>& q, double now) {
+  RobotProgress& p = progress_[robot];
+  const auto& nodes = graph_.nodes[robot];
+  const int dof = limits_[robot].dof();
+  const double thr2 = options_.reach_threshold * options_.reach_threshold;
+  if (p.reached < p.target) {
+    // The nearest segment of the run (the earliest of equals, so that a path turning back on
+    // itself is not skipped ahead): the arm has passed every node before it.
+    int best = p.reached;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int s = p.reached; s < p.target; ++s) {
+      const double d = squared_distance_to_segment(q.data(), nodes[s].data(), nodes[s + 1].data(), dof);
+      if (d < best_d) best = s, best_d = d;
+    }
+    if (best_d <= thr2) p.reached = std::max(p.reached, best);
+    // Nodes ahead at the arm's position (a still stretch of the plan repeats a node).
+    for (int k = best + 1; k <= p.target && squared_distance(q.data(), nodes[k].data(), dof) <= thr2; ++k)
+      p.reached = std::max(p.reached, k);
+  }
+  if (p.reached == graph_.node_count(robot) - 1 && p.finish_time < 0) p.finish_time = now;
+}
+
+void TpgExecutor::abort(const std::vector<ArmController*>& arms, ExecutionStatus why,
+                        const std::string& message) {
+  if (status_ != ExecutionStatus::kRunning) return;
+  for (ArmController* arm : arms) arm->stop();
+  status_ = why;
+  message_ = message;
+}
+
+ExecutionStatus TpgExecutor::step(double now, double elapsed,
+                                  const std::vector<ArmController*>& arms) {
+  if (status_ != ExecutionStatus::kRunning) return status_;
+  if (static_cast<int>(arms.size()) != graph_.robot_count())
+    throw Error("execute", "controllers", "one per robot of the graph");
+  for (int r = 0; r < graph_.robot_count(); ++r)
+    if (arms[r]->state() == ControllerState::kFailed) {
+      abort(arms, ExecutionStatus::kControlFailed,
+            options_.robot_names[r] + "'s controller failed: " + arms[r]->error());
+      return status_;
+    }
+  for (int r = 0; r < graph_.robot_count(); ++r) {
+    const std::vector<double> q = arms[r]->measured();
+    if (static_cast<int>(q.size()) != limits_[r].dof()) {
+      abort(arms, ExecutionStatus::kControlFailed,
+            options_.robot_names[r] + "'s controller reports " + std::to_string(q.size()) +
+                " joints, the graph has " + std::to_string(limits_[r].dof()));
+      return status_;
+    }
+    advance(r, q, now);
+  }
+  if (finish_time() >= 0) {
+    status_ = ExecutionStatus::kSucceeded;
+    return status_;
+  }
+  bool moving = false;
+  std::string held;
+  for (int r = 0; r < graph_.robot_count(); ++r) {
+    RobotProgress& p = progress_[r];
+    const int last = graph_.node_count(r) - 1;
+    if (p.reached < p.target) {
+      moving = true;
+      continue;
+    }
+    if (p.reached == last) continue;
+    int end = p.reached;
+    TpgEdge blocker;
+    while (end < last && node_free(r, end + 1, &blocker)) ++end;
+    if (end == p.reached) {
+      p.waiting = true;
+      p.blocker = blocker;
+      p.wait_time += elapsed;
+      held += (held.empty() ? "" : "; ") + options_.robot_names[r] + " waits for " +
+              options_.robot_names[blocker.from_robot] + "'s node " +
+              std::to_string(blocker.from_node);
+      continue;
+    }
+    p.waiting = false;
+    std::vector<double> points;
+    for (int c = p.reached; c <= end; ++c)
+      points.insert(points.end(), graph_.nodes[r][c].begin(), graph_.nodes[r][c].end());
+    const TimedSegment segment = time_polyline(points.data(), end - p.reached + 1, limits_[r],
+                                               graph_.dt, options_.sample_period);
+    std::string error;
+    if (!arms[r]->send(segment, error)) {
+      abort(arms, ExecutionStatus::kControlFailed,
+            options_.robot_names[r] + "'s controller refused the motion to node " +
+                std::to_string(end) + ": " + error);
+      return status_;
+    }
+    p.target = end;
+    moving = true;
+  }
+  if (!moving) {
+    abort(arms, ExecutionStatus::kDeadlocked, "no robot can move: " + held);
+  }
+  return status_;
+}
+
+}  // namespace armada
