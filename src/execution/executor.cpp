@@ -16,21 +16,8 @@ double squared_distance(const double* a, const double* b, int dof) {
   return s;
 }
 
-// Squared distance from q to the segment a..b.
-double squared_distance_to_segment(const double* q, const double* a, const double* b, int dof) {
-  double along = 0, length = 0;
-  for (int j = 0; j < dof; ++j) {
-    along += (q[j] - a[j]) * (b[j] - a[j]);
-    length += (b[j] - a[j]) * (b[j] - a[j]);
-  }
-  const double t = length > 0 ? std::clamp(along / length, 0.0, 1.0) : 0.0;
-  double s = 0;
-  for (int j = 0; j < dof; ++j) {
-    const double d = q[j] - (a[j] + t * (b[j] - a[j]));
-    s += d * d;
-  }
-  return s;
-}
+// Distances closer than this are the same (rad or m): rounding, not a different place.
+constexpr double kSameDistance = 1e-9;
 
 }  // namespace
 
@@ -63,6 +50,11 @@ TpgExecutor::TpgExecutor(Tpg graph, std::vector<JointLimits> limits, ExecutorOpt
   for (int r = 0; r < graph_.robot_count(); ++r) sources_[r].resize(graph_.node_count(r));
   for (const TpgEdge& e : graph_.edges) sources_[e.to_robot][e.to_node].push_back(e);
   progress_.resize(graph_.robot_count());
+  place_.resize(graph_.robot_count());
+  for (int r = 0; r < graph_.robot_count(); ++r) {
+    progress_[r].reached_at.assign(graph_.node_count(r), -1.0);
+    progress_[r].reached_at[0] = 0;
+  }
   planned_makespan_ = tpg_makespan(graph_);
   options_.robot_names.resize(graph_.robot_count());
   for (int r = 0; r < graph_.robot_count(); ++r)
@@ -93,19 +85,47 @@ void TpgExecutor::advance(int robot, const std::vector<double>& q, double now) {
   const int dof = limits_[robot].dof();
   const double thr2 = options_.reach_threshold * options_.reach_threshold;
   if (p.reached < p.target) {
-    // The nearest segment of the run (the earliest of equals, so that a path turning back on
-    // itself is not skipped ahead): the arm has passed every node before it.
-    int best = p.reached;
+    // The arm's place on its run: the nearest point at or after its last place. Of points
+    // about as near, the earliest, so that a path turning back on itself (out to a node and
+    // back the same way) is not read as already back.
+    Place& at = place_[robot];
+    if (at.segment < p.reached) at = {p.reached, 0.0};
+    Place best = at;
     double best_d = std::numeric_limits<double>::infinity();
-    for (int s = p.reached; s < p.target; ++s) {
-      const double d = squared_distance_to_segment(q.data(), nodes[s].data(), nodes[s + 1].data(), dof);
-      if (d < best_d) best = s, best_d = d;
+    for (int s = at.segment; s < p.target; ++s) {
+      const double* a = nodes[s].data();
+      const double* b = nodes[s + 1].data();
+      double along = 0, length = 0;
+      for (int j = 0; j < dof; ++j) {
+        along += (q[j] - a[j]) * (b[j] - a[j]);
+        length += (b[j] - a[j]) * (b[j] - a[j]);
+      }
+      double f = length > 0 ? std::clamp(along / length, 0.0, 1.0) : 1.0;
+      if (s == at.segment) f = std::max(f, at.fraction);
+      double d = 0;
+      for (int j = 0; j < dof; ++j) d += std::pow(q[j] - (a[j] + f * (b[j] - a[j])), 2);
+      d = std::sqrt(d);
+      if (d < best_d - kSameDistance) best = {s, f}, best_d = d;
     }
-    if (best_d <= thr2) p.reached = std::max(p.reached, best);
-    // Nodes ahead at the arm's position (a still stretch of the plan repeats a node).
-    for (int k = best + 1; k <= p.target && squared_distance(q.data(), nodes[k].data(), dof) <= thr2; ++k)
-      p.reached = std::max(p.reached, k);
+    if (best_d <= options_.reach_threshold) {
+      at = best;
+      p.reached = std::max(p.reached, at.segment);
+      if (at.fraction >= 1) p.reached = std::max(p.reached, at.segment + 1);
+    }
+    // Nodes ahead at the arm's position: the end of the segment it is on, and a still stretch
+    // of the plan (a node repeated).
+    for (int k = p.reached + 1;
+         k <= p.target && k <= at.segment + 1 && squared_distance(q.data(), nodes[k].data(), dof) <= thr2;
+         ++k)
+      p.reached = k;
+    for (int k = p.reached + 1;
+         k <= p.target && squared_distance(nodes[k].data(), nodes[p.reached].data(), dof) == 0 &&
+         squared_distance(q.data(), nodes[k].data(), dof) <= thr2;
+         ++k)
+      p.reached = k;
+    if (at.segment < p.reached) at = {p.reached, 0.0};
   }
+  for (int k = p.reached; k > 0 && p.reached_at[k] < 0; --k) p.reached_at[k] = now;
   if (p.reached == graph_.node_count(robot) - 1 && p.finish_time < 0) p.finish_time = now;
 }
 

@@ -141,7 +141,10 @@ ExecutionResult simulate_tpg_execution(CollisionChecker& checker, const Tpg& gra
   result.status = executor.status();
   result.message = executor.message();
   result.executed_makespan = executor.finish_time();
-  for (const RobotProgress& p : executor.progress()) result.wait_time.push_back(p.wait_time);
+  for (const RobotProgress& p : executor.progress()) {
+    result.wait_time.push_back(p.wait_time);
+    result.reached_at.push_back(p.reached_at);
+  }
   return result;
 }
 

@@ -149,8 +149,9 @@ TimedSegment time_polyline(const double* points, std::size_t count, const JointL
   if (!(sample_period > 0) || !std::isfinite(sample_period))
     throw Error(kSource, "sample_period", "must be positive");
   if (count == 0) throw Error(kSource, "points", "the polyline has no point");
+  // Joint values beyond 1e6 (rad or m) are no arm's; refusing them keeps every norm finite.
   for (std::size_t i = 0; i < count * dof; ++i)
-    if (!std::isfinite(points[i])) throw Error(kSource, "points", "not finite");
+    if (!(std::abs(points[i]) <= 1e6)) throw Error(kSource, "points", "not finite or beyond 1e6");
 
   // Distinct points, then maximal straight runs between them.
   std::vector<const double*> distinct = {points};

@@ -39,6 +39,7 @@ struct RobotProgress {
   TpgEdge blocker;         // while waiting: the edge whose source is not reached yet
   double wait_time = 0;    // s held by blocked nodes
   double finish_time = -1; // when it reached its last node (-1: not yet)
+  std::vector<double> reached_at;  // per node: the step time it was first counted reached
 };
 
 class TpgExecutor {
@@ -72,6 +73,13 @@ class TpgExecutor {
   ExecutorOptions options_;
   std::vector<std::vector<std::vector<TpgEdge>>> sources_;  // [robot][node]: edges into it
   std::vector<RobotProgress> progress_;
+  // Where each arm is along its nodes: on the segment from node `segment`, `fraction` of it.
+  // Only moves forward.
+  struct Place {
+    int segment = 0;
+    double fraction = 0;
+  };
+  std::vector<Place> place_;
   ExecutionStatus status_ = ExecutionStatus::kRunning;
   std::string message_;
   double planned_makespan_ = 0;

@@ -28,6 +28,7 @@ struct ExecutionResult {
   double planned_makespan = 0;   // TPG: its earliest schedule; naive: the trajectory's
   double executed_makespan = 0;  // until every arm stood at its goal (when it succeeded)
   std::vector<double> wait_time; // per robot (TPG execution)
+  std::vector<std::vector<double>> reached_at;  // TPG execution: per robot and node (s)
   std::vector<ContactEvent> contacts;
   std::size_t ticks = 0, contact_ticks = 0;
   double compute_seconds = 0;    // wall time in the executor and the monitor, all ticks
