@@ -24,11 +24,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
 add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
-  RobotInfo.msg TemporalPlanGraph.msg)
+  RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg)
 add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
   MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
-  AllowContacts.srv SetCollisionPair.srv)
-add_action_files(FILES Plan.action Shortcut.action BuildTpg.action)
+  AllowContacts.srv SetCollisionPair.srv SetDelays.srv)
+add_action_files(FILES Plan.action Shortcut.action BuildTpg.action FollowJointTrajectory.action
+  ExecuteTpg.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs shape_msgs trajectory_msgs
   visualization_msgs actionlib_msgs)
 
@@ -78,11 +79,19 @@ endforeach()
 # ---------------------------------------------------------------------------------------------
 # ROS layer: thin adapters over the core.
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+# The adapters every node shares in one library; each node's main in src/ros/*_node.cpp.
 file(GLOB ARMADA_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
-add_executable(armada_planner ${ARMADA_ROS_SOURCES})
-target_compile_options(armada_planner PRIVATE ${ARMADA_WARNINGS})
-target_link_libraries(armada_planner armada_core ${catkin_LIBRARIES})
-add_dependencies(armada_planner ${PROJECT_NAME}_generate_messages_cpp armada_simd_avx512)
+list(FILTER ARMADA_ROS_SOURCES EXCLUDE REGEX "_node\\.cpp$")
+add_library(armada_ros STATIC ${ARMADA_ROS_SOURCES})
+target_compile_options(armada_ros PRIVATE ${ARMADA_WARNINGS})
+target_link_libraries(armada_ros armada_core ${catkin_LIBRARIES})
+add_dependencies(armada_ros ${PROJECT_NAME}_generate_messages_cpp)
+foreach(node planner executor sim_controller sim_clock)
+  add_executable(armada_${node} src/ros/${node}_node.cpp)
+  target_compile_options(armada_${node} PRIVATE ${ARMADA_WARNINGS})
+  target_link_libraries(armada_${node} armada_ros armada_core ${catkin_LIBRARIES})
+  add_dependencies(armada_${node} ${PROJECT_NAME}_generate_messages_cpp armada_simd_avx512)
+endforeach()
 
 # ---------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

@@ -1,6 +1,9 @@
 #include "tpg_conversions.hpp"
 
+#include <cmath>
+
 #include "conversions.hpp"
+#include "request_error.hpp"
 #include "scene_markers.hpp"
 
 namespace armada_ros {
@@ -24,6 +27,79 @@ geometry_msgs::Point tip(const armada::Scene& scene, int r, const std::vector<do
 }
 
 }  // namespace
+
+armada::Tpg from_msg(const armada::TemporalPlanGraph& msg, const armada::Scene& scene,
+                     const std::string& source) {
+  using Codes = armada::ErrorCodes;
+  constexpr std::size_t kMaxNodes = 100000;  // per robot; refused before any work
+  armada::Tpg graph;
+  if (!(msg.dt > 0) || !(msg.dt <= 10))
+    throw RequestError(Codes::INVALID_REQUEST, source, "graph.dt", "must lie in (0, 10] s");
+  graph.dt = msg.dt;
+  std::string expected;
+  for (const auto& r : scene.robots()) expected += (expected.empty() ? "" : ", ") + r.name;
+  bool same = msg.robot_names.size() == scene.robots().size() &&
+              msg.robots.size() == scene.robots().size();
+  for (std::size_t r = 0; same && r < msg.robot_names.size(); ++r)
+    same = msg.robot_names[r] == scene.robots()[r].name;
+  if (!same)
+    throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, source, "graph.robot_names",
+                       "expected the scene's robots in scene order [" + expected +
+                           "], one trajectory each");
+  for (int r = 0; r < scene.robot_count(); ++r) {
+    const armada::SceneRobot& robot = scene.robots()[r];
+    const auto& t = msg.robots[r];
+    const std::string field = "graph.robots[" + std::to_string(r) + "]";
+    const int dof = robot.model->dof();
+    std::vector<int> column(dof, -1);
+    if (static_cast<int>(t.joint_names.size()) != dof)
+      throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, source, field + ".joint_names",
+                         "expected " + std::to_string(dof) + " joints of " + robot.name);
+    for (int k = 0; k < dof; ++k) {
+      int j = 0;
+      while (j < dof && robot.name + "/" + robot.model->joints[j].name != t.joint_names[k]) ++j;
+      if (j == dof || column[j] >= 0)
+        throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, source, field + ".joint_names",
+                           "'" + t.joint_names[k].substr(0, 100) + "' is not a joint of " +
+                               robot.name + " (\"robot/joint\"), or is named twice");
+      column[j] = k;
+    }
+    if (t.points.empty() || t.points.size() > kMaxNodes)
+      throw RequestError(Codes::INVALID_REQUEST, source, field + ".points",
+                         "expected 1 to 100000 nodes");
+    graph.nodes.emplace_back();
+    for (std::size_t c = 0; c < t.points.size(); ++c) {
+      const auto& p = t.points[c].positions;
+      const std::string pf = field + ".points[" + std::to_string(c) + "]";
+      if (static_cast<int>(p.size()) != dof)
+        throw RequestError(Codes::INVALID_REQUEST, source, pf, "needs one position per joint");
+      std::vector<double> q(dof);
+      for (int j = 0; j < dof; ++j) {
+        q[j] = p[column[j]];
+        const auto& limits = robot.model->joints[j];
+        if (!std::isfinite(q[j]) || q[j] < limits.lower - 1e-9 || q[j] > limits.upper + 1e-9)
+          throw RequestError(Codes::INVALID_REQUEST, source, pf,
+                             "joint " + limits.name + " not finite or outside its limits");
+      }
+      graph.nodes.back().push_back(std::move(q));
+    }
+  }
+  if (msg.edges.size() % 4 != 0)
+    throw RequestError(Codes::INVALID_REQUEST, source, "graph.edges",
+                       "four numbers per edge (i, a, j, b)");
+  if (msg.edges.size() / 4 > kMaxNodes)
+    throw RequestError(Codes::INVALID_REQUEST, source, "graph.edges", "more than 100000 edges");
+  for (std::size_t e = 0; e < msg.edges.size(); e += 4)
+    graph.edges.push_back({msg.edges[e], msg.edges[e + 1], msg.edges[e + 2], msg.edges[e + 3]});
+  std::vector<int> dofs;
+  for (const auto& r : scene.robots()) dofs.push_back(r.model->dof());
+  try {
+    armada::validate_tpg(graph, dofs, source.c_str());
+  } catch (const armada::Error& e) {
+    throw RequestError(Codes::INVALID_REQUEST, e.source(), e.field(), e.detail());
+  }
+  return graph;
+}
 
 armada::TemporalPlanGraph to_msg(const armada::Tpg& graph, const armada::Scene& scene) {
   armada::TemporalPlanGraph msg;

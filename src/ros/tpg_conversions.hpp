@@ -3,6 +3,8 @@
 #include <armada/TemporalPlanGraph.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <string>
+
 #include "armada/scene/scene.hpp"
 #include "armada/tpg/graph.hpp"
 
@@ -11,6 +13,13 @@ namespace armada_ros {
 // Per robot its nodes as a JointTrajectory (joints "robot/joint"; time_from_start = the node's
 // time in the earliest schedule), the edges flattened four numbers each.
 armada::TemporalPlanGraph to_msg(const armada::Tpg& graph, const armada::Scene& scene);
+
+// The message back to a graph of `scene`: robot_names in scene order, each robot's joints
+// "robot/joint" once (any order), finite positions within the joints' limits, edges four numbers
+// each; then the core's structural rules (validate_tpg: no cycle, ...). Anything else throws a
+// RequestError (INVALID_REQUEST, or INVALID_ROBOT_OR_JOINT for names) naming the field.
+armada::Tpg from_msg(const armada::TemporalPlanGraph& msg, const armada::Scene& scene,
+                     const std::string& source);
 
 // Each robot's end-effector path through its nodes as a line strip (namespace "tpg_paths"), and
 // every type-2 edge as an arrow from the source node's end-effector position to the target's
