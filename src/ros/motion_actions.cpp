@@ -66,6 +66,7 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       shortcut_server_(nh, "shortcut", false),
       build_tpg_server_(nh, "build_tpg", false),
       tpg_markers_(nh.advertise<visualization_msgs::MarkerArray>("tpg_markers", 1, true)),
+      current_(nh, scene.snapshot(), settings_.controllers, settings_.state_timeout),
       queue_(settings_.max_queued_goals) {
   checker_.set_discrete(settings_.discrete);
   checker_.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
@@ -169,8 +170,17 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
     request.time_budget = budget(goal.time_budget, settings_.default_time_budget, "time_budget");
     const double shortcut_budget = budget(goal.shortcut_time, 0, "shortcut_time");
     request.seed = goal.seed == 0 ? 1 : goal.seed;
-    request.start =
-        end_state(goal.start_pose, goal.start, "start", Codes::START_STATE_IN_COLLISION);
+    if (goal.start_from_current) {
+      if (!goal.start_pose.empty() || !goal.start.name.empty() || !goal.start.position.empty())
+        throw RequestError(Codes::INVALID_REQUEST, "goal", "start_from_current",
+                           "give start_from_current, start_pose or start, not two of them");
+      sensor_msgs::JointState now;
+      now.position = current_.composite(checker_.scene());
+      request.start = end_state("", now, "start", Codes::START_STATE_IN_COLLISION);
+    } else {
+      request.start =
+          end_state(goal.start_pose, goal.start, "start", Codes::START_STATE_IN_COLLISION);
+    }
     request.goal = end_state(goal.goal_pose, goal.goal, "goal", Codes::GOAL_IN_COLLISION);
     const bool cbs = planner == &cbs_;
     request.progress = [&](double elapsed, const armada::PlanStats& stats) {

@@ -18,6 +18,7 @@
 #include "armada/planning/cbs.hpp"
 #include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "current_states.hpp"
 #include "job_queue.hpp"
 #include "shared_scene.hpp"
 
@@ -33,6 +34,10 @@ struct ActionSettings {
   bool discrete = false;
   double sweep_step = 0.04;
   double resolution = 0.1;
+  // start_from_current: the arms' controller namespaces (empty: "/ROBOT") and how old their
+  // joint_states may be (s).
+  std::vector<std::string> controllers;
+  double state_timeout = 1.0;
 };
 
 class MotionActions {
@@ -72,6 +77,7 @@ class MotionActions {
   ShortcutServer shortcut_server_;
   BuildTpgServer build_tpg_server_;
   ros::Publisher tpg_markers_;
+  CurrentStates current_;
   JobQueue queue_;  // last: destroyed first, so the worker stops before what it uses goes
 };
 

@@ -201,6 +201,8 @@ int main(int argc, char** argv) {
   private_nh.param("discrete", settings.discrete, false);
   private_nh.param("sweep_step", settings.sweep_step, 0.04);
   private_nh.param("resolution", settings.resolution, 0.1);
+  private_nh.getParam("controllers", settings.controllers);
+  private_nh.param("state_timeout", settings.state_timeout, 1.0);
   if (!(settings.resolution > 0 && settings.resolution <= 10)) {
     ROS_FATAL("armada_planner: ~resolution must be in (0, 10] rad, got %g", settings.resolution);
     return 1;

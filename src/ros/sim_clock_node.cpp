@@ -10,8 +10,8 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "armada_sim_clock");
   ros::NodeHandle nh, private_nh("~");
-  double step = 0.001, speedup = 1;
-  private_nh.param("step", step, 0.001);
+  double step = 0.005, speedup = 1;
+  private_nh.param("step", step, 0.005);
   private_nh.param("speedup", speedup, 1.0);
   if (!(step > 0 && step <= 1) || !(speedup > 0 && speedup <= 1000)) {
     ROS_FATAL("armada_sim_clock: ~step must lie in (0, 1] s and ~speedup in (0, 1000]");

@@ -28,13 +28,15 @@ constexpr std::size_t kMaxPoints = 100000;
 
 class SimControllerNode {
  public:
-  SimControllerNode(ros::NodeHandle& nh, const armada::SceneRobot& robot,
+  // `arm`: the robot's index in the scene, so that arms given one seed draw their own delays.
+  SimControllerNode(ros::NodeHandle& nh, const armada::SceneRobot& robot, int arm,
                     std::vector<double> start, armada::DelayModel delays, std::uint64_t seed,
                     double rate)
       : robot_(robot),
+        arm_(arm),
         delays_(delays),
         tick_(1.0 / rate),
-        controller_(std::make_unique<armada::SimulatedController>(start, delays, seed, 0, tick_)),
+        controller_(std::make_unique<armada::SimulatedController>(start, delays, seed, arm, tick_)),
         joint_states_(nh.advertise<sensor_msgs::JointState>("joint_states", 10)),
         server_(nh, "follow_joint_trajectory", false),
         set_delays_(nh.advertiseService("set_delays", &SimControllerNode::on_set_delays, this)) {
@@ -147,7 +149,8 @@ class SimControllerNode {
       return true;
     }
     const std::vector<double> here = controller_->measured();
-    controller_ = std::make_unique<armada::SimulatedController>(here, delays_, req.seed, 0, tick_);
+    controller_ =
+        std::make_unique<armada::SimulatedController>(here, delays_, req.seed, arm_, tick_);
     res.success = true;
     res.message = "delays: " + armada::describe_delay_model(delays_) + ", seed " +
                   std::to_string(req.seed);
@@ -186,6 +189,7 @@ class SimControllerNode {
   }
 
   armada::SceneRobot robot_;
+  int arm_;
   armada::DelayModel delays_;
   double tick_;
   std::unique_ptr<armada::SimulatedController> controller_;
@@ -238,7 +242,7 @@ int main(int argc, char** argv) {
     if (static_cast<int>(initial.size()) != robot.model->dof())
       throw armada::Error("armada_sim_controller", "~initial_positions",
                           "needs " + std::to_string(robot.model->dof()) + " values");
-    armada_ros::SimControllerNode node(nh, robot, initial, armada::parse_delay_model(delays),
+    armada_ros::SimControllerNode node(nh, robot, r, initial, armada::parse_delay_model(delays),
                                        static_cast<std::uint64_t>(seed), rate);
     ROS_INFO_STREAM("armada_sim_controller: " << robot.name << " in " << nh.getNamespace()
                                               << ", " << rate << " Hz");

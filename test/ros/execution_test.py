@@ -1,0 +1,181 @@
+#!/usr/bin/python3
+"""rostest of planning and execution end to end on ROS simulated time (launch/execution.launch
+with sim_time, faster than real time): armada_planner plans from the arms' current states
+(start_from_current) with build_tpg, armada_executor runs the graph on two armada_sim_controllers
+under seeded delays, and the chain goes on from where the arms stopped. Bad graphs are refused
+with their codes; a cancel, a controller fault and a contact each stop every arm; the arms show in
+TF through their robot_state_publishers. Tests run in name order: the last leaves the arms in
+contact."""
+import copy
+import threading
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+from visualization_msgs.msg import MarkerArray
+
+from armada.msg import (ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal, PlanAction, PlanGoal,
+                        TemporalPlanGraph)
+from armada.srv import SetDelays
+from armada_test_support import Asserts, Run, load_poses
+
+PLANNER = '/armada_planner'
+EXECUTOR = '/armada_executor'
+ARMS = ['panda0', 'panda1']
+OK = GoalStatus.SUCCEEDED
+ABORTED = GoalStatus.ABORTED
+PREEMPTED = GoalStatus.PREEMPTED
+MIDDLE = [0, 0.4, 0, -2.2, 0, 1.5, 0]
+
+
+class ExecutionTest(Asserts, unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.poses = load_poses('panda_two')
+        cls.plan_client = actionlib.ActionClient(PLANNER + '/plan', PlanAction)
+        cls.exec_client = actionlib.ActionClient(EXECUTOR + '/execute', ExecuteTpgAction)
+        assert cls.plan_client.wait_for_server(rospy.Duration(60.0)), 'no plan server'
+        assert cls.exec_client.wait_for_server(rospy.Duration(60.0)), 'no execute server'
+        cls.lock = threading.Lock()
+        cls.states = {}
+        cls.markers = []
+        for arm in ARMS:
+            rospy.Subscriber('/%s/joint_states' % arm, JointState, cls.on_state, arm)
+        rospy.Subscriber(EXECUTOR + '/execution_markers', MarkerArray, cls.markers.append)
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and len(cls.states) < len(ARMS):
+            time.sleep(0.05)
+        assert len(cls.states) == len(ARMS), 'no joint_states from the controllers'
+
+    @classmethod
+    def on_state(cls, msg, arm):
+        with cls.lock:
+            cls.states[arm] = list(msg.position)
+
+    def current(self):
+        with self.lock:
+            return [v for arm in ARMS for v in self.states[arm]]
+
+    def plan_from_current(self, goal_pose, shortcut_time=0.3):
+        g = PlanGoal(start_from_current=True, goal_pose=goal_pose, planner='rrt',
+                     time_budget=20.0, seed=1, shortcut_time=shortcut_time, build_tpg=True)
+        run = Run(self.plan_client, g).wait(120.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        return run.result
+
+    def execute(self, graph, timeout=120.0, **kw):
+        return Run(self.exec_client, ExecuteTpgGoal(graph=graph, **kw)).wait(timeout)
+
+    def assert_at(self, q, want, tol=2e-3):
+        self.assertEqual(len(q), len(want))
+        for a, b in zip(q, want):
+            self.assertAlmostEqual(a, b, delta=tol)
+
+    def assert_still(self, seconds=0.3):
+        """Nothing moves any more 0.1 s (ROS time) after now."""
+        rospy.sleep(0.1)
+        before = self.current()
+        rospy.sleep(seconds)
+        self.assertEqual(self.current(), before, 'an arm still moves after it was stopped')
+
+    def test_1_refuses_bad_graphs(self):
+        graph = self.plan_from_current('twist_left').tpg
+        self.assertGreater(len(graph.edges), 0)
+        renamed = copy.deepcopy(graph)
+        renamed.robot_names[1] = 'panda9'
+        self.assert_run(self.execute(renamed), ABORTED, ErrorCodes.INVALID_ROBOT_OR_JOINT,
+                        'robot_names')
+        cyclic = copy.deepcopy(graph)
+        cyclic.edges = [0, 2, 1, 1, 1, 2, 0, 1]
+        self.assert_run(self.execute(cyclic), ABORTED, ErrorCodes.INVALID_REQUEST, 'cycle')
+        short = copy.deepcopy(graph)
+        short.robots[0].joint_names.pop()
+        self.assert_run(self.execute(short), ABORTED, ErrorCodes.INVALID_ROBOT_OR_JOINT,
+                        'joint_names')
+        elsewhere = copy.deepcopy(graph)
+        for p in elsewhere.robots[1].points:
+            p.positions = list(self.poses['twist_left'][7:])
+        self.assert_run(self.execute(elsewhere), ABORTED, ErrorCodes.INVALID_REQUEST, 'panda1',
+                        "from the graph's start")
+        self.assert_run(self.execute(graph, delay_seed=1, delays='sluggish'), ABORTED,
+                        ErrorCodes.INVALID_REQUEST, 'sluggish')
+        self.assert_still()  # nothing was sent to the arms
+
+    def test_2_plans_from_current_and_executes_under_delays(self):
+        for goal_pose, delays in (('twist_left', 'mild'), ('twist_right', 'heavy')):
+            result = self.plan_from_current(goal_pose)
+            run = self.execute(result.tpg, delay_seed=7, delays=delays)
+            self.assert_run(run, OK, ErrorCodes.SUCCESS)
+            r = run.result
+            self.assertEqual(list(r.contacts), [])
+            self.assertEqual(r.robot_names, ARMS)
+            self.assertEqual(len(r.wait_time), 2)
+            self.assertAlmostEqual(r.planned_makespan, result.tpg.makespan, places=6)
+            self.assertGreater(r.executed_makespan, 0)
+            rospy.sleep(0.1)
+            self.assert_at(self.current(), self.poses[goal_pose])
+            # Feedback: each robot's reached node never goes back, and ends at its last node.
+            reached = [fb.reached_node for _, fb in run.feedback]
+            self.assertGreater(len(reached), 10)
+            for a, b in zip(reached, reached[1:]):
+                self.assertTrue(all(x <= y for x, y in zip(a, b)), (a, b))
+        self.assertTrue(any(m.ns == 'execution_arms' for msg in self.markers for m in msg.markers))
+
+    def test_3_cancel_stops_every_arm(self):
+        result = self.plan_from_current('ready')
+        run = Run(self.exec_client, ExecuteTpgGoal(graph=result.tpg))
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not run.done.is_set() and not any(
+                max(fb.reached_node) >= 3 for _, fb in run.feedback):
+            time.sleep(0.005)
+        run.cancel()
+        run.wait(30.0)
+        self.assert_run(run, PREEMPTED, ErrorCodes.PREEMPTED)
+        self.assert_still()
+
+    def test_4_controller_fault_stops_the_others(self):
+        fail = rospy.ServiceProxy('/panda1/set_delays', SetDelays)
+        res = fail(delays='fail_after=0.3', seed=1)
+        self.assertTrue(res.success, res.message)
+        try:
+            result = self.plan_from_current('twist_left')
+            run = self.execute(result.tpg)  # delay_seed 0: the controllers keep theirs
+            self.assert_run(run, ABORTED, ErrorCodes.CONTROL_FAILED, 'panda1', 'simulated fault')
+            self.assert_still()
+        finally:
+            res = fail(delays='none', seed=1)
+            self.assertTrue(res.success, res.message)
+
+    def test_5_arms_show_in_tf(self):
+        buf = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buf)
+        for arm in ARMS:
+            self.assertTrue(buf.can_transform('world', arm + '/panda_hand', rospy.Time(0),
+                                              rospy.Duration(10.0)), arm)
+
+    def test_6_a_contact_stops_every_arm(self):
+        # No edges, both arms straight from where they stand into the middle of the cell: the
+        # monitor must stop them.
+        here = self.current()
+        graph = TemporalPlanGraph(dt=0.1, robot_names=ARMS, makespan=0.1)
+        for r, arm in enumerate(ARMS):
+            graph.robots.append(JointTrajectory(
+                joint_names=['%s/panda_joint%d' % (arm, j + 1) for j in range(7)],
+                points=[JointTrajectoryPoint(positions=here[7 * r:7 * r + 7]),
+                        JointTrajectoryPoint(positions=MIDDLE,
+                                             time_from_start=rospy.Duration(0.1))]))
+        run = self.execute(graph)
+        self.assert_run(run, ABORTED, ErrorCodes.COLLISION, 'contact')
+        self.assertGreater(len(run.result.contacts), 0)
+        self.assertEqual(len(run.result.contact_times), len(run.result.contacts))
+        self.assert_still()
+
+if __name__ == '__main__':
+    rospy.init_node('execution_test')
+    rostest.rosrun('armada', 'execution', ExecutionTest)
