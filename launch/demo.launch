@@ -1,8 +1,11 @@
 <launch>
-  <!-- armada demo: the planner node on one scene plus scripts/demo_client.py, which plans between
-       two named poses (default: the first two of the scene's pose file that work), shortcuts
-       with DTS, prints the figures and animates the trajectory on
-       /demo_client/trajectory_markers; the launch ends when the client does (required).
+  <!-- armada demo: the whole pipeline on one scene. execute:=true (the default): planner,
+       executor and one simulated controller per arm (launch/execution.launch; `robots` names
+       the scene's robots), and scripts/demo_client.py plans from where the arms stand (the
+       start pose) to the goal pose, shortcuts with DTS, builds the temporal plan graph and
+       executes it under the delay model `delays`, printing the figures. execute:=false: the
+       planner alone, and the client plans between two named poses and animates the trajectory
+       on /demo_client/trajectory_markers. The launch ends when the client does (required).
        rviz:=true also opens RViz with config/rviz/armada.rviz (closing it ends the launch).
        Give roslaunch this file's full path (see README). -->
   <arg name="scene" default="panda_four"/>
@@ -18,10 +21,19 @@
   <arg name="animate" default="true"/>
   <!-- status_file: the client writes its exit status there (roslaunch does not return it). -->
   <arg name="status_file" default=""/>
+  <arg name="execute" default="true"/>
+  <arg name="robots" default="panda0,panda1,panda2,panda3"/>
+  <arg name="delays" default="mild"/>
+  <arg name="delay_seed" default="1"/>
 
-  <include file="$(dirname)/planner.launch">
+  <include unless="$(arg execute)" file="$(dirname)/planner.launch">
     <arg name="scene" value="$(arg scene)"/>
     <arg name="rviz" value="false"/>
+  </include>
+  <include if="$(arg execute)" file="$(dirname)/execution.launch">
+    <arg name="scene" value="$(arg scene)"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="initial_pose" value="$(arg start_pose)"/>
   </include>
 
   <node name="demo_client" pkg="armada" type="demo_client.py" output="screen" required="true">
@@ -35,6 +47,9 @@
     <param name="loops" type="int" value="$(arg loops)"/>
     <param name="animate" type="bool" value="$(arg animate)"/>
     <param name="status_file" type="str" value="$(arg status_file)"/>
+    <param name="execute" type="bool" value="$(arg execute)"/>
+    <param name="delays" type="str" value="$(arg delays)"/>
+    <param name="delay_seed" type="int" value="$(arg delay_seed)"/>
     <!-- With RViz, start the animation once RViz has subscribed (at most 20 s). -->
     <param if="$(arg rviz)" name="wait_for_subscriber" type="double" value="20"/>
   </node>

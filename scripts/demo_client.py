@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""armada demo client: plan between two named poses of the planner's scene, then animate.
+"""armada demo client: plan between two named poses of the planner's scene, then execute the
+plan on the arms' controllers (~execute, the default of launch/demo.launch) or animate it.
 
 Waits for the planner node, reads its scene (~get_scene) for the named poses, sends one Plan goal
 (~plan: RRT or CBS, then DTS shortcutting) and prints, one per line on stdout:
@@ -11,8 +12,18 @@ Waits for the planner node, reads its scene (~get_scene) for the named poses, se
     makespan after shortcutting: 2.10 s
     shortcut time: 1.000 s
 
-or, when the goal fails, `error: CODE_NAME (value): message` and a non-zero exit. It then
-animates the trajectory in real time: for each point, the robots' spheres at that state
+With ~execute it plans from where the arms stand (start_from_current: the simulated controllers
+start at ~start_pose) with the temporal plan graph, sends the graph to the executor
+(~executor_ns/execute) with the delay model ~delays and seed ~delay_seed, and adds:
+
+    tpg makespan: 2.30 s (4 edges)
+    delays: mild (seed 1)
+    executed makespan: 2.62 s
+    waits: panda0 0.00 s, panda1 0.31 s
+    collisions: 0
+
+or, when a goal fails, `error: CODE_NAME (value): message` and a non-zero exit. Without
+~execute it animates the trajectory in real time: for each point, the robots' spheres at that state
 (~get_state_markers, namespace "trajectory") as a visualization_msgs/MarkerArray on the latched
 topic ~trajectory_markers. It exits 0 after the animation, so that roslaunch with
 required="true" ends.
@@ -31,18 +42,22 @@ Parameters (private):
   ~wait_timeout         seconds to wait for the planner's services and actions (60)
   ~max_attempts         goals to try when the poses are not given (5)
   ~status_file          if set, the exit status is written there (roslaunch does not pass it on)
+  ~execute              plan from the current state, build the TPG and execute it (false)
+  ~executor_ns          the executor node's namespace (/armada_executor)
+  ~delays, ~delay_seed  the simulated controllers' delay model and seed (mild, 1)
 """
 
 import sys
 import time
 
 import actionlib
+import rosgraph
 import rospy
 from actionlib_msgs.msg import GoalStatus
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import MarkerArray
 
-from armada.msg import ErrorCodes, PlanAction, PlanGoal
+from armada.msg import ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal, PlanAction, PlanGoal
 from armada.srv import GetScene, GetStateMarkers
 
 CODE_NAMES = {v: k for k, v in vars(ErrorCodes).items() if k.isupper() and isinstance(v, int)}
@@ -85,6 +100,10 @@ class Demo:
         self.wait_for_subscriber = float(param("wait_for_subscriber", 0.0))
         self.wait_timeout = float(param("wait_timeout", 60.0))
         self.max_attempts = max(1, int(param("max_attempts", 5)))
+        self.execute = bool(param("execute", False))
+        self.executor_ns = str(param("executor_ns", "/armada_executor")).rstrip("/")
+        self.delays = str(param("delays", "mild"))
+        self.delay_seed = int(param("delay_seed", 1))
         self.planned = False  # set once a trajectory is in hand
 
     def wait_for_planner(self):
@@ -102,8 +121,13 @@ class Demo:
                             % (self.ns, self.wait_timeout))
 
     def pairs(self, pose_names):
-        """Candidate (start, goal) pairs in order: the given names, else the scene's poses."""
-        starts = [self.start_pose] if self.start_pose else list(pose_names)
+        """Candidate (start, goal) pairs in order: the given names, else the scene's poses.
+        Executing, the start is where the arms stand: ~start_pose, else the first pose (where
+        the simulated controllers start)."""
+        if self.execute and pose_names:
+            start = self.start_pose or pose_names[0]
+            goals = [self.goal_pose] if self.goal_pose else [p for p in pose_names if p != start]
+            return [start], goals
         goals = [self.goal_pose] if self.goal_pose else list(pose_names)
         if not starts or not goals:
             raise DemoError("scene has no named poses (get_scene returned pose_names [])"
@@ -115,6 +139,10 @@ class Demo:
         g = PlanGoal(start_pose=start, goal_pose=goal, planner=self.planner,
                      time_budget=self.time_budget, seed=self.seed,
                      shortcut_time=self.shortcut_time)
+        if self.execute:  # from where the arms stand, with the graph to execute
+            g.start_pose = ""
+            g.start_from_current = True
+            g.build_tpg = True
         self.plan_client.send_goal(g)
         # The node bounds planning and shortcutting by their budgets; allow for queueing.
         limit = (self.time_budget if self.time_budget > 0 else 10.0) + self.shortcut_time + 60.0
@@ -128,7 +156,7 @@ class Demo:
 
     def choose_and_plan(self, pose_names):
         starts, goals = self.pairs(pose_names)
-        explicit = bool(self.start_pose and self.goal_pose)
+        explicit = bool(self.goal_pose if self.execute else self.start_pose and self.goal_pose)
         attempts = 0
         si = 0
         while si < len(starts):
@@ -150,6 +178,7 @@ class Demo:
                     raise DemoError("%s -> %s: goal ended %s with error code %s"
                                     % (start, goal, STATE_NAMES.get(state, state), failure))
                 # Only when the names were not given: move on to the next candidate pose.
+                # (Executing, a graph that cannot be built fails as PLANNING_FAILED too.)
                 retry = (not explicit and attempts < self.max_attempts and code in (
                     ErrorCodes.START_STATE_IN_COLLISION, ErrorCodes.GOAL_IN_COLLISION,
                     ErrorCodes.PLANNING_FAILED, ErrorCodes.TIMED_OUT))
@@ -209,8 +238,51 @@ class Demo:
         if not result.trajectory.points:
             raise DemoError("%s/plan succeeded with an empty trajectory" % self.ns)
         self.planned = True
-        if self.animate:
+        if self.execute:
+            self.run_execution(result.tpg)
+        elif self.animate:
             self.play(result.trajectory)
+
+    def wait_for_viewer(self, topic):
+        """Up to ~wait_for_subscriber seconds until something (RViz) subscribes to `topic`."""
+        deadline = time.monotonic() + self.wait_for_subscriber
+        master = rosgraph.Master(rospy.get_name())
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            subscribed = dict(master.getSystemState()[1]).get(topic, [])
+            if any(node != rospy.get_name() for node in subscribed):
+                return
+            rospy.sleep(0.2)
+
+    def run_execution(self, graph):
+        out("tpg makespan: %.2f s (%d edges)" % (graph.makespan, len(graph.edges) // 4))
+        client = actionlib.SimpleActionClient(self.executor_ns + "/execute", ExecuteTpgAction)
+        if not client.wait_for_server(rospy.Duration(self.wait_timeout)):
+            raise DemoError("executor not available: action %s/execute did not appear within %g s"
+                            % (self.executor_ns, self.wait_timeout))
+        self.wait_for_viewer(self.executor_ns + "/execution_markers")
+        out("delays: %s (seed %d)" % (self.delays, self.delay_seed))
+        client.send_goal(ExecuteTpgGoal(graph=graph, delays=self.delays,
+                                        delay_seed=self.delay_seed))
+        limit = 30.0 + 10.0 * graph.makespan
+        if not client.wait_for_result(rospy.Duration(limit)):
+            if rospy.is_shutdown():
+                raise rospy.ROSInterruptException("shut down while executing")
+            client.cancel_goal()
+            raise DemoError("no result from %s/execute within %g s (goal cancelled)"
+                            % (self.executor_ns, limit))
+        r = client.get_result()
+        if r is None:
+            raise DemoError("%s/execute ended %s without a result"
+                            % (self.executor_ns, STATE_NAMES.get(client.get_state())))
+        if r.error_code.val == ErrorCodes.SUCCESS:
+            out("executed makespan: %.2f s" % r.executed_makespan)
+            out("waits: " + ", ".join("%s %.2f s" % (n, w)
+                                      for n, w in zip(r.robot_names, r.wait_time)))
+        out("collisions: %d" % len(r.contacts))
+        if r.error_code.val != ErrorCodes.SUCCESS:
+            raise DemoError("execute: %s: %s" % (code_name(r.error_code.val), r.message))
+        if self.loops <= 0:  # with RViz: keep the scene up until the launch is stopped
+            rospy.spin()
 
 
 def main():

@@ -434,6 +434,27 @@ class PlanActionTest(Asserts, unittest.TestCase):
         state.name[1] = state.name[0]
         self.assert_refused(p, plan_goal(state, 'twist_left'), code, 'start')
 
+    def test_error_start_from_current_without_states(self):
+        # No controllers run here: the arms' states are missing, then stale; the error names the
+        # arm and its topic.
+        p = self.planners['panda_two']
+        code = ErrorCodes.INVALID_ROBOT_STATE
+        goal = plan_goal('ready', 'twist_left')
+        goal.start_pose = ''
+        goal.start_from_current = True
+        self.assert_refused(p, goal, code, 'start_from_current', 'panda0', '/panda0/joint_states')
+        ready = self.poses['panda_two']['ready']
+        pubs = [rospy.Publisher('/%s/joint_states' % arm, JointState, queue_size=1, latch=True)
+                for arm in ('panda0', 'panda1')]
+        for r, pub in enumerate(pubs):
+            pub.publish(JointState(name=['panda_joint%d' % (j + 1) for j in range(7)],
+                                   position=ready[7 * r:7 * r + 7]))
+        time.sleep(1.5)  # the planner's ~state_timeout is 1 s
+        self.assert_refused(p, goal, code, 'panda0', 'stale')
+        both = copy.deepcopy(goal)
+        both.start_pose = 'ready'
+        self.assert_refused(p, both, ErrorCodes.INVALID_REQUEST, 'start_from_current')
+
     def test_zz_nodes_alive(self):
         for scene in SCENES:
             p = self.planners[scene]
