@@ -1,10 +1,11 @@
 #!/bin/bash
-# rviz_screenshot.sh [SCENE] [OUT.png]: runs the demo (launch/demo.launch) with RViz on a virtual
-# X display (Xvfb), takes one screenshot of the whole screen once RViz has drawn the scene and the
-# animation is running, stops RViz, then Xvfb, and prints the PNG's path.
+# rviz_screenshot.sh [SCENE] [OUT.png]: runs the demo (launch/demo.launch: plan, TPG, execution on
+# simulated controllers) with RViz on a virtual X display (Xvfb), takes one screenshot of the
+# whole screen mid-execution, stops RViz, then Xvfb, and prints the PNG's path.
 # SCENE defaults to panda_four, OUT.png to ./armada_rviz_SCENE.png. Installs rviz, xvfb and
 # imagemagick with apt-get when missing; builds with scripts/armada build when needed.
-# RVIZ_SETTLE (seconds, default 8): how long RViz draws after the plan is done, before the shot.
+# RVIZ_SETTLE (seconds, default 3): how long the arms move after the execution starts, before the
+# shot.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")/.." && pwd)"
@@ -15,7 +16,7 @@ export ROS_HOME="$WS/.ros" ROS_HOSTNAME=localhost
 scene="${1:-panda_four}"
 out="${2:-$PWD/armada_rviz_$scene.png}"
 case "$out" in /*) ;; *) out="$PWD/$out" ;; esac
-settle="${RVIZ_SETTLE:-8}"
+settle="${RVIZ_SETTLE:-3}"
 
 die() { echo "rviz_screenshot: error: $*" >&2; exit 2; }
 say() { echo "rviz_screenshot: $*" >&2; }
@@ -64,22 +65,28 @@ set +u; source "$WS/devel/setup.bash"; set -u
 ROS_MASTER_URI="http://localhost:$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')"
 export ROS_MASTER_URI
 
-# loops:=0: the animation plays until we stop the launch.
-roslaunch "$ROOT/launch/demo.launch" scene:="$scene" rviz:=true loops:=0 >"$log" 2>&1 &
+# roslaunch cannot read the scene: its robots (one simulated controller each) from here.
+scene_file="$scene"
+[ -f "$scene_file" ] || scene_file="$ROOT/config/envs/$scene.yaml"
+robots="$(/usr/bin/python3 -c 'import sys, yaml
+print(",".join(r["name"] for r in yaml.safe_load(open(sys.argv[1]))["robots"]))' "$scene_file" 2>/dev/null)" \
+  || die "no scene '$scene' (a name in config/envs or a YAML path)"
+# loops:=0: the client keeps the scene up after executing, until we stop the launch.
+roslaunch "$ROOT/launch/demo.launch" scene:="$scene" robots:="$robots" rviz:=true loops:=0 \
+  >"$log" 2>&1 &
 launch_pid=$!
 
-# The client prints its last figure once planning and shortcutting are done; it then waits for
-# RViz to subscribe before animating.
+# The client prints "delays: ..." once RViz has subscribed and the execution starts.
 for _ in $(seq 1 1800); do
-  grep -q '^shortcut time: ' "$log" && break
+  grep -q '^delays: ' "$log" && break
   grep -q '^error: ' "$log" && break
   kill -0 "$launch_pid" 2>/dev/null || break
   sleep 0.1
 done
-grep -E '^(scene|start -> goal|planning time|makespan before shortcutting|makespan after shortcutting|shortcut time|error): ' "$log" >&2 || true
-if ! grep -q '^shortcut time: ' "$log" || ! kill -0 "$launch_pid" 2>/dev/null; then
+grep -E '^(scene|start -> goal|planning time|makespan before shortcutting|makespan after shortcutting|shortcut time|tpg makespan|delays|error): ' "$log" >&2 || true
+if ! grep -q '^delays: ' "$log" || ! kill -0 "$launch_pid" 2>/dev/null; then
   tail -30 "$log" >&2
-  die "the demo did not get to its animation (log above)"
+  die "the demo did not get to its execution (log above)"
 fi
 sleep "$settle"
 kill -0 "$launch_pid" 2>/dev/null || { tail -30 "$log" >&2; die "the demo ended early (log above)"; }
