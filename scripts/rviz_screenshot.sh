@@ -72,8 +72,11 @@ robots="$(/usr/bin/python3 -c 'import sys, yaml
 print(",".join(r["name"] for r in yaml.safe_load(open(sys.argv[1]))["robots"]))' "$scene_file" 2>/dev/null)" \
   || die "no scene '$scene' (a name in config/envs or a YAML path)"
 # loops:=0: the client keeps the scene up after executing, until we stop the launch.
+# panda_four: the demo's showcase motion (as scripts/armada demo).
+poses=()
+[ "$scene" = "panda_four" ] && poses=(start_pose:=front goal_pose:=back)
 roslaunch "$ROOT/launch/demo.launch" scene:="$scene" robots:="$robots" rviz:=true loops:=0 \
-  >"$log" 2>&1 &
+  "${poses[@]}" >"$log" 2>&1 &
 launch_pid=$!
 
 # The client prints "delays: ..." once RViz has subscribed and the execution starts.
