@@ -125,6 +125,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(rostest check_state plan_action scene_services robustness tpg_action)
     add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
   endforeach()
-  add_rostest(test/ros/execution.test
-    DEPENDENCIES armada_planner armada_executor armada_sim_controller armada_sim_clock)
+  foreach(rostest execution demo_pipeline)
+    add_rostest(test/ros/${rostest}.test
+      DEPENDENCIES armada_planner armada_executor armada_sim_controller armada_sim_clock)
+  endforeach()
 endif()
