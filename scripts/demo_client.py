@@ -128,6 +128,7 @@ class Demo:
             start = self.start_pose or pose_names[0]
             goals = [self.goal_pose] if self.goal_pose else [p for p in pose_names if p != start]
             return [start], goals
+        starts = [self.start_pose] if self.start_pose else list(pose_names)
         goals = [self.goal_pose] if self.goal_pose else list(pose_names)
         if not starts or not goals:
             raise DemoError("scene has no named poses (get_scene returned pose_names [])"

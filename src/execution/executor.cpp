@@ -16,8 +16,6 @@ double squared_distance(const double* a, const double* b, int dof) {
   return s;
 }
 
-// Distances closer than this are the same (rad or m): rounding, not a different place.
-constexpr double kSameDistance = 1e-9;
 
 }  // namespace
 
@@ -43,7 +41,8 @@ TpgExecutor::TpgExecutor(Tpg graph, std::vector<JointLimits> limits, ExecutorOpt
                                         " robots, the scene " + std::to_string(dofs.size()));
   validate_tpg(graph_, dofs, "execute");
   const double thr = options_.reach_threshold;
-  if (!(thr > 0) || !(thr <= 1)) throw Error("execute", "reach_threshold", "must lie in (0, 1]");
+  if (!(thr > 0) || !(thr <= kMaxReachThreshold))
+    throw Error("execute", "reach_threshold", "must lie in (0, 0.001]");
   if (!(options_.sample_period > 0) || !(options_.sample_period <= 10))
     throw Error("execute", "sample_period", "must lie in (0, 10] s");
   sources_.resize(graph_.robot_count());
@@ -85,14 +84,15 @@ void TpgExecutor::advance(int robot, const std::vector<double>& q, double now) {
   const int dof = limits_[robot].dof();
   const double thr2 = options_.reach_threshold * options_.reach_threshold;
   if (p.reached < p.target) {
-    // The arm's place on its run: the nearest point at or after its last place. Of points
-    // about as near, the earliest, so that a path turning back on itself (out to a node and
-    // back the same way) is not read as already back.
+    // The arm's place on its run: the earliest point at or after its last place that lies
+    // within the threshold of the arm. The earliest, so that a path turning back on itself
+    // (out to a node and back the same way), or passing near itself, is never read as further
+    // along than the arm is: a node counts as passed only once no earlier stretch fits.
     Place& at = place_[robot];
     if (at.segment < p.reached) at = {p.reached, 0.0};
     Place best = at;
     double best_d = std::numeric_limits<double>::infinity();
-    for (int s = at.segment; s < p.target; ++s) {
+    for (int s = at.segment; s < p.target && best_d > options_.reach_threshold; ++s) {
       const double* a = nodes[s].data();
       const double* b = nodes[s + 1].data();
       double along = 0, length = 0;
@@ -105,7 +105,7 @@ void TpgExecutor::advance(int robot, const std::vector<double>& q, double now) {
       double d = 0;
       for (int j = 0; j < dof; ++j) d += std::pow(q[j] - (a[j] + f * (b[j] - a[j])), 2);
       d = std::sqrt(d);
-      if (d < best_d - kSameDistance) best = {s, f}, best_d = d;
+      if (d <= options_.reach_threshold) best = {s, f}, best_d = d;
     }
     if (best_d <= options_.reach_threshold) {
       at = best;

@@ -112,8 +112,11 @@ SimulatedController::SimulatedController(std::vector<double> start, const DelayM
       random_(mix(seed ^ mix(static_cast<std::uint64_t>(arm) + 1))),
       tick_(tick),
       commanded_(std::move(start)) {
-  if (!(tick_ > 0) || !std::isfinite(tick_))
-    throw Error("simulated controller", "tick", "must be positive");
+  // At most 1e4 ticks of lag history (lag <= 1 s): refused before anything is allocated.
+  if (!(tick_ >= 1e-4) || !(tick_ <= 1))
+    throw Error("simulated controller", "tick", "must lie in [1e-4, 1] s");
+  if (!(delays_.lag >= 0) || !(delays_.lag <= 1))
+    throw Error("simulated controller", "lag", "must lie in [0, 1] s");
   speed_ = draw(delays_.speed_min, delays_.speed_max);
   const std::size_t lag_ticks = static_cast<std::size_t>(std::lround(delays_.lag / tick_));
   history_.assign(lag_ticks + 1, commanded_);

@@ -50,8 +50,8 @@ void check_inputs(const CollisionChecker& checker, const Tpg& graph,
                                         " robots, scene " + scene.name() + " " +
                                         std::to_string(scene.robot_count()));
   validate_tpg(graph, dofs, "execute");
-  if (!(options.tick > 0) || !(options.tick <= 1))
-    throw Error("execute", "tick", "must lie in (0, 1] s");
+  if (!(options.tick >= 1e-4) || !(options.tick <= 1))
+    throw Error("execute", "tick", "must lie in [1e-4, 1] s");
   if (!(options.time_limit >= 0) || !(options.time_limit <= 1e6))
     throw Error("execute", "time_limit", "must lie in [0, 1e6] s");
 }

@@ -192,7 +192,7 @@ TimedSegment time_polyline(const double* points, std::size_t count, const JointL
     throw Error(kSource, "sample_period", "more than a million samples for this motion");
   TimedSegment out;
   out.dof = dof;
-  auto add = [&](double t, const Run* run) {
+  auto add = [&](double t, const Run* run, bool corner) {
     std::vector<double> q(dof), v(dof, 0.0), a(dof, 0.0);
     if (!run) {
       std::copy(distinct.back(), distinct.back() + dof, q.begin());
@@ -204,7 +204,7 @@ TimedSegment time_polyline(const double* points, std::size_t count, const JointL
         const double share = (run->to[j] - run->from[j]) / run->length;
         q[j] = run->from[j] + f * (run->to[j] - run->from[j]);
         v[j] = sd * share;
-        a[j] = sdd * share;
+        a[j] = corner ? 0.0 : sdd * share;
       }
     }
     out.times.push_back(t);
@@ -220,10 +220,15 @@ TimedSegment time_polyline(const double* points, std::size_t count, const JointL
     for (double m = std::ceil(run.start / sample_period); m * sample_period < end; ++m)
       ts.push_back(m * sample_period);
     std::sort(ts.begin(), ts.end());
+    // At a corner the acceleration turns from one line to the next: its sample carries 0, so
+    // that a controller interpolating accelerations too (quintic) keeps every interval on its
+    // own line (positions, velocities and accelerations of both ends along it).
+    const bool turns = &run != &runs.front();
     for (double t : ts)
-      if (t < end - 1e-12 && (out.times.empty() || t > out.times.back() + 1e-12)) add(t, &run);
+      if (t < end - 1e-12 && (out.times.empty() || t > out.times.back() + 1e-12))
+        add(t, &run, turns && t <= run.start + 1e-12);
   }
-  add(clock, nullptr);
+  add(clock, nullptr, true);
   return out;
 }
 

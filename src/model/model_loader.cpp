@@ -180,7 +180,12 @@ void apply_joint_limits(const std::string& path, RobotModel& model) {
     }
   };
   for (const auto& entry : limits) {
-    const std::string name = entry.first.as<std::string>();
+    std::string name;
+    try {
+      name = entry.first.as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw Error(path, "joint_limits", "expected joint names as keys");
+    }
     const auto joint = std::find_if(model.joints.begin(), model.joints.end(),
                                     [&](const JointInfo& j) { return j.name == name; });
     if (joint == model.joints.end())
@@ -188,9 +193,9 @@ void apply_joint_limits(const std::string& path, RobotModel& model) {
     const YAML::Node& e = entry.second;
     const std::string field = "joint_limits." + name;
     if (!e.IsMap()) throw Error(path, field, "expected a mapping");
-    if (e["has_acceleration_limits"] && !flag(e["has_acceleration_limits"], field + ".has_acceleration_limits"))
-      continue;
-    if (e["max_acceleration"])
+    const bool acceleration = !e["has_acceleration_limits"] ||
+                              flag(e["has_acceleration_limits"], field + ".has_acceleration_limits");
+    if (acceleration && e["max_acceleration"])
       joint->max_acceleration = number(e["max_acceleration"], field + ".max_acceleration");
     const bool velocity = !e["has_velocity_limits"] || flag(e["has_velocity_limits"], field + ".has_velocity_limits");
     if (velocity && e["max_velocity"]) {

@@ -36,7 +36,7 @@ void CurrentStates::on_state(std::size_t a, const sensor_msgs::JointState::Const
   }
   std::lock_guard<std::mutex> lock(mutex_);
   arm.q = q;
-  arm.stamp = ros::Time::now();
+  arm.stamp = ros::WallTime::now();
   arm.seen = true;
 }
 
@@ -50,7 +50,7 @@ std::vector<double> CurrentStates::composite(const armada::Scene& scene) const {
       throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, "goal", "start_from_current",
                          "no joint_states of " + name + " on " + arm.ns +
                              "/joint_states (is its controller running?)");
-    const double age = (ros::Time::now() - arm.stamp).toSec();
+    const double age = (ros::WallTime::now() - arm.stamp).toSec();
     if (age > timeout_)
       throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, "goal", "start_from_current",
                          "the joint_states of " + name + " on " + arm.ns + "/joint_states are " +

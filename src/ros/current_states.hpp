@@ -27,7 +27,7 @@ class CurrentStates {
     std::string ns;
     std::vector<std::string> joints;
     std::vector<double> q;
-    ros::Time stamp;
+    ros::WallTime stamp;  // wall time: a stopped /clock must not make old states look fresh
     bool seen = false;
   };
   void on_state(std::size_t arm, const sensor_msgs::JointState::ConstPtr& msg);

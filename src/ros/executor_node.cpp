@@ -125,12 +125,13 @@ class ExecutorNode {
     const double limit = 30 + 10 * result.planned_makespan;
     const ros::Time start = ros::Time::now();
     ros::Time last = start, last_markers;
-    ros::Rate rate(settings_.rate);
+    const ros::Duration period(1.0 / settings_.rate);
+    ros::Time next = start;
     std::vector<double> q(scene_.dof());
     ROS_INFO_STREAM("armada_executor: executing a graph of " << executor->graph().total_nodes()
                                                             << " nodes, planned makespan "
                                                             << result.planned_makespan << " s");
-    while (true) {
+    while (true) try {
       const ros::Time now_time = ros::Time::now();
       const double now = (now_time - start).toSec(), elapsed = (now_time - last).toSec();
       last = now_time;
@@ -160,7 +161,19 @@ class ExecutorNode {
         publish_markers(*executor, q);
         last_markers = now_time;
       }
-      rate.sleep();
+      next += period;
+      if (next < now_time) next = now_time + period;  // fell behind: no burst of steps
+      if (!wait_until(next)) {
+        executor->abort(arms_, armada::ExecutionStatus::kControlFailed,
+                        "ROS time stopped for " + std::to_string(settings_.state_timeout) +
+                            " s of wall time (use_sim_time without /clock?)");
+        break;
+      }
+    } catch (const std::exception& e) {
+      // Nothing may leave a goal unanswered or the arms moving.
+      executor->abort(arms_, armada::ExecutionStatus::kControlFailed,
+                      std::string("internal error: ") + e.what());
+      break;
     }
     publish_markers(*executor, q);
     result.message = executor->message();
@@ -194,6 +207,25 @@ class ExecutorNode {
     }
     ROS_INFO_STREAM("armada_executor: " << armada::execution_status_name(executor->status())
                                         << (result.message.empty() ? "" : ": " + result.message));
+  }
+
+  // Sleeps until ROS time reaches `t`, polling on wall time: false when ROS time does not move
+  // for ~state_timeout wall seconds (a stopped /clock); returns early on a cancel.
+  bool wait_until(const ros::Time& t) {
+    ros::Time seen = ros::Time::now();
+    ros::WallTime moved = ros::WallTime::now();
+    while (ros::ok() && !server_.isPreemptRequested()) {
+      const ros::Time now = ros::Time::now();
+      if (now >= t) return true;
+      if (now != seen) {
+        seen = now;
+        moved = ros::WallTime::now();
+      } else if ((ros::WallTime::now() - moved).toSec() > settings_.state_timeout) {
+        return false;
+      }
+      ros::WallDuration(0.0005).sleep();
+    }
+    return true;
   }
 
   std::vector<RosArmController*> controllers_ptrs() {
@@ -265,8 +297,8 @@ int main(int argc, char** argv) {
       throw armada::Error("armada_executor", "~controllers",
                           "one namespace per robot of the scene (" +
                               std::to_string(scene.robot_count()) + ")");
-    if (!(settings.reach_threshold > 0 && settings.reach_threshold <= 1))
-      throw armada::Error("armada_executor", "~reach_threshold", "must lie in (0, 1]");
+    if (!(settings.reach_threshold > 0 && settings.reach_threshold <= armada::kMaxReachThreshold))
+      throw armada::Error("armada_executor", "~reach_threshold", "must lie in (0, 0.001]");
     if (!(settings.rate >= 1 && settings.rate <= 10000) ||
         !(settings.marker_rate > 0 && settings.marker_rate <= 1000) ||
         !(settings.state_timeout > 0 && settings.state_timeout <= 3600))

@@ -26,7 +26,7 @@ void RosArmController::on_state(const sensor_msgs::JointState::ConstPtr& msg) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   measured_ = q;
-  stamp_ = ros::Time::now();
+  stamp_ = ros::WallTime::now();
   has_state_ = true;
 }
 
@@ -36,7 +36,7 @@ bool RosArmController::has_state(std::string& why) const {
     why = "no joint_states from " + ns_ + " (is its controller running?)";
     return false;
   }
-  const double age = (ros::Time::now() - stamp_).toSec();
+  const double age = (ros::WallTime::now() - stamp_).toSec();
   if (age > state_timeout_) {
     why = "the joint_states of " + ns_ + " are " + std::to_string(age) + " s old";
     return false;
@@ -45,7 +45,11 @@ bool RosArmController::has_state(std::string& why) const {
 }
 
 bool RosArmController::server_ready(double timeout) {
-  return client_->waitForServer(ros::Duration(timeout));
+  // Wall time: under use_sim_time without /clock, waitForServer would wait for ever.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+  while (!client_->isServerConnected() && ros::WallTime::now() < deadline && ros::ok())
+    ros::WallDuration(0.01).sleep();
+  return client_->isServerConnected();
 }
 
 bool RosArmController::send(const armada::TimedSegment& segment, std::string& error) {

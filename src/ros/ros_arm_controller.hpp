@@ -19,7 +19,8 @@ namespace armada_ros {
 class RosArmController : public armada::ArmController {
  public:
   // `ns`: the arm's namespace (follow_joint_trajectory and joint_states inside it). Joint
-  // states older than `state_timeout` seconds count as lost.
+  // states older than `state_timeout` seconds of wall time count as lost (wall time: under
+  // use_sim_time a stopped /clock must not make old states look fresh).
   RosArmController(ros::NodeHandle& nh, const std::string& ns, const armada::RobotModel& model,
                    double state_timeout);
 
@@ -47,7 +48,7 @@ class RosArmController : public armada::ArmController {
   double state_timeout_;
   mutable std::mutex mutex_;
   std::vector<double> measured_;
-  ros::Time stamp_;
+  ros::WallTime stamp_;
   bool has_state_ = false;
   armada::ControllerState state_ = armada::ControllerState::kIdle;
   std::string error_;

@@ -138,7 +138,7 @@ class SimControllerNode {
 
   bool on_set_delays(armada::SetDelays::Request& req, armada::SetDelays::Response& res) {
     res.success = false;
-    if (controller_->state() == armada::ControllerState::kMoving) {
+    if (controller_->state() == armada::ControllerState::kMoving || server_.isActive()) {
       res.message = "set_delays: the arm is moving; stop it first";
       return true;
     }

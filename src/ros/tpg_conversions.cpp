@@ -84,6 +84,12 @@ armada::Tpg from_msg(const armada::TemporalPlanGraph& msg, const armada::Scene& 
       graph.nodes.back().push_back(std::move(q));
     }
   }
+  // A graph must fit one controller goal per run (the simulated controller takes 100000
+  // points, sampled every 0.05 s): an hour of plan, refused before anything moves.
+  for (const auto& nodes : graph.nodes)
+    if ((nodes.size() - 1) * graph.dt > 3600)
+      throw RequestError(Codes::INVALID_REQUEST, source, "graph",
+                         "a robot's nodes last longer than an hour of plan (dt x nodes)");
   if (msg.edges.size() % 4 != 0)
     throw RequestError(Codes::INVALID_REQUEST, source, "graph.edges",
                        "four numbers per edge (i, a, j, b)");

@@ -31,8 +31,8 @@ const char* kUsage =
     "    speed 0.9:1; heavy: latency 0:0.5, pause_rate 0.4, pause 0.1:0.6, speed 0.6:1.\n"
     "  --seed: the delays' seed (default 1); the same seed gives the same run.\n"
     "  --log: every tick's composite state as CSV (t, robot_joint, ...).\n"
-    "  --tick: the simulation's tick (default 0.01 s); --threshold: reach threshold (rad,\n"
-    "    default 0.001).\n";
+    "  --tick: the simulation's tick (more than 1e-4 s, default 0.01 s); --threshold: reach\n"
+    "    threshold (rad, Euclidean per arm, at most and by default 0.001).\n";
 
 std::string read_file(const armada::cli::Args& args, const std::string& path) {
   std::ifstream in(path);
@@ -61,9 +61,9 @@ int main(int argc, char** argv) {
     const Tpg graph = tpg_from_json(scene, read_file(args, path), path);
     const DelayModel delays = parse_delay_model(args.get("--delays", "mild"));
     SimulationOptions o;
-    if (args.has("--tick")) o.tick = cli::number_in(args, "--tick", 0, 1);
+    if (args.has("--tick")) o.tick = cli::number_in(args, "--tick", 1e-4, 1);
     if (args.has("--threshold"))
-      o.executor.reach_threshold = cli::number_in(args, "--threshold", 0, 1);
+      o.executor.reach_threshold = cli::number_in(args, "--threshold", 0, kMaxReachThreshold);
     o.log = args.has("--log");
     const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
     SimdChecker checker(scene);

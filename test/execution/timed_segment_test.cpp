@@ -135,6 +135,16 @@ TEST(TimedSegment, KeepsThePlannedTimeWhereTheLimitsAllowAndNeverRunsFaster) {
   std::vector<double> corner = {0, 0, 1, 0, 1, 1};
   EXPECT_NEAR(time_polyline(corner.data(), 3, limits(dof, 0, 20), 1.0, 0.05).duration(), 2.0,
               1e-9);
+  // The corner's sample carries no acceleration (a quintic interpolation stays on both lines).
+  const TimedSegment turn = time_polyline(corner.data(), 3, limits(dof, 0, 20), 1.0, 0.3);
+  int corners = 0;
+  for (std::size_t k = 0; k < turn.size(); ++k)
+    if (turn.position(k)[0] == 1 && turn.position(k)[1] == 0) {
+      ++corners;
+      EXPECT_EQ(turn.acceleration(k)[0], 0);
+      EXPECT_EQ(turn.acceleration(k)[1], 0);
+    }
+  EXPECT_EQ(corners, 1);
   // Repeated points and a still polyline.
   std::vector<double> repeated = {0, 0, 0, 0, 1, 0, 1, 0};
   EXPECT_NEAR(time_polyline(repeated.data(), 4, limits(dof, 0, 20), 1.0, 0.05).duration(), 1.0,

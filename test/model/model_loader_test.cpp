@@ -409,12 +409,15 @@ TEST_F(MalformedModel, JointLimitsYamlLowersVelocityOnly) {
   dir.write("joint_limits.yaml",
             "joint_limits:\n"
             "  panda_joint1: {max_velocity: 1.0, max_acceleration: 4.0}\n"
-            "  panda_joint2: {max_velocity: 9.0, has_acceleration_limits: false}\n");
+            "  panda_joint2: {max_velocity: 2.0, has_acceleration_limits: false,"
+            " max_acceleration: 9}\n"
+            "  panda_joint3: {max_velocity: 9.0}\n");
   const auto m = load_robot_model(urdf, kPandaSrdf);
   EXPECT_DOUBLE_EQ(m->joints[0].max_velocity, 1.0);
   EXPECT_DOUBLE_EQ(m->joints[0].max_acceleration, 4.0);
-  EXPECT_DOUBLE_EQ(m->joints[1].max_velocity, 2.3925);
+  EXPECT_DOUBLE_EQ(m->joints[1].max_velocity, 2.0);
   EXPECT_DOUBLE_EQ(m->joints[1].max_acceleration, kDefaultMaxAcceleration);
+  EXPECT_DOUBLE_EQ(m->joints[2].max_velocity, 2.3925);  // only ever lowered
 }
 
 TEST_F(MalformedModel, JointLimitsYamlErrorsNameTheField) {
@@ -433,6 +436,7 @@ TEST_F(MalformedModel, JointLimitsYamlErrorsNameTheField) {
                     {"panda_joint3.max_acceleration", "number"}));
   EXPECT_TRUE(fails("joint_limits: [1, 2]\n", {"joint_limits", "mapping"}));
   EXPECT_TRUE(fails("joint_limits: {a: [\n", {"YAML"}));
+  EXPECT_TRUE(fails("joint_limits:\n  [1, 2]: {max_acceleration: 1}\n", {"joint names"}));
 }
 
 TEST_F(MalformedModel, MissingUrdfFile) {

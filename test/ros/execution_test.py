@@ -20,8 +20,9 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from visualization_msgs.msg import MarkerArray
 
-from armada.msg import (ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal, PlanAction, PlanGoal,
-                        TemporalPlanGraph)
+from armada.msg import (ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal,
+                        FollowJointTrajectoryAction, FollowJointTrajectoryGoal,
+                        FollowJointTrajectoryResult, PlanAction, PlanGoal, TemporalPlanGraph)
 from armada.srv import SetDelays
 from armada_test_support import Asserts, Run, load_poses
 
@@ -105,7 +106,45 @@ class ExecutionTest(Asserts, unittest.TestCase):
                         "from the graph's start")
         self.assert_run(self.execute(graph, delay_seed=1, delays='sluggish'), ABORTED,
                         ErrorCodes.INVALID_REQUEST, 'sluggish')
+        endless = copy.deepcopy(graph)
+        endless.dt = 10.0
+        endless.robots[0].points = endless.robots[0].points[:1] * 400
+        endless.edges = []
+        self.assert_run(self.execute(endless), ABORTED, ErrorCodes.INVALID_REQUEST, 'an hour')
         self.assert_still()  # nothing was sent to the arms
+
+    def test_1_sim_controller_refuses_bad_goals(self):
+        client = actionlib.ActionClient('/panda0/follow_joint_trajectory',
+                                        FollowJointTrajectoryAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(10.0)))
+        here = self.current()[:7]
+        names = ['panda_joint%d' % (j + 1) for j in range(7)]
+
+        def goal(names, points):
+            return FollowJointTrajectoryGoal(trajectory=JointTrajectory(
+                joint_names=names, points=[JointTrajectoryPoint(
+                    positions=q, time_from_start=rospy.Duration(t)) for t, q in points]))
+        Result = FollowJointTrajectoryResult
+        cases = [
+            (goal(names[:6], [(0, here[:6])]), Result.INVALID_JOINTS, 'joint_names'),
+            (goal(names[:6] + ['elbow'], [(0, here)]), Result.INVALID_JOINTS, 'elbow'),
+            (goal(names, [(0, here), (1, here[:3] + [5.0] + here[4:])]), Result.INVALID_GOAL,
+             'limits'),
+            (goal(names, [(0, here), (2, here), (1, here)]), Result.INVALID_GOAL, 'increase'),
+            (goal(names, []), Result.INVALID_GOAL, 'points'),
+            (goal(names, [(0, here[:3] + [here[3] - 0.5] + here[4:])]), Result.INVALID_GOAL,
+             "from the arm's position"),
+        ]
+        for g, code, words in cases:
+            run = Run(client, g).wait(10.0)
+            with self.soft(case=words):
+                self.assertEqual(run.state, ABORTED, run.result and run.result.error_string)
+                self.assertEqual(run.result.error_code, code, run.result.error_string)
+                self.assertIn(words, run.result.error_string)
+        res = rospy.ServiceProxy('/panda0/set_delays', SetDelays)(delays='drift=1', seed=1)
+        self.assertFalse(res.success)
+        self.assertIn('drift', res.message)
+        self.assert_still()
 
     def test_2_plans_from_current_and_executes_under_delays(self):
         for goal_pose, delays in (('twist_left', 'mild'), ('twist_right', 'heavy')):

@@ -13,9 +13,13 @@
 
 namespace armada {
 
+constexpr double kMaxReachThreshold = 1e-3;
+
 struct ExecutorOptions {
   // Euclidean over one robot's joints (rad, m). The tolerance within which a measured state
-  // stands for a node: the certified segments do not cover an arm further off its path.
+  // stands for a node: the certified segments do not cover an arm further off its path. At most
+  // kMaxReachThreshold: each segment starts at its first node, and a controller takes a
+  // segment only from where it stands (the simulated one within 1e-3 per joint).
   double reach_threshold = 1e-3;
   double sample_period = 0.05;  // of the segments sent (s)
   std::vector<std::string> robot_names;  // for messages (default "robot R")

@@ -36,8 +36,10 @@ struct TimedSegment {
   const double* velocity(std::size_t k) const { return velocities.data() + k * dof; }
   const double* acceleration(std::size_t k) const { return accelerations.data() + k * dof; }
   // Position (and velocity when v is given) at time t, clamped to [0, duration()]: cubic
-  // Hermite between samples, as trajectory controllers interpolate. Exact on the segments
-  // time_polyline writes, whose samples include every switch of the acceleration.
+  // Hermite between samples, as trajectory controllers interpolate positions and velocities.
+  // Exact on the segments time_polyline writes, whose samples include every switch of the
+  // acceleration. (Accelerations are the profile's right-hand values, 0 at corners and at the
+  // end, so a quintic interpolation keeps to the lines too, though not to the exact timing.)
   void sample(double t, double* q, double* v = nullptr) const;
   // The joints [first, first + dof) of every sample (one robot's share of a composite motion).
   TimedSegment joints(int first, int count) const;
