@@ -79,8 +79,10 @@ class ExecutionTest(Asserts, unittest.TestCase):
             self.assertAlmostEqual(a, b, delta=tol)
 
     def assert_still(self, seconds=0.3):
-        """Nothing moves any more 0.1 s (ROS time) after now."""
-        rospy.sleep(0.1)
+        """Nothing moves any more once the stop has gone through. (How soon is the core's test:
+        within the 0.02 s tracking lag. Here messages take their time on a loaded machine, and
+        ROS time runs three times faster than the wall: 0.5 s of it to settle.)"""
+        rospy.sleep(0.5)
         before = self.current()
         rospy.sleep(seconds)
         self.assertEqual(self.current(), before, 'an arm still moves after it was stopped')
