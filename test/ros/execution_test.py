@@ -159,7 +159,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
             self.assertEqual(len(r.wait_time), 2)
             self.assertAlmostEqual(r.planned_makespan, result.tpg.makespan, places=6)
             self.assertGreater(r.executed_makespan, 0)
-            rospy.sleep(0.1)
+            rospy.sleep(0.5)  # the last joint_states on their way (see assert_still)
             self.assert_at(self.current(), self.poses[goal_pose])
             # Feedback: each robot's reached node never goes back, and ends at its last node.
             reached = [fb.reached_node for _, fb in run.feedback]
