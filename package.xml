@@ -20,11 +20,13 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <depend>yaml-cpp</depend>
   <depend>fcl</depend>
 
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>
