@@ -4,10 +4,37 @@
 #include <cmath>
 
 #include "armada/collision/simd_checker.hpp"
+#include "armada/common/error.hpp"
 
 namespace armada {
 
+double SimdChecker::cover_size(const Shape& shape) {
+  // The counts cover_shape's loops below produce, in doubles.
+  auto at_least_one = [](double x) { return std::max(1.0, std::ceil(x - 1e-9)); };
+  switch (shape.type) {
+    case ShapeType::kSphere:
+      return 1;
+    case ShapeType::kCylinder:
+      return at_least_one(shape.length / (2 * shape.radius));
+    case ShapeType::kCapsule:
+      return at_least_one(shape.length / shape.radius) + 1;
+    case ShapeType::kBox: {
+      const double cell = std::max(shape.size.minCoeff(), 0.01);
+      double n = 1;
+      for (int i = 0; i < 3; ++i) n *= at_least_one(shape.size[i] / cell);
+      return n;
+    }
+  }
+  return 1;
+}
+
 SimdChecker::Cover SimdChecker::cover_shape(const Shape& shape) {
+  const double spheres = cover_size(shape);
+  if (!(spheres <= static_cast<double>(kMaxCoverSpheres)))
+    throw Error("attachment", "shape",
+                "too large for an attached object (its sphere cover would need " +
+                    std::to_string(static_cast<long double>(spheres)) + " spheres, at most " +
+                    std::to_string(kMaxCoverSpheres) + ")");
   Cover c;
   switch (shape.type) {
     case ShapeType::kSphere:

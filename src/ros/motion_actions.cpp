@@ -83,6 +83,14 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       [this](BuildTpgServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_build_tpg); });
   build_tpg_server_.registerCancelCallback(
       [this](BuildTpgServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+  // actionlib's goal subscriber keeps 50 messages by default: a burst of goals behind a long
+  // one would lose goals before they reach the queue, leaving their clients waiting for ever.
+  // Room for every goal the queue may refuse at once, and for their results.
+  const int queue = static_cast<int>(std::min<std::size_t>(settings_.max_queued_goals, 100000)) + 1000;
+  for (const char* action : {"plan", "shortcut", "build_tpg"}) {
+    nh.setParam(std::string(action) + "/actionlib_server_sub_queue_size", queue);
+    nh.setParam(std::string(action) + "/actionlib_server_pub_queue_size", queue);
+  }
   plan_server_.start();
   shortcut_server_.start();
   build_tpg_server_.start();

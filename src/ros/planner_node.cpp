@@ -22,6 +22,7 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "conversions.hpp"
+#include "request_error.hpp"
 #include "motion_actions.hpp"
 #include "scene_markers.hpp"
 #include "scene_services.hpp"
@@ -131,6 +132,9 @@ class PlannerNode {
       std::lock_guard<std::mutex> lock(checker_mutex_);
       shared_.sync(checker_, seen_revision_);
       const armada::Scene& scene = checker_.scene();
+      if (req.ns.size() > armada::kMaxNameLength)
+        throw RequestError(armada::ErrorCodes::INVALID_REQUEST, "get_state_markers", "ns",
+                           "longer than 256 characters");
       const auto q = to_checked_configuration(req.state, scene, "get_state_markers");
       res.markers = state_markers(scene, q, req.ns.empty() ? "" : req.ns + "/");
       res.error_code.val = armada::ErrorCodes::SUCCESS;

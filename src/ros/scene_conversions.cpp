@@ -26,7 +26,11 @@ armada::Pose to_pose(const geometry_msgs::Pose& msg, const std::string& source,
   if (!p.allFinite()) throw bad(source, field + ".position", "not finite");
   Eigen::Quaterniond q(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z);
   if (!q.coeffs().allFinite()) throw bad(source, field + ".orientation", "not finite");
-  if (q.norm() < 1e-6)
+  // Scaled by its largest component first, so that a norm beyond the doubles (1e200, 1e200, 0,
+  // 0) still gives its rotation instead of overflowing.
+  const double largest = q.coeffs().cwiseAbs().maxCoeff();
+  if (largest > 0) q.coeffs() /= largest;
+  if (!(largest > 0) || q.norm() * largest < 1e-6)
     throw bad(source, field + ".orientation", "is not a rotation (quaternion of norm 0)");
   armada::Pose pose = armada::Pose::Identity();
   pose.linear() = q.normalized().toRotationMatrix();

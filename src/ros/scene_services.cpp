@@ -1,5 +1,7 @@
 #include "scene_services.hpp"
 
+#include <cstdio>
+
 #include "armada/collision/simd_checker.hpp"
 #include "request_error.hpp"
 #include "scene_conversions.hpp"
@@ -8,7 +10,7 @@ namespace armada_ros {
 namespace {
 
 using Codes = armada::ErrorCodes;
-constexpr std::size_t kMaxCoverSpheres = 4096;
+constexpr std::size_t kMaxCoverSpheres = armada::SimdChecker::kMaxCoverSpheres;
 
 int require_robot(const armada::Scene& s, const std::string& name, const std::string& field) {
   const int r = s.robot_index(name);
@@ -123,12 +125,16 @@ bool SceneServices::attach_object(armada::AttachObject::Request& req,
     require_new_name(s, a.name, "object.name");
     // The checker builds a sphere cover for an attached object (its bound) and places it with
     // the arm; one of millions of spheres (a 10 m plate) would cost seconds and hundreds of MB.
-    const std::size_t spheres = armada::SimdChecker::cover_shape(a.shape).spheres.size();
-    if (spheres > kMaxCoverSpheres)
+    // Counted from the dimensions, before anything is built.
+    const double spheres = armada::SimdChecker::cover_size(a.shape);
+    if (!(spheres <= static_cast<double>(kMaxCoverSpheres))) {
+      char count[32];
+      std::snprintf(count, sizeof count, "%.3g", spheres);
       throw RequestError(Codes::INVALID_REQUEST, "", "object.shape",
-                         "too large for an attached object (its sphere cover would need " +
-                             std::to_string(spheres) + " spheres, at most " +
+                         std::string("too large for an attached object (its sphere cover would "
+                                     "need ") + count + " spheres, at most " +
                              std::to_string(kMaxCoverSpheres) + ")");
+    }
     s.attach(a);
     return "attached '" + a.name + "' to " + req.object.robot + "/" + a.link;
   });

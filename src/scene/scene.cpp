@@ -39,8 +39,7 @@ Scene::Scene(std::string name, std::vector<SceneRobot> robots, std::vector<Obsta
   for (size_t i = 0; i < robots_.size(); ++i) {
     auto& r = robots_[i];
     if (!r.model) throw Error(kSource, "robots[" + std::to_string(i) + "].model", "missing");
-    if (!r.base.matrix().allFinite())
-      throw Error(kSource, "robots[" + std::to_string(i) + "].base", "not finite");
+    validate_pose(r.base, "robots[" + std::to_string(i) + "].base");
     for (size_t k = 0; k < i; ++k)
       if (robots_[k].name == r.name)
         throw Error(kSource, "robots[" + std::to_string(i) + "].name",
@@ -74,23 +73,42 @@ int Scene::attachment_index(const std::string& name) const {
   return -1;
 }
 
+void Scene::validate_pose(const Pose& p, const std::string& field) const {
+  if (!p.matrix().allFinite()) throw Error(kSource, field, "not finite");
+  if (!(p.translation().cwiseAbs().maxCoeff() <= kWorkspaceBound))
+    throw Error(kSource, field, "position beyond the workspace bound of 1e4 m");
+}
+
+void Scene::validate_name(const std::string& name, const char* what) const {
+  const std::string field = std::string(what) + ".name";
+  if (name.empty()) throw Error(kSource, field, "must not be empty");
+  if (name.size() > kMaxNameLength)
+    throw Error(kSource, field, "longer than 256 characters");
+  if (name.find('/') != std::string::npos)
+    throw Error(kSource, field, "'" + name + "' contains '/' (reserved for robot/link)");
+  if (name.rfind("attachment:", 0) == 0)
+    throw Error(kSource, field, "'" + name + "' starts with 'attachment:' (reserved)");
+  if (robot_index(name) >= 0)
+    throw Error(kSource, field, "'" + name + "' is a robot's name");
+}
+
 void Scene::validate_shape(const Shape& s, const std::string& field) const {
-  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  auto positive = [](double v) { return std::isfinite(v) && v > 0 && v <= kWorkspaceBound; };
   switch (s.type) {
     case ShapeType::kBox:
       if (!positive(s.size.x()) || !positive(s.size.y()) || !positive(s.size.z()))
-        throw Error(kSource, field + ".size", "box extents must be positive and finite");
+        throw Error(kSource, field + ".size", "box extents must be positive, at most 1e4 m");
       break;
     case ShapeType::kSphere:
       if (!positive(s.radius))
-        throw Error(kSource, field + ".radius", "must be positive and finite");
+        throw Error(kSource, field + ".radius", "must be positive, at most 1e4 m");
       break;
     case ShapeType::kCylinder:
     case ShapeType::kCapsule:
       if (!positive(s.radius))
-        throw Error(kSource, field + ".radius", "must be positive and finite");
+        throw Error(kSource, field + ".radius", "must be positive, at most 1e4 m");
       if (!positive(s.length))
-        throw Error(kSource, field + ".length", "must be positive and finite");
+        throw Error(kSource, field + ".length", "must be positive, at most 1e4 m");
       break;
   }
 }
@@ -107,17 +125,17 @@ int Scene::require_link(int robot, const std::string& link, const std::string& f
 void Scene::set_base(int robot, const Pose& base) {
   if (robot < 0 || robot >= robot_count())
     throw Error(kSource, "robot", "index " + std::to_string(robot) + " out of range");
-  if (!base.matrix().allFinite()) throw Error(kSource, "base", "not finite");
+  validate_pose(base, "base");
   robots_[robot].base = base;
   bump(versions_.bases[robot]);
 }
 
 void Scene::add_obstacle(const Obstacle& o) {
+  validate_name(o.name, "obstacle");
   const std::string field = "obstacle '" + o.name + "'";
-  if (o.name.empty()) throw Error(kSource, "obstacle.name", "must not be empty");
   if (obstacle_index(o.name) >= 0) throw Error(kSource, field, "an obstacle of that name exists");
   validate_shape(o.shape, field);
-  if (!o.pose.matrix().allFinite()) throw Error(kSource, field + ".pose", "not finite");
+  validate_pose(o.pose, field + ".pose");
   obstacles_.push_back(o);
   bump(versions_.obstacles);
 }
@@ -125,8 +143,7 @@ void Scene::add_obstacle(const Obstacle& o) {
 void Scene::move_obstacle(const std::string& name, const Pose& pose) {
   const int i = obstacle_index(name);
   if (i < 0) throw Error(kSource, "obstacle", "unknown obstacle '" + name + "'");
-  if (!pose.matrix().allFinite())
-    throw Error(kSource, "obstacle '" + name + "'.pose", "not finite");
+  validate_pose(pose, "obstacle '" + name + "'.pose");
   obstacles_[i].pose = pose;
   bump(versions_.obstacles);
 }
@@ -148,13 +165,13 @@ void Scene::remove_obstacle(const std::string& name) {
 }
 
 void Scene::validate_attachment(const Attachment& a) const {
+  validate_name(a.name, "attachment");
   const std::string field = "attachment '" + a.name + "'";
-  if (a.name.empty()) throw Error(kSource, "attachment.name", "must not be empty");
   if (attachment_index(a.name) >= 0)
     throw Error(kSource, field, "an attachment of that name exists");
   require_link(a.robot, a.link, field + ".link");
   validate_shape(a.shape, field);
-  if (!a.pose.matrix().allFinite()) throw Error(kSource, field + ".pose", "not finite");
+  validate_pose(a.pose, field + ".pose");
   for (const auto& l : a.allowed_contacts) require_link(a.robot, l, field + ".allowed_contacts");
 }
 

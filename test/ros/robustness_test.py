@@ -3,8 +3,11 @@
 plan, the goal queue's limit, and a burst of 200 mixed requests after which the node is alive,
 answers correctly and has not grown (see robustness.test for the nodes)."""
 import math
+import os
 import random
 import statistics
+import subprocess
+import sys
 import threading
 import time
 import traceback
@@ -135,6 +138,27 @@ class RobustnessTest(Asserts, unittest.TestCase):
                 self.assertIn(h.get_goal_status(), (GoalStatus.PREEMPTED, GoalStatus.RECALLED),
                               self.describe(h))
                 self.assert_code(h.get_result(), ErrorCodes.PREEMPTED)
+
+    def test_flood_every_goal_answered(self):
+        # 200 goals back to back behind a long one, from a client that drops none
+        # (flood_client.py): each is queued or refused ("queue full"), none lost on its way.
+        p = self.single
+        flood_size = 200
+        goal = plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=60.0)
+        with walled_off(self, p):
+            running = Run(p.plan_client, goal)
+            self.assertTrue(running.wait_running(10.0), running.describe())
+            try:
+                out = subprocess.run(
+                    [sys.executable, os.path.join(os.path.dirname(__file__), 'flood_client.py'),
+                     SINGLE, str(flood_size)], capture_output=True, text=True, timeout=90)
+                self.assertIn('acknowledged=%d refused=%d of %d'
+                              % (flood_size, flood_size - MAX_QUEUED, flood_size), out.stdout,
+                              out.stdout + out.stderr[-2000:])
+                self.assertFalse(running.done.is_set(), running.describe())
+            finally:
+                p.plan_client.cancel_all_goals()
+                running.wait(10.0)
 
     def wait_until(self, cond, timeout, what):
         deadline = time.monotonic() + timeout

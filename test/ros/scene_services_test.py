@@ -11,6 +11,7 @@ import numpy as np
 import rospy
 import rostest
 from geometry_msgs.msg import Pose
+from sensor_msgs.msg import JointState
 from shape_msgs.msg import SolidPrimitive
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
@@ -477,6 +478,47 @@ class SceneServicesTest(Asserts, unittest.TestCase):
                                 UNKNOWN, 'panda_link42')
         finally:
             self.assert_code(self.p.detach_object(name='dup'), ErrorCodes.SUCCESS)
+
+    def test_refused_extreme_values_and_names(self):
+        # Float32 resolves metres at 1e8 m: positions and sizes beyond 1e4 m are refused.
+        add = self.p.add_obstacle
+        for where in (pose(2e4, 0, 1), pose(3e7 + 0.2207, 0, 0.5)):
+            with self.soft(where=pose_tuple(where)):
+                self.assert_refusal(lambda: add(obstacle=box('far', where, [0.1] * 3)),
+                                    INVALID_REQUEST, '1e4')
+        self.assert_refusal(
+            lambda: add(obstacle=obstacle('huge', SolidPrimitive.SPHERE, [3e7], FAR_AWAY)),
+            INVALID_REQUEST, 'radius', '1e4')
+        self.assert_refusal(lambda: self.p.set_base(robot='panda1', pose=pose(1e8 + 3.9, 0, 0.1)),
+                            INVALID_REQUEST, '1e4')
+        # Names that would mean two things.
+        for name in ('panda1', 'panda0/panda_hand', 'attachment:x', 'n' * 300):
+            with self.soft(name=name[:20]):
+                self.assert_refusal(lambda: add(obstacle=box(name, FAR_AWAY, [0.1] * 3)),
+                                    INVALID_REQUEST, 'name')
+                self.assert_refusal(lambda: self.p.attach_object(object=attached(name, 0.02)),
+                                    INVALID_REQUEST, 'name')
+        # A 70 m plate: refused from its dimensions (its cover would need 49 million spheres).
+        plate = attached('a', 0.02)
+        plate.shape = SolidPrimitive(type=SolidPrimitive.BOX, dimensions=[70.0, 70.0, 0.01])
+        self.assert_refusal(lambda: self.p.attach_object(object=plate), INVALID_REQUEST,
+                            'too large')
+        res = self.p.get_state_markers(state=JointState(position=READY), ns='n' * 1000000)
+        self.assert_code(res, INVALID_REQUEST, 'ns')
+        self.assertEqual(len(res.markers.markers), 0)
+
+    def test_overflowing_quaternion(self):
+        # (1e200, 1e200, 0, 0): its norm overflows, its rotation is 180 deg about (1, 1, 0).
+        base = self.initial.robots[1].base
+        where = pose(base.position.x, base.position.y, base.position.z, qx=1e200, qy=1e200,
+                     qz=0.0, qw=0.0)
+        self.assert_code(self.p.set_base(robot='panda1', pose=where), ErrorCodes.SUCCESS)
+        try:
+            o = self.p.get_scene().robots[1].base.orientation
+            np.testing.assert_allclose(np.abs([o.x, o.y, o.z, o.w]),
+                                       [math.sqrt(0.5), math.sqrt(0.5), 0, 0], atol=1e-9)
+        finally:
+            self.assert_code(self.p.set_base(robot='panda1', pose=base), ErrorCodes.SUCCESS)
 
     def test_refused_collision_pairs(self):
         pair = self.p.set_collision_pair

@@ -333,6 +333,55 @@ TEST_F(SceneChanges, AddObstacle) {
       {"obstacle 'n'", "radius"});
 }
 
+// Positions and sizes beyond the workspace bound: float32 at 1e8 m resolves metres, and a
+// checker would report contacts wrong (README, "Scenes"). Refused everywhere, the scene kept.
+TEST_F(SceneChanges, RefusesPositionsAndSizesBeyondTheWorkspace) {
+  const double far = 2 * kWorkspaceBound;
+  expect_rejected([&] { scene.add_obstacle(obstacle("n", sphere(0.1), at(far, 0, 0))); },
+                  {"obstacle 'n'", "pose", "1e4"});
+  expect_rejected([&] { scene.add_obstacle(obstacle("n", sphere(3e7), at(0, 0, 0))); },
+                  {"obstacle 'n'", "radius", "1e4"});
+  expect_rejected([&] { scene.add_obstacle(obstacle("n", box(0.1, far, 0.1), at(0, 0, 0))); },
+                  {"obstacle 'n'", "size"});
+  expect_rejected(
+      [&] {
+        scene.add_obstacle(obstacle("n", rodlike(ShapeType::kCylinder, 0.1, far), at(0, 0, 0)));
+      },
+      {"obstacle 'n'", "length"});
+  expect_rejected([&] { scene.move_obstacle("ball", at(0, -far, 0)); }, {"ball", "pose"});
+  expect_rejected([&] { scene.set_base(0, at(1e8 + 3.9, 0, 0)); }, {"base", "1e4"});
+  expect_rejected(
+      [&] {
+        scene.attach(attachment("far", 0, "panda_hand", sphere(0.01), at(0, 0, far)));
+      },
+      {"attachment 'far'", "pose"});
+  // At the bound itself, still accepted.
+  scene.add_obstacle(obstacle("edge", sphere(0.1), at(kWorkspaceBound, 0, 0)));
+  EXPECT_EQ(scene.obstacle_index("edge"), 2);
+  EXPECT_TRUE(throws_error_mentioning(
+      [&] {
+        Scene("far", {robot("left", at(0, far, 0))}, {}, {});
+      },
+      {"robots[0].base", "1e4"}));
+}
+
+// Names that could mean two things are refused: a robot's name (set_collision_pair would
+// toggle the robot pair), a "/" (robot/link parts), "attachment:" (attached objects in
+// contacts), and names of more than 256 characters.
+TEST_F(SceneChanges, RefusesAmbiguousNames) {
+  for (const std::string& bad : std::vector<std::string>{"left", "left/panda_hand", "attachment:x",
+                                                      std::string(257, 'n')}) {
+    SCOPED_TRACE(bad.substr(0, 20));
+    expect_rejected([&] { scene.add_obstacle(obstacle(bad, sphere(0.1), at(0, 0, 1))); },
+                    {"obstacle.name"});
+    expect_rejected(
+        [&] { scene.attach(attachment(bad, 0, "panda_hand", sphere(0.01), at(0, 0, 0.1))); },
+        {"attachment.name"});
+  }
+  scene.add_obstacle(obstacle(std::string(256, 'n'), sphere(0.1), at(0, 0, 1)));
+  EXPECT_EQ(scene.obstacles().size(), 3u);
+}
+
 TEST_F(SceneChanges, MoveObstacle) {
   const Snapshot before = snapshot(scene);
   const Pose target = at(1, 2, 3, 0.5);

@@ -56,7 +56,11 @@ class SimdChecker final : public CollisionChecker {
     std::vector<Eigen::Vector4d> spheres;
     double excess = 0;
   };
+  // Throws armada::Error (source "attachment") when the cover would need more than
+  // kMaxCoverSpheres spheres; cover_size() says how many, without building anything.
   static Cover cover_shape(const Shape& shape);
+  static constexpr std::size_t kMaxCoverSpheres = 4096;
+  static double cover_size(const Shape& shape);  // a double: extreme shapes overflow integers
 
  protected:
   bool discrete_motion_valid(const double* a, const double* b) override;

@@ -12,6 +12,15 @@
 
 namespace armada {
 
+// Every position (bases, obstacles, attachment offsets) and every size within this many metres:
+// the checkers place spheres in float32, whose resolution at 1e8 m is metres, and no workcell
+// is larger. Refused beyond it, in scene files and every change alike.
+constexpr double kWorkspaceBound = 1e4;
+// Obstacle and attachment names: at most this many characters, no '/', not starting with
+// "attachment:", and not a robot's name, so that every name in a contact or a filter means one
+// thing.
+constexpr std::size_t kMaxNameLength = 256;
+
 enum class ShapeType { kSphere, kBox, kCylinder, kCapsule };
 const char* shape_name(ShapeType t);
 
@@ -105,6 +114,8 @@ class Scene {
   };
   static LinkPair normalized(int ra, int la, int rb, int lb);
   void validate_shape(const Shape& s, const std::string& field) const;
+  void validate_pose(const Pose& p, const std::string& field) const;
+  void validate_name(const std::string& name, const char* what) const;
   void validate_attachment(const Attachment& a) const;
   int require_link(int robot, const std::string& link, const std::string& field) const;
 
