@@ -113,8 +113,11 @@ class Demo:
             except rospy.ROSException:
                 raise DemoError("planner not available: service %s/%s did not appear within %g s"
                                 % (self.ns, srv, self.wait_timeout))
-        self.get_scene = rospy.ServiceProxy(self.ns + "/get_scene", GetScene)
-        self.get_markers = rospy.ServiceProxy(self.ns + "/get_state_markers", GetStateMarkers)
+        # Persistent: a fresh connection per call fails now and then under load ("unable to
+        # receive data from sender", a known roscpp issue); one kept connection does not.
+        self.get_scene = rospy.ServiceProxy(self.ns + "/get_scene", GetScene, persistent=True)
+        self.get_markers = rospy.ServiceProxy(self.ns + "/get_state_markers", GetStateMarkers,
+                                              persistent=True)
         self.plan_client = actionlib.SimpleActionClient(self.ns + "/plan", PlanAction)
         if not self.plan_client.wait_for_server(rospy.Duration(self.wait_timeout)):
             raise DemoError("planner not available: action %s/plan did not appear within %g s"
