@@ -1,6 +1,7 @@
 #include "trajectory_conversions.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 #include "conversions.hpp"
@@ -60,10 +61,20 @@ armada::Trajectory to_trajectory(const trajectory_msgs::JointTrajectory& msg,
                              std::to_string(p.positions.size()));
     const double expected = static_cast<double>(k) * t.dt;
     const double at = p.time_from_start.toSec();
-    if (!(t.dt > 0) || std::abs(at - expected) > 1e-6 * std::max(1.0, expected))
+    // The first point that breaks the rule is named: the first if it is not at 0, the second
+    // if it does not come later, any later one off the grid the first two set.
+    char got[64];
+    std::snprintf(got, sizeof got, "%.9g s", at);
+    if (k == 0 && std::abs(at) > 1e-9)
+      throw RequestError(Codes::INVALID_REQUEST, source, field + ".time_from_start",
+                         std::string("the first point must be at time 0 (got ") + got + ")");
+    if (k == 1 && !(t.dt > 0))
+      throw RequestError(Codes::INVALID_REQUEST, source, field + ".time_from_start",
+                         std::string("times must increase (got ") + got + " after 0 s)");
+    if (std::abs(at - expected) > 1e-6 * std::max(1.0, expected))
       throw RequestError(
           Codes::INVALID_REQUEST, source, field + ".time_from_start",
-          "points must be evenly spaced in time from 0 (got " + std::to_string(at) + " s)");
+          std::string("points must be evenly spaced in time from 0 (got ") + got + ")");
     std::vector<double> q(dof);
     for (std::size_t i = 0; i < dof; ++i) {
       if (!std::isfinite(p.positions[i]))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 
 #include "armada/common/error.hpp"
 
@@ -281,10 +282,11 @@ void Scene::check_config(const double* q, int size, const std::string& source) c
       const auto& info = r.model->joints[j];
       const std::string field = r.name + "/" + info.name;
       if (!std::isfinite(v)) throw Error(source, field, "not a finite number");
-      if (v < info.lower - 1e-9 || v > info.upper + 1e-9)
-        throw Error(source, field,
-                    std::to_string(v) + " outside limits [" + std::to_string(info.lower) + ", " +
-                        std::to_string(info.upper) + "]");
+      if (v < info.lower - 1e-9 || v > info.upper + 1e-9) {
+        char text[128];  // %g: 1e308 stays short
+        std::snprintf(text, sizeof text, "%g outside limits [%g, %g]", v, info.lower, info.upper);
+        throw Error(source, field, text);
+      }
     }
 }
 

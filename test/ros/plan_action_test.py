@@ -378,6 +378,16 @@ class PlanActionTest(Asserts, unittest.TestCase):
         run = self.assert_refused(p, ShortcutGoal(trajectory=off), code, action='shortcut')
         if run:
             self.assert_names_any(run.result.message, ['time_from_start', 'trajectory'])
+        # All times 0, or falling: the first point that breaks the rule is named.
+        still = copy.deepcopy(traj)
+        for pt in still.points:
+            pt.time_from_start = Duration.from_sec(0.0)
+        self.assert_refused(p, ShortcutGoal(trajectory=still), code, 'points[1].time_from_start',
+                            'increase', action='shortcut')
+        late = copy.deepcopy(traj)
+        late.points[0].time_from_start = Duration.from_sec(0.5)
+        self.assert_refused(p, ShortcutGoal(trajectory=late), code, 'points[0].time_from_start',
+                            'time 0', action='shortcut')
 
     def test_error_invalid_shortcut_trajectory(self):
         scene = 'panda_two'
@@ -424,6 +434,11 @@ class PlanActionTest(Asserts, unittest.TestCase):
             q[9] = v
             self.assert_refused(p, plan_goal(positional(q), 'twist_left'), code, 'start')
             self.assert_refused(p, plan_goal('twist_left', positional(q)), code, 'goal')
+        q = list(ready)
+        q[3] = 1e308  # printed short (%g), not as 309 digits
+        run = self.assert_refused(p, plan_goal(positional(q), 'twist_left'), code, '1e+308')
+        if run:
+            self.assertLess(len(run.result.message), 200, run.result.message)
         q = list(ready)
         q[3] = 1.0  # panda0/panda_joint4 must be below 0.0873
         self.assert_refused(p, plan_goal(positional(q), 'twist_left'), code, 'start',
