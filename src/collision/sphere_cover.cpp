@@ -2,6 +2,7 @@
 // so the kernel never reports "free" where the exact shape would touch something.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
@@ -30,11 +31,13 @@ double SimdChecker::cover_size(const Shape& shape) {
 
 SimdChecker::Cover SimdChecker::cover_shape(const Shape& shape) {
   const double spheres = cover_size(shape);
-  if (!(spheres <= static_cast<double>(kMaxCoverSpheres)))
+  if (!(spheres <= static_cast<double>(kMaxCoverSpheres))) {
+    char count[32];  // %g: a needle's 1e300 stays short
+    std::snprintf(count, sizeof count, "%.3g", spheres);
     throw Error("attachment", "shape",
-                "too large for an attached object (its sphere cover would need " +
-                    std::to_string(static_cast<long double>(spheres)) + " spheres, at most " +
-                    std::to_string(kMaxCoverSpheres) + ")");
+                std::string("too large for an attached object (its sphere cover would need ") +
+                    count + " spheres, at most " + std::to_string(kMaxCoverSpheres) + ")");
+  }
   Cover c;
   switch (shape.type) {
     case ShapeType::kSphere:

@@ -42,7 +42,12 @@ TEST(SphereCover, TooLargeIsRefusedFromTheDimensions) {
   const Shape needle = shape(ShapeType::kCylinder, 1e-300, 500, 0);
   EXPECT_GT(SimdChecker::cover_size(needle), 1e300);
   EXPECT_TRUE(armada_test::throws_error_mentioning([&] { SimdChecker::cover_shape(needle); },
-                                                   {"too large"}));
+                                                   {"too large", "e+"}));
+  try {
+    SimdChecker::cover_shape(needle);
+  } catch (const Error& e) {
+    EXPECT_LT(std::string(e.what()).size(), 200u) << e.what();
+  }
 }
 
 }  // namespace
