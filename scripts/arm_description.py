@@ -2,14 +2,16 @@
 """URDF of one arm of an armada scene, for a robot_state_publisher per arm (RViz).
 
     scripts/arm_description.py SCENE ROBOT [--config DIR]
+    scripts/arm_description.py SCENE --robots [--config DIR]
 
 SCENE is a scene name (DIR/envs/SCENE.yaml) or the path of a scene YAML; DIR is the config
 folder (default: $ARMADA_CONFIG_DIR, else config/ next to scripts/). The robot's model is read
 from SCENE_DIR/../robots/MODEL/MODEL.urdf, else DIR/robots/MODEL/MODEL.urdf, as the scene
 loader does. Printed on stdout: that URDF with every link renamed ROBOT/LINK (joints keep their
 names, so the arm's joint_states apply unchanged), plus a root link "world" and a fixed joint
-ROBOT/base_joint from it to the arm's base at the scene's base pose. Errors: one line on stderr
-and exit status 2.
+ROBOT/base_joint from it to the arm's base at the scene's base pose. --robots prints the scene's
+robot names instead, comma-separated in scene order (roslaunch cannot read the scene: the launch
+files take them as an argument). Errors: one line on stderr and exit status 2.
 """
 
 import argparse
@@ -65,7 +67,8 @@ def numbers(value, field):
     return out
 
 
-def find_robot(path, robot):
+def scene_robots(path):
+    """The scene file's robots: list."""
     try:
         with open(path) as f:
             scene = yaml.safe_load(f)
@@ -74,6 +77,19 @@ def find_robot(path, robot):
     robots = scene.get("robots") if isinstance(scene, dict) else None
     if not isinstance(robots, list) or not robots:
         raise Error("%s: robots: expected a non-empty list" % path)
+    return robots
+
+
+def robot_names(path):
+    names = [r.get("name") if isinstance(r, dict) else None for r in scene_robots(path)]
+    for i, n in enumerate(names):
+        if not isinstance(n, str) or not n or "," in n:
+            raise Error("%s: robots[%d].name: expected a name without ','" % (path, i))
+    return names
+
+
+def find_robot(path, robot):
+    robots = scene_robots(path)
     names = [r.get("name") for r in robots if isinstance(r, dict)]
     for i, r in enumerate(robots):
         if isinstance(r, dict) and r.get("name") == robot:
@@ -160,12 +176,20 @@ def main():
     parser = argparse.ArgumentParser(
         prog=PROG, description="URDF of one arm of a scene, links prefixed ROBOT/, on stdout.")
     parser.add_argument("scene", metavar="SCENE", help="scene name (DIR/envs/SCENE.yaml) or path")
-    parser.add_argument("robot", metavar="ROBOT", help="the arm's name in the scene (robots:)")
+    parser.add_argument("robot", metavar="ROBOT", nargs="?",
+                        help="the arm's name in the scene (robots:)")
+    parser.add_argument("--robots", action="store_true",
+                        help="print the scene's robot names, comma-separated, instead")
     parser.add_argument("--config", metavar="DIR", default=default_config_dir(),
                         help="config folder with envs/ and robots/ (default: %(default)s)")
     args = parser.parse_args()
+    if args.robots == (args.robot is not None):
+        parser.error("give ROBOT or --robots")
     try:
         path = scene_path(args.scene, args.config)
+        if args.robots:
+            sys.stdout.write(",".join(robot_names(path)) + "\n")
+            return 0
         model, xyz, rpy = find_robot(path, args.robot)
         urdf = model_urdf(model, path, args.config)
         comment = "%s of scene %s (model %s), by scripts/arm_description.py" % (

@@ -66,11 +66,8 @@ ROS_MASTER_URI="http://localhost:$(/usr/bin/python3 -c 'import socket; s = socke
 export ROS_MASTER_URI
 
 # roslaunch cannot read the scene: its robots (one simulated controller each) from here.
-scene_file="$scene"
-[ -f "$scene_file" ] || scene_file="$ROOT/config/envs/$scene.yaml"
-robots="$(/usr/bin/python3 -c 'import sys, yaml
-print(",".join(r["name"] for r in yaml.safe_load(open(sys.argv[1]))["robots"]))' "$scene_file" 2>/dev/null)" \
-  || die "no scene '$scene' (a name in config/envs or a YAML path)"
+robots="$(/usr/bin/python3 "$ROOT/scripts/arm_description.py" "$scene" --robots)" \
+  || die "cannot read the robots of scene '$scene'"
 # loops:=0: the client keeps the scene up after executing, until we stop the launch.
 # panda_four: the demo's showcase motion (as scripts/armada demo).
 poses=()

@@ -1,5 +1,6 @@
 #include "conversions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -13,6 +14,19 @@ std::string robot_list(const armada::Scene& scene) {
 }
 
 }  // namespace
+
+bool arm_positions(const sensor_msgs::JointState& state, const std::vector<std::string>& joints,
+                   std::vector<double>& q) {
+  if (state.name.size() != state.position.size()) return false;
+  q.resize(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto it = std::find(state.name.begin(), state.name.end(), joints[j]);
+    if (it == state.name.end()) return false;
+    q[j] = state.position[it - state.name.begin()];
+    if (!std::isfinite(q[j])) return false;
+  }
+  return true;
+}
 
 std::vector<std::string> joint_names(const armada::Scene& scene) {
   std::vector<std::string> names(static_cast<size_t>(scene.dof()));

@@ -27,6 +27,12 @@ std::vector<double> to_checked_configuration(const sensor_msgs::JointState& stat
                                              const armada::Scene& scene, const std::string& source,
                                              const std::string& field = "state");
 
+// One arm's positions from a controller's joint_states (its own joint names, any order, other
+// joints ignored): false when a joint is missing or not finite (the message is not this arm's
+// full state).
+bool arm_positions(const sensor_msgs::JointState& state, const std::vector<std::string>& joints,
+                   std::vector<double>& q);
+
 // Joint names of a composite configuration in scene order ("robot/joint").
 std::vector<std::string> joint_names(const armada::Scene& scene);
 

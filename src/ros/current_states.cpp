@@ -1,8 +1,8 @@
 #include "current_states.hpp"
 
 #include <algorithm>
-#include <cmath>
 
+#include "conversions.hpp"
 #include "request_error.hpp"
 
 namespace armada_ros {
@@ -25,15 +25,9 @@ CurrentStates::CurrentStates(ros::NodeHandle& nh, const armada::Scene& scene,
 }
 
 void CurrentStates::on_state(std::size_t a, const sensor_msgs::JointState::ConstPtr& msg) {
-  if (msg->name.size() != msg->position.size()) return;
   Arm& arm = arms_[a];
-  std::vector<double> q(arm.joints.size());
-  for (std::size_t j = 0; j < q.size(); ++j) {
-    const auto it = std::find(msg->name.begin(), msg->name.end(), arm.joints[j]);
-    if (it == msg->name.end()) return;
-    q[j] = msg->position[it - msg->name.begin()];
-    if (!std::isfinite(q[j])) return;
-  }
+  std::vector<double> q;
+  if (!arm_positions(*msg, arm.joints, q)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   arm.q = q;
   arm.stamp = ros::WallTime::now();

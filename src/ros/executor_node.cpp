@@ -103,7 +103,7 @@ class ExecutorNode {
     std::unique_ptr<armada::TpgExecutor> executor;
     try {
       const armada::Tpg graph = from_msg(goal->graph, scene_, "execute");
-      for (RosArmController* c : controllers_ptrs()) c->reset();
+      for (auto& c : controllers_) c->reset();
       check_start(graph);
       set_delays(*goal);
       std::vector<armada::JointLimits> limits;
@@ -226,12 +226,6 @@ class ExecutorNode {
       ros::WallDuration(0.0005).sleep();
     }
     return true;
-  }
-
-  std::vector<RosArmController*> controllers_ptrs() {
-    std::vector<RosArmController*> out;
-    for (auto& c : controllers_) out.push_back(c.get());
-    return out;
   }
 
   void publish_feedback(const armada::TpgExecutor& executor, double now) {

@@ -1,7 +1,6 @@
 #include "ros_arm_controller.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "conversions.hpp"
 
 namespace armada_ros {
 
@@ -16,14 +15,8 @@ RosArmController::RosArmController(ros::NodeHandle& nh, const std::string& ns,
 }
 
 void RosArmController::on_state(const sensor_msgs::JointState::ConstPtr& msg) {
-  if (msg->name.size() != msg->position.size()) return;
-  std::vector<double> q(joints_.size());
-  for (std::size_t j = 0; j < joints_.size(); ++j) {
-    const auto it = std::find(msg->name.begin(), msg->name.end(), joints_[j]);
-    if (it == msg->name.end()) return;  // not this arm's full state
-    q[j] = msg->position[it - msg->name.begin()];
-    if (!std::isfinite(q[j])) return;
-  }
+  std::vector<double> q;
+  if (!arm_positions(*msg, joints_, q)) return;  // not this arm's full state
   std::lock_guard<std::mutex> lock(mutex_);
   measured_ = q;
   stamp_ = ros::WallTime::now();

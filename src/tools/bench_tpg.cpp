@@ -113,28 +113,15 @@ int main(int argc, char** argv) {
       const Scene scene = load_scene(env);
       SimdChecker simd(scene);
       group = simd.lanes();
-      // K instances spread over the paper's list (its first ones share a start pose).
       const auto all = cli::paper_instances(scene, simd);
-      std::vector<cli::Problem> problems;
-      for (long k = 0; k < limit && k < static_cast<long>(all.size()); ++k)
-        problems.push_back(all[k * all.size() / std::min<long>(limit, all.size())]);
+      const std::vector<cli::Problem> problems = cli::spread_instances(all, limit);
       for (const auto& planner_name : planners) {
         const auto planner = cli::make_planner(args, planner_name);
         for (std::size_t i = 0; i < problems.size(); ++i) {
-          PlanRequest request;
-          request.start = problems[i].start;
-          request.goal = problems[i].goal;
-          request.time_budget = 30;
-          request.seed = i + 1;
-          const PlanOutcome plan = planner->plan(simd, request);
-          if (plan.status != PlanStatus::kSuccess) {
-            std::cerr << "bench tpg: " << env << " " << planner_name << " " << problems[i].name
-                      << ": not planned (" << plan.message << ")\n";
+          Trajectory t;
+          if (!cli::plan_and_shortcut(*planner, simd, problems[i], i + 1,
+                                      "bench tpg: " + env + " " + planner_name, t))
             continue;
-          }
-          ShortcutOptions so;
-          so.seed = i + 1;
-          const Trajectory t = shortcut_trajectory(simd, plan.trajectory, so).trajectory;
           std::cerr << "bench tpg: " << env << " " << planner_name << " " << problems[i].name
                     << " (" << t.points.size() << " samples)\n";
           std::vector<Trajectory> grids = {t};

@@ -1,9 +1,11 @@
 #pragma once
 // Shared by the command-line tools: flag parsing and the one-line error convention.
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,6 +59,15 @@ class Args {
   std::map<std::string, std::string> values_;
   bool help_ = false;
 };
+
+// A whole file; fails the command when it cannot be read.
+inline std::string read_text(const Args& args, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) args.fail(path + ": cannot read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 inline std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;

@@ -34,14 +34,6 @@ const char* kUsage =
     "  --tick: the simulation's tick (more than 1e-4 s, default 0.01 s); --threshold: reach\n"
     "    threshold (rad, Euclidean per arm, at most and by default 0.001).\n";
 
-std::string read_file(const armada::cli::Args& args, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) args.fail(path + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,7 +50,7 @@ int main(int argc, char** argv) {
   try {
     scene = load_scene(args.require("--env"));
     const std::string path = args.require("--tpg");
-    const Tpg graph = tpg_from_json(scene, read_file(args, path), path);
+    const Tpg graph = tpg_from_json(scene, cli::read_text(args, path), path);
     const DelayModel delays = parse_delay_model(args.get("--delays", "mild"));
     SimulationOptions o;
     if (args.has("--tick")) o.tick = cli::number_in(args, "--tick", 1e-4, 1);

@@ -23,14 +23,6 @@ const char* kUsage =
     "  --method: transit nodes of K phases (default K = the SIMD lanes) or pointwise.\n"
     "  --threads: builder threads (default 1 for simd, all cores for fcl).\n";
 
-std::string read_file(const armada::cli::Args& args, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) args.fail(path + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,7 +39,7 @@ int main(int argc, char** argv) {
     const std::string label = args.require("--env");
     const Scene scene = load_scene(label);
     const std::string path = args.require("--in");
-    const std::string text = read_file(args, path);
+    const std::string text = cli::read_text(args, path);
     const std::string backend = args.get("--backend", "simd");
     const TpgBuildOptions build = cli::tpg_options(args, scene);
     const auto checkers = cli::make_checkers(args, backend, scene, cli::tpg_threads(args, backend));

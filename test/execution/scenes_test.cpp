@@ -7,24 +7,16 @@
 
 #include "armada/collision/simd_checker.hpp"
 #include "armada/execution/simulation.hpp"
-#include "armada/planning/cbs.hpp"
-#include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
-#include "armada/shortcut/shortcutter.hpp"
 #include "armada/tpg/build.hpp"
 #include "support/scene_helpers.hpp"
 #include "support/temp_files.hpp"
+#include "support/trajectory_checks.hpp"
 
 namespace armada {
 namespace {
 
-struct Request {
-  const char* scene;
-  const char* start;
-  const char* goal;
-};
-
-const Request kRequests[] = {
+const ShippedRequest kRequests[] = {
     {"panda_single", "pose_00", "pose_05"},
     {"panda_two", "ready", "twist_left"},
     {"panda_two_rod", "left_up", "twist_right"},
@@ -39,30 +31,17 @@ const std::string& cache_dir() {
   return dir.path();
 }
 
-Tpg planned_graph(CollisionChecker& checker, const Request& r, bool cbs) {
-  PlanRequest req;
-  req.start = named_pose(checker.scene(), r.scene, r.start);
-  req.goal = named_pose(checker.scene(), r.scene, r.goal);
-  req.time_budget = 20;
-  req.seed = 3;
-  Cbs::Options options;
-  options.roadmap.samples = 600;
-  options.cache_dir = cache_dir();
-  const PlanOutcome plan = cbs ? Cbs(options).plan(checker, req) : RrtConnect().plan(checker, req);
-  EXPECT_EQ(plan.status, PlanStatus::kSuccess) << plan.message;
-  ShortcutOptions s;
-  s.time_budget = 0.2;
-  const ShortcutOutcome out = shortcut_trajectory(checker, plan.trajectory, s);
-  EXPECT_EQ(out.status, ShortcutStatus::kSuccess) << out.message;
-  const TpgBuildOutcome b = build_tpg({&checker}, out.trajectory, {});
+Tpg planned_graph(CollisionChecker& checker, const ShippedRequest& r, bool cbs) {
+  const Trajectory t = planned_and_shortcut(checker, r, cbs, cache_dir());
+  const TpgBuildOutcome b = build_tpg({&checker}, t, {});
   EXPECT_EQ(b.status, TpgBuildStatus::kSuccess) << b.message;
   return b.graph;
 }
 
-class Execution : public ::testing::TestWithParam<Request> {};
+class Execution : public ::testing::TestWithParam<ShippedRequest> {};
 
 TEST_P(Execution, TpgRunsAreSafeUnderDelaysWhereTheClockReplayIsNot) {
-  const Request& r = GetParam();
+  const ShippedRequest& r = GetParam();
   const Scene scene = load_scene(r.scene);
   SimdChecker checker(scene);
   const DelayModel heavy = parse_delay_model("heavy");

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "armada/planning/cbs.hpp"
 #include "armada/planning/rrt_connect.hpp"
+#include "armada/shortcut/shortcutter.hpp"
 #include "support/scene_helpers.hpp"
 
 namespace armada {
@@ -34,6 +36,25 @@ Trajectory planned_trajectory(CollisionChecker& checker, const std::string& star
   EXPECT_EQ(r.status, PlanStatus::kSuccess)
       << start_pose << " -> " << goal_pose << ": " << r.message;
   return r.trajectory;
+}
+
+Trajectory planned_and_shortcut(CollisionChecker& checker, const ShippedRequest& r, bool cbs,
+                                const std::string& cache_dir) {
+  PlanRequest req;
+  req.start = named_pose(checker.scene(), r.scene, r.start);
+  req.goal = named_pose(checker.scene(), r.scene, r.goal);
+  req.time_budget = 20;
+  req.seed = 3;
+  Cbs::Options options;
+  options.roadmap.samples = 600;
+  options.cache_dir = cache_dir;
+  const PlanOutcome plan = cbs ? Cbs(options).plan(checker, req) : RrtConnect().plan(checker, req);
+  EXPECT_EQ(plan.status, PlanStatus::kSuccess) << plan.message;
+  ShortcutOptions s;
+  s.time_budget = 0.2;
+  const ShortcutOutcome out = shortcut_trajectory(checker, plan.trajectory, s);
+  EXPECT_EQ(out.status, ShortcutStatus::kSuccess) << out.message;
+  return out.trajectory;
 }
 
 void expect_valid_shortcut(const Trajectory& before, const Trajectory& after,

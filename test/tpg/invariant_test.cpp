@@ -6,26 +6,18 @@
 
 #include "armada/baseline/fcl_checker.hpp"
 #include "armada/collision/simd_checker.hpp"
-#include "armada/planning/cbs.hpp"
-#include "armada/planning/rrt_connect.hpp"
 #include "armada/scene/scene_loader.hpp"
-#include "armada/shortcut/shortcutter.hpp"
 #include "armada/tpg/build.hpp"
 #include "armada/tpg/tpg_shortcut.hpp"
 #include "support/scene_helpers.hpp"
 #include "support/temp_files.hpp"
+#include "support/trajectory_checks.hpp"
 #include "support/tpg_checks.hpp"
 
 namespace armada {
 namespace {
 
-struct Request {
-  const char* scene;
-  const char* start;
-  const char* goal;
-};
-
-const Request kRequests[] = {
+const ShippedRequest kRequests[] = {
     {"panda_two", "ready", "twist_left"},
     {"panda_two_rod", "left_up", "twist_right"},
     {"panda_four", "ready", "back"},
@@ -37,29 +29,10 @@ const std::string& cache_dir() {
   return dir.path();
 }
 
-Trajectory planned(CollisionChecker& checker, const Request& r, bool cbs) {
-  PlanRequest req;
-  req.start = named_pose(checker.scene(), r.scene, r.start);
-  req.goal = named_pose(checker.scene(), r.scene, r.goal);
-  req.time_budget = 20;
-  req.seed = 3;
-  Cbs::Options options;
-  options.roadmap.samples = 600;
-  options.cache_dir = cache_dir();
-  const PlanOutcome plan =
-      cbs ? Cbs(options).plan(checker, req) : RrtConnect().plan(checker, req);
-  EXPECT_EQ(plan.status, PlanStatus::kSuccess) << plan.message;
-  ShortcutOptions s;
-  s.time_budget = 0.2;
-  const ShortcutOutcome out = shortcut_trajectory(checker, plan.trajectory, s);
-  EXPECT_EQ(out.status, ShortcutStatus::kSuccess) << out.message;
-  return out.trajectory;
-}
-
-class TpgInvariant : public ::testing::TestWithParam<Request> {};
+class TpgInvariant : public ::testing::TestWithParam<ShippedRequest> {};
 
 TEST_P(TpgInvariant, HoldsForEveryMethodBackendAndAfterShortcutting) {
-  const Request& r = GetParam();
+  const ShippedRequest& r = GetParam();
   const Scene scene = load_scene(r.scene);
   SimdChecker simd(scene);
   FclChecker fcl_a(scene), fcl_b(scene);
@@ -67,7 +40,7 @@ TEST_P(TpgInvariant, HoldsForEveryMethodBackendAndAfterShortcutting) {
   bool executed = false;
   for (const bool cbs : {false, true}) {
     SCOPED_TRACE(cbs ? "cbs" : "rrt");
-    const Trajectory t = planned(simd, r, cbs);
+    const Trajectory t = planned_and_shortcut(simd, r, cbs, cache_dir());
     if (::testing::Test::HasFailure()) return;
     struct Build {
       const char* name;
