@@ -7,6 +7,7 @@ graph of its trajectory. Feedback and results travel on different topics, so onl
 waits for feedback."""
 import copy
 import threading
+import time
 import unittest
 
 import actionlib
@@ -90,6 +91,7 @@ class TpgActionTest(Asserts, unittest.TestCase):
         self.assertLessEqual(g.makespan, 4 * makespan + 1.0)
 
     def test_build_a_planned_trajectory(self):
+        seen_before = len(self.markers)
         for method in ('transit', 'pointwise'):
             with self.soft(method=method):
                 run = self.build(self.trajectory, method=method, shortcut_time=0.2)
@@ -99,6 +101,10 @@ class TpgActionTest(Asserts, unittest.TestCase):
                 self.assertGreater(r.build_time, 0.0)
                 self.assertLessEqual(r.graph.makespan, r.makespan_before_shortcut + 1e-9)
         self.assertTrue(self.markers_seen.wait(10.0), 'no ~tpg_markers')
+        # One markers message per build: the last graph's may still be on its way.
+        deadline = time.monotonic() + 10.0
+        while len(self.markers) < seen_before + 2 and time.monotonic() < deadline:
+            time.sleep(0.01)
         last = self.markers[-1].markers
         self.assertEqual(last[0].action, Marker.DELETEALL)
         paths = [m for m in last if m.ns == 'tpg_paths']
