@@ -24,7 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
 add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
-  RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg)
+  RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg CollisionPair.msg)
 add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
   MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
   AllowContacts.srv SetCollisionPair.srv SetDelays.srv)

@@ -41,12 +41,12 @@ std::vector<double> CurrentStates::composite(const armada::Scene& scene) const {
     const Arm& arm = arms_[r];
     const std::string& name = scene.robots()[r].name;
     if (!arm.seen)
-      throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, "goal", "start_from_current",
+      throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, "plan", "start_from_current",
                          "no joint_states of " + name + " on " + arm.ns +
                              "/joint_states (is its controller running?)");
     const double age = (ros::WallTime::now() - arm.stamp).toSec();
     if (age > timeout_)
-      throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, "goal", "start_from_current",
+      throw RequestError(armada::ErrorCodes::INVALID_ROBOT_STATE, "plan", "start_from_current",
                          "the joint_states of " + name + " on " + arm.ns + "/joint_states are " +
                              std::to_string(age) + " s old (stale)");
     std::copy(arm.q.begin(), arm.q.end(), q.begin() + scene.robots()[r].offset);

@@ -118,10 +118,11 @@ void MotionActions::enqueue(actionlib::ServerGoalHandle<Action> gh,
   }
 }
 
-double MotionActions::budget(double requested, double fallback, const std::string& field) const {
+double MotionActions::budget(const char* action, double requested, double fallback,
+                             const std::string& field) const {
   if (requested == 0) return fallback;
   if (!std::isfinite(requested) || requested < 0 || requested > settings_.max_time_budget)
-    throw RequestError(Codes::INVALID_REQUEST, "goal", field,
+    throw RequestError(Codes::INVALID_REQUEST, action, field,
                        "must be between 0 and " + std::to_string(settings_.max_time_budget) +
                            " s (~max_time_budget), got " + std::to_string(requested));
   return requested;
@@ -133,7 +134,7 @@ std::vector<double> MotionActions::end_state(const std::string& pose,
   const armada::Scene& scene = checker_.scene();
   std::vector<double> q;
   if (!pose.empty() && (!state.position.empty() || !state.name.empty()))
-    throw RequestError(Codes::INVALID_REQUEST, "goal", field,
+    throw RequestError(Codes::INVALID_REQUEST, "plan", field,
                        "give " + field + "_pose or " + field + ", not both");
   if (!pose.empty()) {
     for (const auto& p : poses_)
@@ -142,20 +143,20 @@ std::vector<double> MotionActions::end_state(const std::string& pose,
       std::string names;
       for (const auto& p : poses_) names += (names.empty() ? "" : ", ") + p.name;
       throw RequestError(
-          Codes::INVALID_ROBOT_OR_JOINT, "goal", field + "_pose",
+          Codes::INVALID_ROBOT_OR_JOINT, "plan", field + "_pose",
           "no named pose '" + pose + "' (" + (names.empty() ? "no pose file loaded" : names) + ")");
     }
     try {
       scene.check_config(q.data(), static_cast<int>(q.size()), field + "_pose");
     } catch (const armada::Error& e) {  // a pose file that does not fit this scene's limits
-      throw RequestError(Codes::INVALID_ROBOT_STATE, "goal", "", e.what());
+      throw RequestError(Codes::INVALID_ROBOT_STATE, "plan", "", e.what());
     }
   } else {
-    q = to_checked_configuration(state, scene, "goal", field);
+    q = to_checked_configuration(state, scene, "plan", field);
   }
   const auto contacts = checker_.contacts(q.data(), false);
   if (!contacts.empty())
-    throw RequestError(collision_code, "goal", field,
+    throw RequestError(collision_code, "plan", field,
                        std::string("in collision: ") + armada::contact_kind_name(contacts[0].kind) +
                            " " + contacts[0].first + " - " + contacts[0].second);
   return q;
@@ -172,15 +173,16 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
     if (planner_name == "rrt") planner = &rrt_;
     if (planner_name == "cbs") planner = &cbs_;
     if (!planner)
-      throw RequestError(Codes::INVALID_REQUEST, "goal", "planner",
+      throw RequestError(Codes::INVALID_REQUEST, "plan", "planner",
                          "unknown planner '" + planner_name + "' (rrt, cbs)");
     armada::PlanRequest request;
-    request.time_budget = budget(goal.time_budget, settings_.default_time_budget, "time_budget");
-    const double shortcut_budget = budget(goal.shortcut_time, 0, "shortcut_time");
+    request.time_budget =
+        budget("plan", goal.time_budget, settings_.default_time_budget, "time_budget");
+    const double shortcut_budget = budget("plan", goal.shortcut_time, 0, "shortcut_time");
     request.seed = goal.seed == 0 ? 1 : goal.seed;
     if (goal.start_from_current) {
       if (!goal.start_pose.empty() || !goal.start.name.empty() || !goal.start.position.empty())
-        throw RequestError(Codes::INVALID_REQUEST, "goal", "start_from_current",
+        throw RequestError(Codes::INVALID_REQUEST, "plan", "start_from_current",
                            "give start_from_current, start_pose or start, not two of them");
       sensor_msgs::JointState now;
       now.position = current_.composite(checker_.scene());
@@ -272,13 +274,13 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
     scene_.sync(checker_, seen_revision_);
     const armada::ShortcutGoal& goal = *gh.getGoal();
     armada::ShortcutOptions options;
-    options.time_budget = budget(goal.time_budget, 1.0, "time_budget");
+    options.time_budget = budget("shortcut", goal.time_budget, 1.0, "time_budget");
     options.seed = goal.seed == 0 ? 1 : goal.seed;
     const std::string method = goal.method.empty() ? "dts" : goal.method;
     if (!armada::parse_shortcut_method(method, options.method))
-      throw RequestError(Codes::INVALID_REQUEST, "goal", "method",
+      throw RequestError(Codes::INVALID_REQUEST, "shortcut", "method",
                          "unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
-    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "goal");
+    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "shortcut");
     const auto out = armada::shortcut_trajectory(checker_, input, options, &stop,
                                                  [&](const armada::ShortcutProgress& p) {
                                                    armada::ShortcutFeedback feedback;
@@ -288,7 +290,7 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
                                                    gh.publishFeedback(feedback);
                                                  });
     if (out.status == armada::ShortcutStatus::kInvalidInput)
-      throw RequestError(Codes::INVALID_REQUEST, "goal", "", out.message);
+      throw RequestError(Codes::INVALID_REQUEST, "shortcut", "", out.message);
     result.trajectory = to_msg(out.trajectory, checker_.scene());
     result.makespan_before = input.makespan();
     result.makespan = out.trajectory.makespan();
@@ -311,15 +313,15 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
     armada::TpgBuildOptions options;
     const std::string method = goal.method.empty() ? "transit" : goal.method;
     if (!armada::parse_tpg_method(method, options.method))
-      throw RequestError(Codes::INVALID_REQUEST, "goal", "method",
+      throw RequestError(Codes::INVALID_REQUEST, "build_tpg", "method",
                          "unknown method '" + method + "' (transit, pointwise)");
     if (goal.group_size < 0 || goal.group_size > 4096)
-      throw RequestError(Codes::INVALID_REQUEST, "goal", "group_size",
+      throw RequestError(Codes::INVALID_REQUEST, "build_tpg", "group_size",
                          "must be in [0, 4096] (0: the SIMD lane count), got " +
                              std::to_string(goal.group_size));
     options.group = goal.group_size == 0 ? checker_.lanes() : goal.group_size;
-    const double shortcut_budget = budget(goal.shortcut_time, 0, "shortcut_time");
-    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "goal");
+    const double shortcut_budget = budget("build_tpg", goal.shortcut_time, 0, "shortcut_time");
+    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "build_tpg");
     const auto started = std::chrono::steady_clock::now();
     const auto feedback = [&](const char* stage) {
       armada::BuildTpgFeedback f;

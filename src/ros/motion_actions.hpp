@@ -61,7 +61,8 @@ class MotionActions {
   // A start or goal: a named pose, or a state; in limits and collision-free.
   std::vector<double> end_state(const std::string& pose, const sensor_msgs::JointState& state,
                                 const std::string& field, int collision_code);
-  double budget(double requested, double fallback, const std::string& field) const;
+  double budget(const char* action, double requested, double fallback,
+                const std::string& field) const;
 
   SharedScene& scene_;
   std::vector<armada::NamedPose> poses_;

@@ -20,22 +20,47 @@ double positive(double v, const std::string& source, const std::string& field) {
 
 }  // namespace
 
-armada::Pose to_pose(const geometry_msgs::Pose& msg, const std::string& source,
-                     const std::string& field) {
-  const Eigen::Vector3d p(msg.position.x, msg.position.y, msg.position.z);
-  if (!p.allFinite()) throw bad(source, field + ".position", "not finite");
-  Eigen::Quaterniond q(msg.orientation.w, msg.orientation.x, msg.orientation.y, msg.orientation.z);
+namespace {
+
+// The unit quaternion a message's orientation stands for. Scaled by its largest component
+// first, so that a norm beyond the doubles (1e200, 1e200, 0, 0) still gives its rotation
+// instead of overflowing.
+Eigen::Quaterniond unit_rotation(const geometry_msgs::Quaternion& msg, const std::string& source,
+                                 const std::string& field) {
+  Eigen::Quaterniond q(msg.w, msg.x, msg.y, msg.z);
   if (!q.coeffs().allFinite()) throw bad(source, field + ".orientation", "not finite");
-  // Scaled by its largest component first, so that a norm beyond the doubles (1e200, 1e200, 0,
-  // 0) still gives its rotation instead of overflowing.
   const double largest = q.coeffs().cwiseAbs().maxCoeff();
   if (largest > 0) q.coeffs() /= largest;
   if (!(largest > 0) || q.norm() * largest < 1e-6)
     throw bad(source, field + ".orientation", "is not a rotation (quaternion of norm 0)");
+  return q.normalized();
+}
+
+}  // namespace
+
+armada::Pose to_pose(const geometry_msgs::Pose& msg, const std::string& source,
+                     const std::string& field) {
+  const Eigen::Vector3d p(msg.position.x, msg.position.y, msg.position.z);
+  if (!p.allFinite()) throw bad(source, field + ".position", "not finite");
   armada::Pose pose = armada::Pose::Identity();
-  pose.linear() = q.normalized().toRotationMatrix();
+  pose.linear() = unit_rotation(msg.orientation, source, field).toRotationMatrix();
   pose.translation() = p;
   return pose;
+}
+
+geometry_msgs::Pose as_applied(const geometry_msgs::Pose& msg) {
+  geometry_msgs::Pose out = msg;
+  const Eigen::Quaterniond q = unit_rotation(msg.orientation, "", "pose");
+  // A quaternion of unit norm up to rounding is kept bit for bit: what a client read from
+  // get_scene (itself converted from a matrix, so a few ulps off unit) comes back unchanged.
+  const Eigen::Vector4d given(msg.orientation.x, msg.orientation.y, msg.orientation.z,
+                              msg.orientation.w);
+  if (std::abs(given.squaredNorm() - 1.0) <= 1e-12) return out;
+  out.orientation.x = q.x();
+  out.orientation.y = q.y();
+  out.orientation.z = q.z();
+  out.orientation.w = q.w();
+  return out;
 }
 
 geometry_msgs::Pose to_msg(const armada::Pose& pose) {

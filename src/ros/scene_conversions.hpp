@@ -17,6 +17,9 @@ namespace armada_ros {
 armada::Pose to_pose(const geometry_msgs::Pose& msg, const std::string& source,
                      const std::string& field);
 geometry_msgs::Pose to_msg(const armada::Pose& pose);
+// A pose message that to_pose accepted, as get_scene reports it: a quaternion of unit norm (to
+// 1e-12) as given, any other normalized with its sign kept.
+geometry_msgs::Pose as_applied(const geometry_msgs::Pose& msg);
 
 // BOX [x, y, z], SPHERE [radius], CYLINDER [height, radius], CAPSULE (type 100) [length, radius].
 armada::Shape to_shape(const shape_msgs::SolidPrimitive& msg, const std::string& source,

@@ -20,6 +20,11 @@ int require_robot(const armada::Scene& s, const std::string& name, const std::st
 }
 
 void require_obstacle(const armada::Scene& s, const std::string& name, const std::string& field) {
+  if (s.attachment_index(name) >= 0)  // names are unique across obstacles and attachments
+    throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, "", field,
+                       "'" + name +
+                           "' is an attached object, not an obstacle (detach_object removes it; "
+                           "allow_contacts sets what it may touch)");
   if (s.obstacle_index(name) < 0)
     throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, "", field, "unknown obstacle '" + name + "'");
 }
@@ -88,6 +93,7 @@ bool SceneServices::add_obstacle(armada::AddObstacle::Request& req,
     const armada::Obstacle o = to_obstacle(req.obstacle, "");
     require_new_name(s, o.name, "obstacle.name");
     s.add_obstacle(o);
+    poses_.remember("obstacle:" + o.name, as_applied(req.obstacle.pose), o.pose);
     return "added obstacle '" + o.name + "'";
   });
 }
@@ -96,7 +102,12 @@ bool SceneServices::move_obstacle(armada::MoveObstacle::Request& req,
                                   armada::MoveObstacle::Response& res) {
   return apply("move_obstacle", res, [&](armada::Scene& s) {
     require_obstacle(s, req.name, "name");
-    s.move_obstacle(req.name, to_pose(req.pose, "", "pose"));
+    const std::string key = "obstacle:" + req.name;
+    if (poses_.reports(key, s.obstacles()[s.obstacle_index(req.name)].pose, req.pose))
+      return "obstacle '" + req.name + "' is already at that pose";
+    const armada::Pose pose = to_pose(req.pose, "", "pose");
+    s.move_obstacle(req.name, pose);
+    poses_.remember(key, as_applied(req.pose), pose);
     return "moved obstacle '" + req.name + "'";
   });
 }
@@ -106,6 +117,7 @@ bool SceneServices::remove_obstacle(armada::RemoveObstacle::Request& req,
   return apply("remove_obstacle", res, [&](armada::Scene& s) {
     require_obstacle(s, req.name, "name");
     s.remove_obstacle(req.name);
+    poses_.forget("obstacle:" + req.name);
     return "removed obstacle '" + req.name + "'";
   });
 }
@@ -113,7 +125,12 @@ bool SceneServices::remove_obstacle(armada::RemoveObstacle::Request& req,
 bool SceneServices::set_base(armada::SetBase::Request& req, armada::SetBase::Response& res) {
   return apply("set_base", res, [&](armada::Scene& s) {
     const int r = require_robot(s, req.robot, "robot");
-    s.set_base(r, to_pose(req.pose, "", "pose"));
+    const std::string key = "base:" + req.robot;
+    if (poses_.reports(key, s.robots()[r].base, req.pose))
+      return "the base of '" + req.robot + "' is already at that pose";
+    const armada::Pose pose = to_pose(req.pose, "", "pose");
+    s.set_base(r, pose);
+    poses_.remember(key, as_applied(req.pose), pose);
     return "moved the base of '" + req.robot + "'";
   });
 }
@@ -136,6 +153,7 @@ bool SceneServices::attach_object(armada::AttachObject::Request& req,
                              std::to_string(kMaxCoverSpheres) + ")");
     }
     s.attach(a);
+    poses_.remember("attachment:" + a.name, as_applied(req.object.pose), a.pose);
     return "attached '" + a.name + "' to " + req.object.robot + "/" + a.link;
   });
 }
@@ -145,6 +163,7 @@ bool SceneServices::detach_object(armada::DetachObject::Request& req,
   return apply("detach_object", res, [&](armada::Scene& s) {
     require_attachment(s, req.name, "name");
     s.detach(req.name);
+    poses_.forget("attachment:" + req.name);
     return "detached '" + req.name + "'";
   });
 }
@@ -155,11 +174,18 @@ bool SceneServices::allow_contacts(armada::AllowContacts::Request& req,
     require_attachment(s, req.attachment, "attachment");
     const auto& a = s.attachments()[s.attachment_index(req.attachment)];
     const auto& model = *s.robots()[a.robot].model;
-    for (std::size_t i = 0; i < req.links.size(); ++i)
+    for (std::size_t i = 0; i < req.links.size(); ++i) {
+      const std::string field = "links[" + std::to_string(i) + "]";
       if (model.link_index(req.links[i]) < 0)
         throw RequestError(
-            Codes::INVALID_ROBOT_OR_JOINT, "", "links[" + std::to_string(i) + "]",
+            Codes::INVALID_ROBOT_OR_JOINT, "", field,
             "robot '" + s.robots()[a.robot].name + "' has no link '" + req.links[i] + "'");
+      if (!req.allowed && req.links[i] == a.link)
+        throw RequestError(Codes::INVALID_REQUEST, "", field,
+                           "'" + a.link + "' holds '" + req.attachment +
+                               "': that contact is always allowed (detach the object to have "
+                               "it checked)");
+    }
     for (const auto& link : req.links) s.set_allowed_contact(req.attachment, link, req.allowed);
     return std::string(req.allowed ? "allowed " : "disallowed ") +
            std::to_string(req.links.size()) + " contact(s) of '" + req.attachment + "'";
@@ -176,6 +202,9 @@ bool SceneServices::set_collision_pair(armada::SetCollisionPair::Request& req,
     if (ra < 0)
       throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, "", "first",
                          "'" + req.first + "' is neither a robot nor robot/link");
+    if (ra == rb && la == lb)
+      throw RequestError(Codes::INVALID_REQUEST, "", "second",
+                         "'" + req.second + "' is the same as first: a pair needs two parts");
     if (!la.empty() || !lb.empty()) {
       if (la.empty() || lb.empty() || rb < 0)
         throw RequestError(Codes::INVALID_REQUEST, "", "second",
@@ -194,9 +223,25 @@ bool SceneServices::set_collision_pair(armada::SetCollisionPair::Request& req,
 bool SceneServices::get_scene(armada::GetScene::Request&, armada::GetScene::Response& res) {
   const armada::Scene s = scene_.snapshot();
   res.name = s.name();
-  for (const auto& r : s.robots()) res.robots.push_back(to_msg(r));
-  for (const auto& o : s.obstacles()) res.obstacles.push_back(to_msg(o));
-  for (const auto& a : s.attachments()) res.attachments.push_back(to_msg(a, s));
+  for (const auto& r : s.robots()) {
+    res.robots.push_back(to_msg(r));
+    res.robots.back().base = poses_.report("base:" + r.name, r.base);
+  }
+  for (const auto& o : s.obstacles()) {
+    res.obstacles.push_back(to_msg(o));
+    res.obstacles.back().pose = poses_.report("obstacle:" + o.name, o.pose);
+  }
+  for (const auto& a : s.attachments()) {
+    res.attachments.push_back(to_msg(a, s));
+    res.attachments.back().pose = poses_.report("attachment:" + a.name, a.pose);
+  }
+  for (const auto& f : s.filter_overrides()) {
+    armada::CollisionPair pair;
+    pair.first = f.first;
+    pair.second = f.second;
+    pair.enabled = f.enabled;
+    res.collision_pairs.push_back(pair);
+  }
   res.pose_names = pose_names_;
   return true;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "given_poses.hpp"
 #include "shared_scene.hpp"
 
 namespace armada_ros {
@@ -47,6 +48,7 @@ class SceneServices {
   SharedScene& scene_;
   std::vector<std::string> pose_names_;
   std::function<void()> changed_;
+  GivenPoses poses_;  // what get_scene reports for poses clients set
   std::vector<ros::ServiceServer> servers_;
 };
 

@@ -194,7 +194,14 @@ void Scene::set_allowed_contact(const std::string& attachment, const std::string
   const int i = attachment_index(attachment);
   if (i < 0) throw Error(kSource, "attachment", "unknown attachment '" + attachment + "'");
   auto& a = attachments_[i];
-  require_link(a.robot, link, "attachment '" + attachment + "'.allowed_contacts");
+  const std::string field = "attachment '" + attachment + "'.allowed_contacts";
+  require_link(a.robot, link, field);
+  // Contact with the link the object hangs on is always allowed (the object touches its
+  // holder by construction); a request to disallow it would silently do nothing.
+  if (link == a.link && !allowed)
+    throw Error(kSource, field,
+                "'" + link + "' holds the object: its contact is always allowed (detach the "
+                "object to have it checked)");
   auto it = std::find(a.allowed_contacts.begin(), a.allowed_contacts.end(), link);
   if (allowed && it == a.allowed_contacts.end()) a.allowed_contacts.push_back(link);
   if (!allowed && it != a.allowed_contacts.end()) a.allowed_contacts.erase(it);
@@ -211,7 +218,8 @@ void Scene::set_link_pair_enabled(int robot_a, const std::string& link_a, int ro
   const int la = require_link(robot_a, link_a, "link_a");
   const int lb = require_link(robot_b, link_b, "link_b");
   if (robot_a == robot_b && la == lb)
-    throw Error(kSource, "link_b", "a link cannot pair with itself");
+    throw Error(kSource, "link pair",
+                "'" + robots_[robot_a].name + "/" + link_a + "' cannot pair with itself");
   if (link_pair_enabled(robot_a, la, robot_b, lb) == enabled) return;
   const LinkPair p = normalized(robot_a, la, robot_b, lb);
   auto it = std::find(link_pair_overrides_.begin(), link_pair_overrides_.end(), p);
@@ -223,8 +231,12 @@ void Scene::set_link_pair_enabled(int robot_a, const std::string& link_a, int ro
 }
 
 void Scene::set_robot_pair_enabled(int a, int b, bool enabled) {
-  if (a < 0 || a >= robot_count() || b < 0 || b >= robot_count() || a == b)
-    throw Error(kSource, "robot pair", "needs two different robot indices in range");
+  if (a < 0 || a >= robot_count() || b < 0 || b >= robot_count())
+    throw Error(kSource, "robot pair",
+                "robot index " + std::to_string(a < 0 || a >= robot_count() ? a : b) +
+                    " out of range (" + std::to_string(robot_count()) + " robots)");
+  if (a == b)
+    throw Error(kSource, "robot pair", "'" + robots_[a].name + "' cannot pair with itself");
   robot_pair_disabled_[a * robot_count() + b] = robot_pair_disabled_[b * robot_count() + a] =
       enabled ? 0 : 1;
   bump(versions_.filters);
@@ -262,6 +274,22 @@ bool Scene::robot_obstacle_enabled(int robot, int obstacle) const {
   const std::pair<int, std::string> key{robot, obstacles_[obstacle].name};
   return std::find(robot_obstacle_disabled_.begin(), robot_obstacle_disabled_.end(), key) ==
          robot_obstacle_disabled_.end();
+}
+
+std::vector<FilterOverride> Scene::filter_overrides() const {
+  std::vector<FilterOverride> out;
+  for (int a = 0; a < robot_count(); ++a)
+    for (int b = a + 1; b < robot_count(); ++b)
+      if (!robot_pair_enabled(a, b)) out.push_back({robots_[a].name, robots_[b].name, false});
+  auto link_name = [&](int r, int l) {
+    return robots_[r].name + "/" + robots_[r].model->links[l].name;
+  };
+  for (const LinkPair& p : link_pair_overrides_)
+    out.push_back({link_name(p.ra, p.la), link_name(p.rb, p.lb),
+                   link_pair_enabled(p.ra, p.la, p.rb, p.lb)});
+  for (const auto& [robot, obstacle] : robot_obstacle_disabled_)
+    out.push_back({robots_[robot].name, obstacle, false});
+  return out;
 }
 
 bool Scene::attachment_may_touch(int attachment, int link) const {

@@ -346,11 +346,16 @@ class Asserts:
         else:
             run = planner.run_shortcut(goal, timeout=30.0)
         self.assert_run(run, GoalStatus.ABORTED, code)
-        # The field must be named in the message proper, not just in a "goal: " prefix for the
-        # action goal as a whole (else 'goal' would always be found).
-        body = run.result.message
-        if body.startswith('goal: '):
-            body = body[len('goal: '):]
+        # Every refusal starts with the action's name ("plan: start: ..."), once: a prefix said
+        # twice ("goal: goal: in collision") reads as a stutter. The field must be named after it.
+        message = run.result.message
+        prefix = action + ': '
+        self.assertTrue(message.startswith(prefix), 'message %r should start with %r' %
+                        (message, prefix))
+        body = message[len(prefix):]
+        head = body.split(': ')
+        self.assertFalse(len(head) > 1 and head[0] == head[1],
+                         'message %r repeats its prefix' % message)
         for s in substrings:
             self.assertIn(s, body, 'message %r should name %r' % (run.result.message, s))
         self.assertEqual(len(run.result.trajectory.points), 0, 'a refused goal has no trajectory')
@@ -480,5 +485,6 @@ def scene_key(scene, places=6):
         tuple(sorted((a.name, a.robot, a.link, a.shape.type, floats(a.shape.dimensions),
                       pose_key(a.pose, places), tuple(sorted(a.allowed_contacts)))
                      for a in scene.attachments)),
+        tuple(sorted((c.first, c.second, c.enabled) for c in scene.collision_pairs)),
         tuple(sorted(scene.pose_names)),
     )

@@ -53,6 +53,25 @@ def pairs(res):
     return [(c.kind, c.first, c.second) for c in res.contacts]
 
 
+def pair_call(planner, first, second, enabled):
+    return planner.set_collision_pair(first=first, second=second, enabled=enabled)
+
+
+def exact_pose(p):
+    return (p.position.x, p.position.y, p.position.z, p.orientation.x, p.orientation.y,
+            p.orientation.z, p.orientation.w)
+
+
+def exact(scene):
+    """Every pose of a GetScene response, unrounded."""
+    return ([exact_pose(r.base) for r in scene.robots],
+            sorted((o.name, exact_pose(o.pose)) for o in scene.obstacles))
+
+
+def spheres_key(spheres):
+    return sorted((tuple(c), r) for c, r in spheres)
+
+
 def pose_tuple(p):
     """Position and orientation, the quaternion's sign made canonical."""
     return pose_key(p, 9)
@@ -528,6 +547,96 @@ class SceneServicesTest(Asserts, unittest.TestCase):
                             UNKNOWN, 'panda7')
         self.assert_refusal(lambda: pair(first='panda0/panda_link42', second='panda1/panda_link1',
                                          enabled=False), UNKNOWN, 'panda_link42')
+
+    def test_refused_pairs_and_contacts_say_why(self):
+        pair = self.p.set_collision_pair
+        # The same part twice: said in the request's terms, not the core's ("robot pair: needs
+        # two different robot indices", "scene: link_b").
+        for part in ('panda0', 'panda0/panda_hand'):
+            with self.soft(part=part):
+                res = self.assert_refusal(lambda: pair(first=part, second=part, enabled=False),
+                                          INVALID_REQUEST, 'second', 'same as first')
+                for leak in ('scene:', 'index', 'link_b', 'robot pair'):
+                    self.assertNotIn(leak, res.message)
+        self.assert_code(self.p.attach_object(object=attached('held', 0.02, (0.0, 0.0, 0.1))),
+                         ErrorCodes.SUCCESS)
+        try:
+            # Contact with the link an object hangs on is always allowed: refused, with why.
+            self.assert_refusal(lambda: self.p.allow_contacts(
+                attachment='held', links=['panda_link7', 'panda_hand'], allowed=False),
+                INVALID_REQUEST, 'links[1]', 'panda_hand', 'always allowed')
+            # An attached object is not an obstacle: the message points to detach_object.
+            self.assert_refusal(lambda: self.p.remove_obstacle(name='held'), UNKNOWN,
+                                'held', 'attached object', 'detach_object')
+            self.assert_refusal(lambda: self.p.move_obstacle(name='held', pose=pose(*FAR_AWAY)),
+                                UNKNOWN, 'held', 'attached object')
+        finally:
+            self.assert_code(self.p.detach_object(name='held'), ErrorCodes.SUCCESS)
+
+    def test_get_scene_reports_collision_pairs(self):
+        self.assertEqual(list(self.initial.collision_pairs), [])
+        self.assert_code(self.p.add_obstacle(
+            obstacle=obstacle('probe', SolidPrimitive.SPHERE, [0.03], FAR_AWAY)),
+            ErrorCodes.SUCCESS)
+        changes = [('panda0', 'panda1', False),
+                   ('panda0/panda_link1', 'panda0/panda_link2', True),   # off in the SRDF
+                   ('panda1/panda_hand', 'panda0/panda_link8', False),
+                   ('panda1', 'probe', False)]
+        try:
+            for first, second, enabled in changes:
+                self.assert_code(pair_call(self.p, first, second, enabled), ErrorCodes.SUCCESS)
+            got = [(c.first, c.second, c.enabled) for c in self.p.get_scene().collision_pairs]
+            self.assertEqual(got, [('panda0', 'panda1', False),
+                                   ('panda0/panda_link1', 'panda0/panda_link2', True),
+                                   ('panda0/panda_link8', 'panda1/panda_hand', False),
+                                   ('panda1', 'probe', False)])
+            # Undone through the same list (inverted): back to the defaults.
+            for first, second, enabled in got:
+                self.assert_code(pair_call(self.p, first, second, not enabled),
+                                 ErrorCodes.SUCCESS)
+            self.assertEqual(list(self.p.get_scene().collision_pairs), [])
+            # A removed obstacle takes its filters with it.
+            self.assert_code(pair_call(self.p, 'panda0', 'probe', False), ErrorCodes.SUCCESS)
+            self.assertEqual(len(self.p.get_scene().collision_pairs), 1)
+        finally:
+            self.assert_code(self.p.remove_obstacle(name='probe'), ErrorCodes.SUCCESS)
+        self.assertEqual(list(self.p.get_scene().collision_pairs), [])
+
+    def test_poses_come_back_as_set(self):
+        # get_scene's poses fed back change nothing, bit for bit, however often; a pose a client
+        # set comes back as it was applied (normalized, its quaternion's sign kept).
+        for _ in range(3):
+            scene = self.p.get_scene()
+            for r in scene.robots:
+                self.assert_code(self.p.set_base(robot=r.name, pose=r.base), ErrorCodes.SUCCESS,
+                                 'already')
+            for o in scene.obstacles:
+                self.assert_code(self.p.move_obstacle(name=o.name, pose=o.pose),
+                                 ErrorCodes.SUCCESS, 'already')
+            self.assertEqual(exact(self.p.get_scene()), exact(scene))
+        base = self.initial.robots[1].base
+        # w < 0: a matrix -> quaternion conversion would flip its sign.
+        turned = pose(base.position.x + 1e-3, base.position.y, base.position.z, qx=-0.5,
+                      qy=-0.5, qz=0.5, qw=-0.5)
+        try:
+            self.assert_code(self.p.set_base(robot='panda1', pose=turned), ErrorCodes.SUCCESS,
+                             'moved')
+            got = self.p.get_scene().robots[1].base
+            self.assertEqual(exact_pose(got), exact_pose(turned))
+            spheres = self.p.spheres(READY)
+            for _ in range(3):
+                self.assert_code(self.p.set_base(robot='panda1', pose=got), ErrorCodes.SUCCESS,
+                                 'already')
+                self.assertEqual(exact_pose(self.p.get_scene().robots[1].base), exact_pose(got))
+            self.assertEqual(spheres_key(self.p.spheres(READY)), spheres_key(spheres))
+            # Unnormalized: comes back normalized, sign kept.
+            self.assert_code(self.p.set_base(robot='panda1', pose=pose(
+                base.position.x, base.position.y, base.position.z, qx=0.0, qy=0.0, qz=0.0,
+                qw=-2.0)), ErrorCodes.SUCCESS)
+            self.assertEqual(exact_pose(self.p.get_scene().robots[1].base)[3:], (0, 0, 0, -1))
+        finally:
+            self.assert_code(self.p.set_base(robot='panda1', pose=base), ErrorCodes.SUCCESS)
+        self.assertEqual(exact(self.p.get_scene()), exact(self.initial))
 
     def test_zz_alive(self):
         self.assertTrue(self.p.alive())

@@ -480,9 +480,12 @@ TEST_F(SceneChanges, SetAllowedContact) {
   EXPECT_FALSE(scene.attachment_may_touch(rod, link("panda_hand")));
   EXPECT_TRUE(scene.attachment_may_touch(rod, link("panda_link7")));
 
-  // The link it hangs on stays allowed whatever the list says.
-  scene.set_allowed_contact("rod", "panda_link8", false);
+  // The link it hangs on is always allowed: disallowing it is refused with the reason rather
+  // than answered as if it took effect.
+  expect_rejected([&] { scene.set_allowed_contact("rod", "panda_link8", false); },
+                  {"panda_link8", "holds the object"});
   EXPECT_TRUE(scene.attachment_may_touch(rod, link("panda_link8")));
+  scene.set_allowed_contact("rod", "panda_link8", true);  // allowing it again is harmless
 
   expect_rejected([&] { scene.set_allowed_contact("cup", "panda_hand", true); }, {"cup"});
   expect_rejected([&] { scene.set_allowed_contact("rod", "panda_thumb", true); },
@@ -556,7 +559,7 @@ TEST_F(SceneChanges, LinkPairBadInput) {
   expect_rejected([&] { scene.set_link_pair_enabled(0, "panda_hand", 1, "panda_palm", true); },
                   {"panda_palm"});
   expect_rejected([&] { scene.set_link_pair_enabled(1, "panda_hand", 1, "panda_hand", true); },
-                  {"itself"});
+                  {"'right/panda_hand' cannot pair with itself"});
 }
 
 TEST_F(SceneChanges, RobotPair) {
@@ -578,9 +581,12 @@ TEST_F(SceneChanges, RobotPair) {
   scene.set_robot_pair_enabled(0, 1, false);
   EXPECT_TRUE(bumped_only(before.versions, scene.versions(), {"filters"}));
   EXPECT_FALSE(scene.robot_pair_enabled(1, 0));
-  expect_rejected([&] { scene.set_robot_pair_enabled(1, 1, true); }, {"robot pair"});
-  expect_rejected([&] { scene.set_robot_pair_enabled(0, 2, true); }, {"robot pair"});
-  expect_rejected([&] { scene.set_robot_pair_enabled(-1, 0, true); }, {"robot pair"});
+  expect_rejected([&] { scene.set_robot_pair_enabled(1, 1, true); },
+                  {"robot pair", "'right' cannot pair with itself"});
+  expect_rejected([&] { scene.set_robot_pair_enabled(0, 2, true); },
+                  {"robot pair", "index 2 out of range"});
+  expect_rejected([&] { scene.set_robot_pair_enabled(-1, 0, true); },
+                  {"robot pair", "index -1 out of range"});
 }
 
 TEST_F(SceneChanges, RobotObstacle) {
@@ -607,6 +613,49 @@ TEST_F(SceneChanges, RobotObstacle) {
   expect_rejected([&] { scene.set_robot_obstacle_enabled(2, "ball", false); }, {"2"});
   expect_rejected([&] { scene.set_robot_obstacle_enabled(-1, "ball", false); }, {"-1"});
   expect_rejected([&] { scene.set_robot_obstacle_enabled(0, "wall", false); }, {"wall"});
+}
+
+// The overrides name every change from the defaults, and replaying them on the scene as
+// loaded gives back the same filters.
+TEST_F(SceneChanges, FilterOverridesRestoreTheFilters) {
+  const Scene loaded = scene;
+  EXPECT_TRUE(scene.filter_overrides().empty());
+  scene.set_robot_pair_enabled(1, 0, false);
+  scene.set_link_pair_enabled(0, "panda_link1", 0, "panda_link2", true);  // SRDF-disabled
+  scene.set_link_pair_enabled(1, "panda_hand", 0, "panda_link8", false);
+  scene.set_robot_obstacle_enabled(1, "ball", false);
+  const auto overrides = scene.filter_overrides();
+  ASSERT_EQ(overrides.size(), 4u);
+  EXPECT_EQ(overrides[0].first, "left");
+  EXPECT_EQ(overrides[0].second, "right");
+  EXPECT_FALSE(overrides[0].enabled);
+  EXPECT_EQ(overrides[1].first, "left/panda_link1");
+  EXPECT_EQ(overrides[1].second, "left/panda_link2");
+  EXPECT_TRUE(overrides[1].enabled);
+  EXPECT_EQ(overrides[2].first, "left/panda_link8");
+  EXPECT_EQ(overrides[2].second, "right/panda_hand");
+  EXPECT_FALSE(overrides[2].enabled);
+  EXPECT_EQ(overrides[3].first, "right");
+  EXPECT_EQ(overrides[3].second, "ball");
+  EXPECT_FALSE(overrides[3].enabled);
+
+  Scene replayed = loaded;
+  for (const auto& o : overrides) {
+    const auto slash_a = o.first.find('/'), slash_b = o.second.find('/');
+    const int ra = replayed.robot_index(o.first.substr(0, slash_a));
+    if (slash_a != std::string::npos)
+      replayed.set_link_pair_enabled(ra, o.first.substr(slash_a + 1),
+                                     replayed.robot_index(o.second.substr(0, slash_b)),
+                                     o.second.substr(slash_b + 1), o.enabled);
+    else if (replayed.robot_index(o.second) >= 0)
+      replayed.set_robot_pair_enabled(ra, replayed.robot_index(o.second), o.enabled);
+    else
+      replayed.set_robot_obstacle_enabled(ra, o.second, o.enabled);
+  }
+  const Snapshot want = snapshot(scene), got = snapshot(replayed);
+  EXPECT_EQ(got.link_pairs, want.link_pairs);
+  EXPECT_EQ(got.robot_obstacles, want.robot_obstacles);
+  EXPECT_EQ(got.robot_pairs, want.robot_pairs);
 }
 
 TEST_F(SceneChanges, CheckConfig) {

@@ -47,6 +47,15 @@ struct Attachment {
   std::vector<std::string> allowed_contacts;
 };
 
+// One difference from the default collision filters (the SRDF's self pairs; every robot pair
+// and every robot-obstacle pair checked), named as set_collision_pair names parts: "robot",
+// "robot/link" or an obstacle. Applying a scene's list to the same scene as loaded restores its
+// filters.
+struct FilterOverride {
+  std::string first, second;
+  bool enabled = false;
+};
+
 struct SceneRobot {
   std::string name;
   std::shared_ptr<const RobotModel> model;
@@ -101,6 +110,7 @@ class Scene {
   bool link_pair_enabled(int robot_a, int link_a, int robot_b, int link_b) const;
   bool robot_obstacle_enabled(int robot, int obstacle) const;
   bool attachment_may_touch(int attachment, int link) const;  // own-robot link allowed?
+  std::vector<FilterOverride> filter_overrides() const;       // robot, link, then obstacle pairs
 
   // Validation helpers shared by loaders and services.
   void check_config(const double* q, int size, const std::string& source) const;
