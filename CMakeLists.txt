@@ -68,7 +68,7 @@ target_link_libraries(armada_simd_avx512 PRIVATE armada_core)
 target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
 # Command-line tools wrapped by scripts/armada.
-foreach(tool check plan shortcut tpg execute bench_collision bench_planning bench_shortcut bench_tpg
+foreach(tool check ik plan shortcut tpg execute bench_collision bench_planning bench_shortcut bench_tpg
     bench_execution)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})

@@ -55,6 +55,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
 
   const Scene& scene = checker.scene();
   const int robots = scene.robot_count();
+  const std::vector<char> moving = moving_robots(request, robots);
   // Roadmaps (not planning time): the in-memory copy, else the disk cache, else a build.
   const auto roadmap_started = Clock::now();
   std::vector<Roadmap> maps;
@@ -62,6 +63,10 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   try {
     for (int r = 0; r < robots; ++r) {
       keys.push_back(roadmap_cache_key(checker, r, options_.roadmap));
+      if (!moving[r]) {  // held at its start: its roadmap is that one vertex (below)
+        maps.emplace_back();
+        continue;
+      }
       auto it = roadmaps_.find(keys.back());
       if (it == roadmaps_.end())
         it = roadmaps_
@@ -98,9 +103,12 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
     const std::uint64_t seed =
         request.seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(r + 1);
     cbs::RoadmapEnds ends;
-    if (!cbs::join_roadmap_ends(maps[r], checker, request.start.data() + off,
-                                request.goal.data() + off, options_.fallback, seed, out_of_time,
-                                result.stats, ends))
+    if (!moving[r]) {
+      maps[r] =
+          cbs::held_roadmap(r, scene.robots()[r].model->dof(), request.start.data() + off, ends);
+    } else if (!cbs::join_roadmap_ends(maps[r], checker, request.start.data() + off,
+                                       request.goal.data() + off, options_.fallback, seed,
+                                       out_of_time, result.stats, ends))
       return finish(PlanStatus::kTimedOut,
                     "robot " + scene.robots()[r].name +
                         ": start and goal are not joined on its roadmap, and single-arm "
@@ -111,7 +119,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   }
   const cbs::Timeline timeline(scene, request, maps);
   cbs::LowLevel low_level(checker, timeline, starts, goals, result.stats, deadline,
-                          options_.low_level_time, stop);
+                          options_.low_level_time, stop, moving);
   cbs::ConflictDetector conflicts(checker, timeline, result.stats);
 
   // The constraint tree.
@@ -128,7 +136,17 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
     root->paths.resize(robots);
     root->constraints.resize(robots);
     for (int r = 0; r < robots; ++r) {
-      const auto low = low_level.search(r, {}, root->paths[r]);
+      auto low = low_level.search(r, {}, root->paths[r]);
+      if (low == cbs::LowLevelStatus::kNoPath && moving[r] &&
+          std::count(moving.begin(), moving.end(), 0) > 0) {
+        // The arms that hold their start may wall this one's roadmap off from its goal.
+        const std::uint64_t seed = request.seed + 0x5851F42D4C957F2DULL * (r + 1);
+        if (!cbs::join_around_held(maps[r], checker, request, r, {starts[r], goals[r], false},
+                                   options_.fallback, seed, out_of_time, result.stats))
+          return timed_out();
+        low_level.roadmap_changed(r);
+        low = low_level.search(r, {}, root->paths[r]);
+      }
       if (low == cbs::LowLevelStatus::kTimedOut) return timed_out();
       if (low == cbs::LowLevelStatus::kNoPath)
         return finish(PlanStatus::kFailed, "robot " + scene.robots()[r].name + ": no roadmap path");
@@ -158,7 +176,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
                              ? ""
                              : " (RRT-Connect joined start and goal of " + joined_by_rrt + ")"));
     }
-    const auto children = cbs::split(node);
+    const auto children = cbs::split(node, moving);
     for (const auto& [robot, constraint] : children) {
       auto child = std::make_unique<cbs::CtNode>();
       child->paths = node.paths;

@@ -9,11 +9,11 @@ ConflictDetector::ConflictDetector(CollisionChecker& checker, const Timeline& ti
     for (int b = a + 1; b < timeline.robots(); ++b) all_pairs_.push_back({a, b});
 }
 
-bool ConflictDetector::robot_free(int r, const std::vector<double>& a,
-                                  const std::vector<double>& b, const std::vector<double>& qs,
-                                  int n) {
+bool ConflictDetector::robot_free(int r, const std::vector<double>& a, const std::vector<double>& b,
+                                  const std::vector<double>& qs, int n) {
   const int offset = timeline_.offset(r), dof = timeline_.dof(r);
-  if (!checker_.discrete()) return checker_.robot_motion_valid(r, a.data() + offset, b.data() + offset);
+  if (!checker_.discrete())
+    return checker_.robot_motion_valid(r, a.data() + offset, b.data() + offset);
   robot_qs_.resize(static_cast<std::size_t>(n) * dof);
   for (int k = 0; k < n; ++k)
     std::copy_n(qs.data() + static_cast<std::size_t>(k) * a.size() + offset, dof,
@@ -80,19 +80,30 @@ void ConflictDetector::evaluate(CtNode& node) {
   }
 }
 
-std::vector<std::pair<int, Constraint>> split(const CtNode& node) {
+std::vector<std::pair<int, Constraint>> split(const CtNode& node, const std::vector<char>& moving) {
   const Conflict& c = node.first;
-  const auto& pb = node.paths[c.b];
-  Constraint avoid, forbid;
-  avoid.time = forbid.time = c.time;
-  avoid.edge = forbid.edge = c.edge;
-  avoid.avoid = true;
-  avoid.other = c.b;
-  avoid.samples = c.samples;
-  avoid.from = forbid.from = vertex_at(pb, c.time);
-  avoid.to = forbid.to = vertex_at(pb, c.edge ? c.time + 1 : c.time);
+  // The avoidance constraint on robot `r`: stay clear of robot `other` where it is then.
+  auto avoid = [&](int other) {
+    const auto& path = node.paths[other];
+    Constraint k;
+    k.time = c.time;
+    k.edge = c.edge;
+    k.avoid = true;
+    k.other = other;
+    k.samples = c.samples;
+    k.from = vertex_at(path, c.time);
+    k.to = vertex_at(path, c.edge ? c.time + 1 : c.time);
+    return k;
+  };
+  Constraint forbid = avoid(c.b);
+  forbid.avoid = false;
+  forbid.other = -1;
+  forbid.samples = 1;
   if (c.solo) return {{c.b, forbid}};
-  return {{c.a, avoid}, {c.b, forbid}};
+  // A robot that holds its start is never constrained: the one that moves steers clear of it.
+  if (!moving[c.b]) return {{c.a, avoid(c.b)}};
+  if (!moving[c.a]) return {{c.b, avoid(c.a)}};
+  return {{c.a, avoid(c.b)}, {c.b, forbid}};
 }
 
 }  // namespace armada::cbs

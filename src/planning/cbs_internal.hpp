@@ -7,6 +7,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -86,15 +88,19 @@ class Timeline {
 
 enum class LowLevelStatus { kFound, kNoPath, kTimedOut };
 
-// Space-time A* for one robot on its roadmap, under that robot's constraints.
+// Space-time A* for one robot on its roadmap, under that robot's constraints. Robots whose
+// `moving` entry is 0 hold their start: they are static obstacles to the others, whose roadmap
+// vertices and edges that hit them are skipped (checked once, on first use).
 class LowLevel {
  public:
   // `time_limit` seconds per search, never past `deadline` or a raised `stop`.
   LowLevel(CollisionChecker& checker, const Timeline& timeline, std::vector<int> starts,
            std::vector<int> goals, PlanStats& stats, Clock::time_point deadline, double time_limit,
-           const std::atomic<bool>* stop);
+           const std::atomic<bool>* stop, std::vector<char> moving);
 
   LowLevelStatus search(int r, const std::vector<Constraint>& constraints, std::vector<int>& path);
+  // After robot r's roadmap grew (cbs::join_around_held).
+  void roadmap_changed(int r);
 
  private:
   using ByTime = std::vector<std::vector<const Constraint*>>;
@@ -102,6 +108,7 @@ class LowLevel {
   bool allowed_edge(int r, int v, int w, int t, const ByTime& at);
   bool collides(int r, const double* ra, const double* rb, int o, const double* oa,
                 const double* ob, int n);
+  bool clear_of_held(int r, int v, int w);  // robot r's step v -> w (v == w: a wait)
 
   CollisionChecker& checker_;
   const Timeline& timeline_;
@@ -111,6 +118,8 @@ class LowLevel {
   double time_limit_;
   const std::atomic<bool>* stop_;
   std::vector<std::vector<int>> hops_to_goal_;  // per robot and vertex; -1: cannot reach it
+  std::vector<char> moving_;
+  std::vector<std::unordered_map<std::uint64_t, char>> clear_;  // per robot: step key -> clear?
 };
 
 // Robot-robot conflicts of a node's paths, and solo ones (see Conflict).
@@ -132,7 +141,8 @@ class ConflictDetector {
 };
 
 // The children's new constraints for node's first conflict, {robot, constraint} each: an
-// avoidance constraint on a and a prohibition on b, or the prohibition alone when solo.
-std::vector<std::pair<int, Constraint>> split(const CtNode& node);
+// avoidance constraint on a and a prohibition on b, or the prohibition alone when solo. A robot
+// whose `moving` entry is 0 holds its start and gets no constraint: the other one avoids it.
+std::vector<std::pair<int, Constraint>> split(const CtNode& node, const std::vector<char>& moving);
 
 }  // namespace armada::cbs

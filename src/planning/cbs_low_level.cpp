@@ -31,7 +31,7 @@ std::vector<int> hops_to(const Roadmap& map, int goal) {
 
 LowLevel::LowLevel(CollisionChecker& checker, const Timeline& timeline, std::vector<int> starts,
                    std::vector<int> goals, PlanStats& stats, Clock::time_point deadline,
-                   double time_limit, const std::atomic<bool>* stop)
+                   double time_limit, const std::atomic<bool>* stop, std::vector<char> moving)
     : checker_(checker),
       timeline_(timeline),
       starts_(std::move(starts)),
@@ -39,9 +39,47 @@ LowLevel::LowLevel(CollisionChecker& checker, const Timeline& timeline, std::vec
       stats_(stats),
       deadline_(deadline),
       time_limit_(time_limit),
-      stop_(stop) {
+      stop_(stop),
+      moving_(std::move(moving)),
+      clear_(static_cast<std::size_t>(timeline.robots())) {
   for (int r = 0; r < timeline.robots(); ++r)
     hops_to_goal_.push_back(hops_to(timeline.roadmap(r), goals_[r]));
+}
+
+void LowLevel::roadmap_changed(int r) {
+  hops_to_goal_[r] = hops_to(timeline_.roadmap(r), goals_[r]);
+  clear_[static_cast<std::size_t>(r)].clear();  // its keys count the old vertices
+}
+
+bool LowLevel::clear_of_held(int r, int v, int w) {
+  if (std::all_of(moving_.begin(), moving_.end(), [](char m) { return m != 0; })) return true;
+  const std::uint64_t n = static_cast<std::uint64_t>(timeline_.roadmap(r).size());
+  const std::uint64_t key =
+      static_cast<std::uint64_t>(std::min(v, w)) * n + static_cast<std::uint64_t>(std::max(v, w));
+  auto& cache = clear_[static_cast<std::size_t>(r)];
+  const auto hit = cache.find(key);
+  if (hit != cache.end()) return hit->second != 0;
+  // Every held robot stands at its start, which is where the timeline keeps it.
+  std::vector<RobotPair> pairs;
+  for (int o = 0; o < timeline_.robots(); ++o)
+    if (!moving_[o]) pairs.push_back({std::min(r, o), std::max(r, o)});
+  const Roadmap& map = timeline_.roadmap(r);
+  std::vector<double> a(timeline_.start()), b(timeline_.start()), qs;
+  std::copy(map.vertex(v), map.vertex(v) + timeline_.dof(r), a.begin() + timeline_.offset(r));
+  std::copy(map.vertex(w), map.vertex(w) + timeline_.dof(r), b.begin() + timeline_.offset(r));
+  ++stats_.state_checks;
+  std::vector<char> hits;
+  if (!checker_.discrete()) {
+    hits = checker_.colliding_pairs_along(a.data(), b.data(), pairs);
+  } else {
+    const int samples =
+        std::max(1, timeline_.samples(l1_distance(map.vertex(v), map.vertex(w), timeline_.dof(r))));
+    Timeline::interpolate(a, b, samples, qs);
+    hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(samples), pairs);
+  }
+  const bool clear = std::none_of(hits.begin(), hits.end(), [](char c) { return c != 0; });
+  cache.emplace(key, clear ? 1 : 0);
+  return clear;
 }
 
 LowLevelStatus LowLevel::search(int r, const std::vector<Constraint>& constraints,
@@ -91,6 +129,7 @@ LowLevelStatus LowLevel::search(int r, const std::vector<Constraint>& constraint
     if (n.t >= horizon) continue;
     auto consider = [&](int w) {
       if (h[w] < 0 || closed.count(key(w, n.t + 1))) return;
+      if (!clear_of_held(r, n.v, w)) return;
       if (!allowed_edge(r, n.v, w, n.t, at) || !allowed_vertex(r, w, n.t + 1, at)) return;
       nodes.push_back({w, n.t + 1, id});
       open.emplace(n.t + 1 + h[w], -(n.t + 1), static_cast<int>(nodes.size()) - 1);

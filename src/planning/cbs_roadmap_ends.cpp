@@ -55,4 +55,40 @@ bool join_roadmap_ends(Roadmap& map, CollisionChecker& checker, const double* st
   return true;
 }
 
+bool join_around_held(Roadmap& map, CollisionChecker& checker, const PlanRequest& request,
+                      int robot, const RoadmapEnds& ends, const RrtConnect::Options& rrt,
+                      std::uint64_t seed, const std::function<bool()>& out_of_time,
+                      PlanStats& stats) {
+  const Scene& scene = checker.scene();
+  const int offset = scene.robots()[robot].offset;
+  std::vector<double> goal = request.start;
+  std::copy(request.goal.begin() + offset, request.goal.begin() + offset + map.dof,
+            goal.begin() + offset);
+  std::vector<char> alone(static_cast<std::size_t>(scene.robot_count()), 0);
+  alone[robot] = 1;
+  PlanStats rrt_stats;
+  const auto path = rrt::connect(checker, rrt::kComposite, request.start.data(), goal.data(), rrt,
+                                 seed, out_of_time, rrt_stats, alone);
+  stats.state_checks += rrt_stats.state_checks;
+  stats.motion_checks += rrt_stats.motion_checks;
+  if (path.empty()) return false;
+  int previous = ends.start;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const int v = add_vertex(map, path[i].data() + offset);
+    add_edge(map, previous, v);
+    previous = v;
+  }
+  add_edge(map, previous, ends.goal);
+  return true;
+}
+
+Roadmap held_roadmap(int robot, int dof, const double* start, RoadmapEnds& ends) {
+  Roadmap map;
+  map.robot = robot;
+  map.dof = dof;
+  ends = RoadmapEnds{};
+  ends.start = ends.goal = add_vertex(map, start);
+  return map;
+}
+
 }  // namespace armada::cbs

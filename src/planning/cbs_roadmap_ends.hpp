@@ -26,4 +26,17 @@ bool join_roadmap_ends(Roadmap& map, CollisionChecker& checker, const double* st
                        const std::function<bool()>& out_of_time, PlanStats& stats,
                        RoadmapEnds& ends);
 
+// When arm `robot`'s roadmap has no path around the arms that hold their start: a composite
+// RRT-Connect path of that arm alone, every other arm at its start (conservative for the arms
+// that move: CBS then resolves their conflicts), added to `map` from ends.start to ends.goal.
+// False when `out_of_time` turns true first.
+bool join_around_held(Roadmap& map, CollisionChecker& checker, const PlanRequest& request,
+                      int robot, const RoadmapEnds& ends, const RrtConnect::Options& rrt,
+                      std::uint64_t seed, const std::function<bool()>& out_of_time,
+                      PlanStats& stats);
+
+// The roadmap of an arm that holds its start (PlanRequest::robots): that one vertex, no edges,
+// so the arm can only wait there. No roadmap needs loading for it.
+Roadmap held_roadmap(int robot, int dof, const double* start, RoadmapEnds& ends);
+
 }  // namespace armada::cbs

@@ -20,13 +20,18 @@ struct Coordinate {
   double lower, upper;
 };
 
-// The configuration space of the whole scene (robot == kComposite) or of one robot.
+// The configuration space of the whole scene (robot == kComposite) or of one robot. In the
+// composite space, robots whose `moving` entry is 0 are not sampled: they keep the values of
+// the configurations the trees start from.
 class Space {
  public:
-  Space(CollisionChecker& checker, int robot) : checker_(checker), robot_(robot) {
+  Space(CollisionChecker& checker, int robot, const std::vector<char>& moving)
+      : checker_(checker), robot_(robot) {
     const Scene& scene = checker.scene();
+    size_ = robot == kComposite ? scene.dof() : scene.robots()[robot].model->dof();
     for (int r = 0; r < scene.robot_count(); ++r) {
       if (robot != kComposite && r != robot) continue;
+      if (robot == kComposite && !moving.empty() && !moving[r]) continue;
       const auto& sr = scene.robots()[r];
       const int first = robot == kComposite ? sr.offset : 0;
       ranges_.emplace_back(first, sr.model->dof());
@@ -35,7 +40,7 @@ class Space {
     }
   }
 
-  int dof() const { return static_cast<int>(coordinates_.size()); }
+  int dof() const { return size_; }  // values in a configuration
   const std::vector<Coordinate>& coordinates() const { return coordinates_; }
 
   // The largest L1 distance of any one robot.
@@ -56,6 +61,7 @@ class Space {
  private:
   CollisionChecker& checker_;
   int robot_;
+  int size_ = 0;
   std::vector<std::pair<int, int>> ranges_;  // first coordinate and count, per robot
   std::vector<Coordinate> coordinates_;      // in sampling order
 };
@@ -90,12 +96,14 @@ enum class Extend { kTrapped, kAdvanced, kReached };
 
 class Search {
  public:
-  Search(Space& space, const RrtConnect::Options& opt, std::uint64_t seed, PlanStats& stats)
+  // Coordinates that are not sampled keep their value in `start`.
+  Search(Space& space, const RrtConnect::Options& opt, std::uint64_t seed, PlanStats& stats,
+         const double* start)
       : space_(space),
         opt_(opt),
         stats_(stats),
         rng_(seed),
-        target_(space.dof()),
+        target_(start, start + space.dof()),
         scratch_(space.dof()) {}
 
   // Grows `tree` one step from its node nearest to q. On success `added` is the new node.
@@ -153,14 +161,14 @@ std::vector<std::vector<double>> path_to_root(const Tree& tree, int node) {
 std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, const double* start,
                                          const double* goal, const RrtConnect::Options& options,
                                          std::uint64_t seed,
-                                         const std::function<bool()>& out_of_time,
-                                         PlanStats& stats) {
-  Space space(checker, robot);
+                                         const std::function<bool()>& out_of_time, PlanStats& stats,
+                                         const std::vector<char>& moving) {
+  Space space(checker, robot, moving);
   const int dof = space.dof();
   Tree from_start{dof, {}, {}}, from_goal{dof, {}, {}};
   from_start.add(start, -1);
   from_goal.add(goal, -1);
-  Search search(space, options, seed, stats);
+  Search search(space, options, seed, stats, start);
   Tree* a = &from_start;
   Tree* b = &from_goal;
   int meet_a = -1, meet_b = -1;
@@ -219,7 +227,8 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
     return t > request.time_budget || (stop && stop->load());
   };
   result.path = rrt::connect(checker, rrt::kComposite, request.start.data(), request.goal.data(),
-                             options_, request.seed, out_of_time, result.stats);
+                             options_, request.seed, out_of_time, result.stats,
+                             moving_robots(request, checker.scene().robot_count()));
   if (result.path.empty()) {
     result.status = PlanStatus::kTimedOut;
     result.message = "no path within " + std::to_string(request.time_budget) + " s";

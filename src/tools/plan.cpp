@@ -8,23 +8,30 @@
 #include "armada/common/error.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/shortcut/shortcutter.hpp"
+#include "armada/tpg/tpg_file.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
 #include "configuration_args.hpp"
+#include "pose_args.hpp"
 #include "shortcut_report.hpp"
-#include "armada/tpg/tpg_file.hpp"
 #include "tpg_common.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: armada plan --env SCENE --start NAME|VALUES --goal NAME|VALUES [--planner rrt|cbs]\n"
+    "usage: armada plan --env SCENE --start NAME|VALUES [--goal NAME|VALUES] [--planner rrt|cbs]\n"
+    "                   [--robots A,B] [--goal-link ROBOT/LINK:x,y,z[,qx,qy,qz,qw][;...]]\n"
+    "                   [--tolerance MM,MRAD]\n"
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
     "                   [--shortcut S [--method dts|composite|prioritized|path|rr]]\n"
     "                   [--sweep-step M | --discrete [--resolution R]]\n"
     "                   [--tpg FILE.json [--method-tpg transit|pointwise] [--group K]]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
+    "  --robots: only these move; the others hold their start (their part of --goal unused).\n"
+    "  --goal-link: a robot's goal as its link's pose in the world frame (position alone, or\n"
+    "  with a quaternion), solved by collision-free IK; other robots' goals from --goal, else\n"
+    "  their start. --tolerance: of link goals, default 0.1,1 (mm, mrad).\n"
     "  Prints status, planning time and makespan; --out writes the trajectory as CSV.\n"
     "  --shortcut S: then shortcut the trajectory for S seconds (written instead to --out).\n"
     "  Motions are collision-free along their whole length (certified, sweep step M metres,\n"
@@ -38,7 +45,7 @@ int main(int argc, char** argv) {
                          armada::cli::with_motion_options(
                              {"--env", "--start", "--goal", "--planner", "--time", "--seed",
                               "--backend", "--poses", "--out", "--shortcut", "--method", "--tpg",
-                              "--method-tpg", "--group"}),
+                              "--method-tpg", "--group", "--robots", "--goal-link", "--tolerance"}),
                          armada::cli::kMotionFlags);
   if (args.help()) {
     std::cout << kUsage;
@@ -50,8 +57,14 @@ int main(int argc, char** argv) {
     armada::PlanRequest request;
     request.start =
         armada::cli::resolve_configuration(args.require("--start"), scene, poses, "--start");
-    request.goal =
-        armada::cli::resolve_configuration(args.require("--goal"), scene, poses, "--goal");
+    if (!args.has("--goal") && !args.has("--goal-link"))
+      args.fail("give --goal, --goal-link or both");
+    request.goal = args.has("--goal") ? armada::cli::resolve_configuration(args.get("--goal"),
+                                                                           scene, poses, "--goal")
+                                      : request.start;
+    if (args.has("--robots"))
+      request.robots = armada::cli::parse_robots(args.get("--robots"), scene, "--robots");
+    if (request.start.size() == request.goal.size()) armada::hold_unlisted_at_start(request, scene);
     request.time_budget = armada::cli::seconds(args, "--time", "10");
     request.seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
     armada::ShortcutOptions shortcut;
@@ -64,6 +77,23 @@ int main(int argc, char** argv) {
     auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
     armada::cli::configure_motion(args, *checker);
     auto planner = armada::cli::make_planner(args, args.get("--planner", "rrt"));
+    if (args.has("--goal-link")) {
+      const auto targets = armada::cli::parse_pose_targets(
+          args.get("--goal-link"), checker->scene(), "--goal-link", args.get("--tolerance"));
+      const std::vector<char> moving =
+          armada::moving_robots(request, checker->scene().robot_count());
+      for (const auto& t : targets)
+        if (!moving[t.robot])
+          args.fail("--goal-link: robot '" + checker->scene().robots()[t.robot].name +
+                    "' is not in --robots");
+      armada::IkOptions ik;
+      ik.seed = request.seed;
+      const armada::PoseGoal g =
+          armada::solve_pose_goals(*checker, targets, request.goal, ik, "--goal-link");
+      if (!g.found) args.fail(g.message);
+      request.goal = g.state;
+      std::cout << "goal_from_ik: " << armada::cli::values_text(g.state, checker->scene()) << "\n";
+    }
 
     const armada::PlanOutcome result = planner->plan(*checker, request);
     std::cout << "status: " << armada::plan_status_name(result.status) << "\n"

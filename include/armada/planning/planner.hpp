@@ -39,6 +39,10 @@ struct PlanRequest {
   std::uint64_t seed = 1;
   double dt = 0.1;            // trajectory sampling
   double max_velocity = 1.0;  // rad/s (m/s for prismatic joints), every joint
+  // The robots that move (scene indices); empty: all of them. The others hold their start state
+  // through the whole trajectory (their part of `goal` must equal it) and are obstacles to the
+  // ones that move.
+  std::vector<int> robots;
   // Called from the planning thread about every progress_interval seconds with the seconds
   // spent planning and the statistics so far (the ROS actions turn it into feedback).
   std::function<void(double elapsed, const PlanStats& stats)> progress;
@@ -77,6 +81,13 @@ class Planner {
   virtual PlanOutcome plan(CollisionChecker& checker, const PlanRequest& request,
                            const std::atomic<bool>* stop = nullptr) = 0;
 };
+
+// Per robot of the scene: 1 if the request lets it move (see PlanRequest::robots).
+std::vector<char> moving_robots(const PlanRequest& request, int robot_count);
+// Sets the goal of every robot the request holds (not in `robots`) to its start: a named or
+// composite goal's part for a held robot is not used. Start and goal must have scene.dof()
+// values.
+void hold_unlisted_at_start(PlanRequest& request, const Scene& scene);
 
 // Checks a request before planning: sizes, finite values, limits, start and goal collision-free.
 // Returns kSuccess or the failure status with a message naming the field or the colliding pair.

@@ -1,0 +1,130 @@
+#include "armada/model/inverse_kinematics.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace armada {
+namespace {
+
+// Joints whose motion moves frame `frame`: the chain from it to the base.
+std::vector<int> chain_of(const RobotModel& model, int frame) {
+  std::vector<int> joints;
+  for (int f = frame; f > 0; f = model.steps[f - 1].parent_frame) joints.push_back(f - 1);
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
+struct Residual {
+  Eigen::Matrix<double, 6, 1> error;  // position (m), then rotation vector (rad), base frame
+  double position = 0, orientation = 0;
+};
+
+Residual residual(const Pose& at, const Pose& target, bool with_orientation) {
+  Residual r;
+  r.error.head<3>() = target.translation() - at.translation();
+  const Eigen::AngleAxisd turn(target.linear() * at.linear().transpose());
+  r.error.tail<3>() =
+      with_orientation ? Eigen::Vector3d(turn.angle() * turn.axis()) : Eigen::Vector3d::Zero();
+  r.position = r.error.head<3>().norm();
+  r.orientation = std::abs(turn.angle());
+  return r;
+}
+
+}  // namespace
+
+double reach_bound(const RobotModel& model, int link) {
+  const LinkInfo& l = model.links.at(static_cast<std::size_t>(link));
+  double reach = l.frame_to_link.translation().norm();
+  for (int j : chain_of(model, l.frame)) {
+    reach += model.steps[j].fixed.translation().norm();
+    if (model.joints[j].type == JointType::kPrismatic)
+      reach += std::max(std::abs(model.joints[j].lower), std::abs(model.joints[j].upper));
+  }
+  return reach;
+}
+
+IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const double* seed,
+                    const IkOptions& options,
+                    const std::function<bool(const double* joints)>& accept) {
+  const LinkInfo& l = model.links.at(static_cast<std::size_t>(link));
+  const std::vector<int> chain = chain_of(model, l.frame);
+  const int n = static_cast<int>(chain.size());
+  const int dof = model.dof();
+  const bool with_orientation = options.orientation_tolerance < M_PI;
+  // Iterate past the tolerances so that a solution is not one rounding away from them.
+  const double stop_position = options.position_tolerance * 0.1;
+  const double stop_orientation = options.orientation_tolerance * 0.1;
+  std::mt19937_64 rng(options.seed);
+
+  IkSolution out;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> q(static_cast<std::size_t>(dof));
+  Eigen::MatrixXd jacobian(6, n);
+  for (int attempt = 0; attempt < options.attempts; ++attempt) {
+    ++out.attempts;
+    for (int j = 0; j < dof; ++j) {
+      const auto& info = model.joints[j];
+      q[j] = attempt == 0 && seed
+                 ? std::clamp(seed[j], info.lower, info.upper)
+                 : std::uniform_real_distribution<double>(info.lower, info.upper)(rng);
+    }
+    Residual r;
+    double damping = 1e-2;
+    for (int it = 0;; ++it) {
+      const std::vector<Pose> frames = model.frame_poses(q.data());
+      const Pose at = frames[l.frame] * l.frame_to_link;
+      r = residual(at, target, with_orientation);
+      if ((r.position <= stop_position &&
+           (!with_orientation || r.orientation <= stop_orientation)) ||
+          it == options.iterations)
+        break;
+      for (int c = 0; c < n; ++c) {
+        const int j = chain[c];
+        const Eigen::Vector3d axis = frames[j + 1].linear().col(2);
+        if (model.joints[j].type == JointType::kRevolute) {
+          jacobian.block<3, 1>(0, c) = axis.cross(at.translation() - frames[j + 1].translation());
+          jacobian.block<3, 1>(3, c) = with_orientation ? axis : Eigen::Vector3d::Zero();
+        } else {
+          jacobian.block<3, 1>(0, c) = axis;
+          jacobian.block<3, 1>(3, c).setZero();
+        }
+      }
+      // Damped least squares: dq = J^T (J J^T + d^2 I)^-1 e, its largest joint step bounded so
+      // that one step never jumps across the workspace.
+      const Eigen::Matrix<double, 6, 6> jjt =
+          jacobian * jacobian.transpose() +
+          damping * damping * Eigen::Matrix<double, 6, 6>::Identity();
+      Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(r.error);
+      const double largest = step.cwiseAbs().maxCoeff();
+      if (largest > 0.4) step *= 0.4 / largest;
+      for (int c = 0; c < n; ++c) {
+        const auto& info = model.joints[chain[c]];
+        q[chain[c]] = std::clamp(q[chain[c]] + step[c], info.lower, info.upper);
+      }
+      // Near a solution the damping only slows convergence.
+      damping = r.position + r.orientation < 1e-2 ? 1e-4 : 1e-2;
+    }
+    const bool within = r.position <= options.position_tolerance &&
+                        (!with_orientation || r.orientation <= options.orientation_tolerance);
+    const double score = r.position + (with_orientation ? r.orientation : 0);
+    if (within && (!accept || accept(q.data()))) {
+      out.found = true;
+      out.joints = q;
+      out.position_error = r.position;
+      out.orientation_error = r.orientation;
+      return out;
+    }
+    if (within) ++out.rejected;
+    if (score < best) {
+      best = score;
+      out.position_error = r.position;
+      out.orientation_error = r.orientation;
+    }
+  }
+  return out;
+}
+
+}  // namespace armada
