@@ -12,5 +12,6 @@ int32 GOAL_IN_COLLISION = -12
 int32 INVALID_ROBOT_OR_JOINT = -15
 int32 INVALID_REQUEST = -16
 int32 INVALID_ROBOT_STATE = -17
+int32 NO_IK_SOLUTION = -31   # a link pose out of reach, or reachable only in collision
 # armada's own: the safety monitor saw a contact during an execution (every arm was stopped).
 int32 COLLISION = -50

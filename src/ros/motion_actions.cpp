@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 
+#include "armada/planning/pose_goal.hpp"
 #include "armada/shortcut/shortcutter.hpp"
 #include "armada/tpg/build.hpp"
 #include "armada/tpg/tpg_shortcut.hpp"
 #include "conversions.hpp"
+#include "pose_goal_conversions.hpp"
 #include "request_error.hpp"
 #include "tpg_conversions.hpp"
 #include "trajectory_conversions.hpp"
@@ -41,13 +43,18 @@ void finish_with_current_exception(GoalHandle& gh, Result& result) {
 // The result code of a build that did not succeed.
 int tpg_code(armada::TpgBuildStatus s) {
   switch (s) {
-    case armada::TpgBuildStatus::kSuccess: return Codes::SUCCESS;
-    case armada::TpgBuildStatus::kInvalidTrajectory: return Codes::INVALID_REQUEST;
-    case armada::TpgBuildStatus::kCollision: return Codes::INVALID_MOTION_PLAN;
-    case armada::TpgBuildStatus::kCancelled: return Codes::PREEMPTED;
+    case armada::TpgBuildStatus::kSuccess:
+      return Codes::SUCCESS;
+    case armada::TpgBuildStatus::kInvalidTrajectory:
+      return Codes::INVALID_REQUEST;
+    case armada::TpgBuildStatus::kCollision:
+      return Codes::INVALID_MOTION_PLAN;
+    case armada::TpgBuildStatus::kCancelled:
+      return Codes::PREEMPTED;
     case armada::TpgBuildStatus::kTargetConflict:
     case armada::TpgBuildStatus::kStartConflict:
-    case armada::TpgBuildStatus::kUnorderable: break;
+    case armada::TpgBuildStatus::kUnorderable:
+      break;
   }
   return Codes::PLANNING_FAILED;
 }
@@ -86,7 +93,8 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
   // actionlib's goal subscriber keeps 50 messages by default: a burst of goals behind a long
   // one would lose goals before they reach the queue, leaving their clients waiting for ever.
   // Room for every goal the queue may refuse at once, and for their results.
-  const int queue = static_cast<int>(std::min<std::size_t>(settings_.max_queued_goals, 100000)) + 1000;
+  const int queue =
+      static_cast<int>(std::min<std::size_t>(settings_.max_queued_goals, 100000)) + 1000;
   for (const char* action : {"plan", "shortcut", "build_tpg"}) {
     nh.setParam(std::string(action) + "/actionlib_server_sub_queue_size", queue);
     nh.setParam(std::string(action) + "/actionlib_server_pub_queue_size", queue);
@@ -154,12 +162,67 @@ std::vector<double> MotionActions::end_state(const std::string& pose,
   } else {
     q = to_checked_configuration(state, scene, "plan", field);
   }
+  if (collision_code != 0) require_free(q, field, collision_code);
+  return q;
+}
+
+void MotionActions::require_free(const std::vector<double>& q, const std::string& field,
+                                 int collision_code) {
   const auto contacts = checker_.contacts(q.data(), false);
   if (!contacts.empty())
     throw RequestError(collision_code, "plan", field,
                        std::string("in collision: ") + armada::contact_kind_name(contacts[0].kind) +
                            " " + contacts[0].first + " - " + contacts[0].second);
-  return q;
+}
+
+// The composite goal: goal / goal_pose (or the start), held robots at their start, link pose
+// goals solved by IK around it; collision-free.
+std::vector<double> MotionActions::plan_goal(const armada::PlanGoal& goal,
+                                             armada::PlanRequest& request) {
+  const armada::Scene& scene = checker_.scene();
+  std::vector<char> listed(static_cast<std::size_t>(scene.robot_count()), 0);
+  for (std::size_t i = 0; i < goal.robots.size(); ++i) {
+    const std::string field = "robots[" + std::to_string(i) + "]";
+    const int r = scene.robot_index(goal.robots[i]);
+    if (r < 0)
+      throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, "plan", field,
+                         "unknown robot '" + goal.robots[i] + "'");
+    if (listed[r]++)
+      throw RequestError(Codes::INVALID_REQUEST, "plan", field,
+                         "'" + goal.robots[i] + "' listed twice");
+    request.robots.push_back(r);
+  }
+  const bool composite =
+      !goal.goal_pose.empty() || !goal.goal.name.empty() || !goal.goal.position.empty();
+  if (!composite && goal.goal_link_poses.empty())
+    throw RequestError(Codes::INVALID_REQUEST, "plan", "goal",
+                       "give goal_pose, goal or goal_link_poses");
+  request.goal = composite ? end_state(goal.goal_pose, goal.goal, "goal", 0) : request.start;
+  armada::hold_unlisted_at_start(request, scene);
+  if (!goal.goal_link_poses.empty()) {
+    const std::vector<char> moving = armada::moving_robots(request, scene.robot_count());
+    std::vector<armada::PoseTarget> targets;
+    for (std::size_t i = 0; i < goal.goal_link_poses.size(); ++i) {
+      const std::string field = "goal_link_poses[" + std::to_string(i) + "]";
+      targets.push_back(to_pose_target(goal.goal_link_poses[i], scene, "plan", field));
+      if (!moving[targets.back().robot])
+        throw RequestError(
+            Codes::INVALID_REQUEST, "plan", field + ".robot",
+            "'" + goal.goal_link_poses[i].robot + "' is not in robots: it holds its start");
+    }
+    armada::IkOptions ik;
+    ik.seed = request.seed;
+    armada::PoseGoal solved;
+    try {
+      solved = armada::solve_pose_goals(checker_, targets, request.goal, ik, "goal_link_poses");
+    } catch (const armada::Error& e) {  // two goals for one robot
+      throw RequestError(Codes::INVALID_REQUEST, "plan", "", e.what());
+    }
+    if (!solved.found) throw RequestError(Codes::NO_IK_SOLUTION, "plan", "", solved.message);
+    request.goal = solved.state;
+  }
+  require_free(request.goal, "goal", Codes::GOAL_IN_COLLISION);
+  return request.goal;
 }
 
 void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop) {
@@ -191,7 +254,7 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       request.start =
           end_state(goal.start_pose, goal.start, "start", Codes::START_STATE_IN_COLLISION);
     }
-    request.goal = end_state(goal.goal_pose, goal.goal, "goal", Codes::GOAL_IN_COLLISION);
+    plan_goal(goal, request);
     const bool cbs = planner == &cbs_;
     request.progress = [&](double elapsed, const armada::PlanStats& stats) {
       armada::PlanFeedback feedback;
@@ -316,9 +379,9 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
       throw RequestError(Codes::INVALID_REQUEST, "build_tpg", "method",
                          "unknown method '" + method + "' (transit, pointwise)");
     if (goal.group_size < 0 || goal.group_size > 4096)
-      throw RequestError(Codes::INVALID_REQUEST, "build_tpg", "group_size",
-                         "must be in [0, 4096] (0: the SIMD lane count), got " +
-                             std::to_string(goal.group_size));
+      throw RequestError(
+          Codes::INVALID_REQUEST, "build_tpg", "group_size",
+          "must be in [0, 4096] (0: the SIMD lane count), got " + std::to_string(goal.group_size));
     options.group = goal.group_size == 0 ? checker_.lanes() : goal.group_size;
     const double shortcut_budget = budget("build_tpg", goal.shortcut_time, 0, "shortcut_time");
     const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "build_tpg");

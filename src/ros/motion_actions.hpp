@@ -58,7 +58,12 @@ class MotionActions {
   void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop);
-  // A start or goal: a named pose, or a state; in limits and collision-free.
+  // Throws `collision_code` when the state is in collision, naming the first contact.
+  void require_free(const std::vector<double>& q, const std::string& field, int collision_code);
+  // Sets request.robots and request.goal (after request.start) from the Plan goal.
+  std::vector<double> plan_goal(const armada::PlanGoal& goal, armada::PlanRequest& request);
+  // A start or goal: a named pose, or a state; in limits, and collision-free unless
+  // collision_code is 0.
   std::vector<double> end_state(const std::string& pose, const sensor_msgs::JointState& state,
                                 const std::string& field, int collision_code);
   double budget(const char* action, double requested, double fallback,

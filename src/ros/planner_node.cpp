@@ -4,6 +4,7 @@
 // publishes the bases as static transforms and the scene as latched markers. A thin adapter over
 // the core.
 #include <armada/CheckState.h>
+#include <armada/ComputeIk.h>
 #include <armada/ErrorCodes.h>
 #include <armada/GetStateMarkers.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -20,10 +21,12 @@
 #include <vector>
 
 #include "armada/collision/simd_checker.hpp"
+#include "armada/planning/pose_goal.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "conversions.hpp"
-#include "request_error.hpp"
 #include "motion_actions.hpp"
+#include "pose_goal_conversions.hpp"
+#include "request_error.hpp"
 #include "scene_markers.hpp"
 #include "scene_services.hpp"
 #include "shared_scene.hpp"
@@ -97,6 +100,8 @@ class PlannerNode {
             private_nh.advertiseService("check_state", &PlannerNode::on_check_state, this)),
         state_markers_(
             private_nh.advertiseService("get_state_markers", &PlannerNode::on_state_markers, this)),
+        compute_ik_(private_nh.advertiseService("compute_ik", &PlannerNode::on_compute_ik, this)),
+        first_pose_(poses.empty() ? std::vector<double>() : poses.front().config),
         services_(private_nh, shared_, names_of(poses), [this] { scene_changed(); }),
         actions_(private_nh, shared_, std::move(poses), settings,
                  [this](const std::vector<double>& goal) { show(goal); }) {
@@ -169,8 +174,50 @@ class PlannerNode {
     return true;  // the answer is in error_code; a false return would hide the message
   }
 
+  bool on_compute_ik(armada::ComputeIk::Request& req, armada::ComputeIk::Response& res) {
+    using Codes = armada::ErrorCodes;
+    try {
+      std::lock_guard<std::mutex> lock(checker_mutex_);
+      shared_.sync(checker_, seen_revision_);
+      const armada::Scene& scene = checker_.scene();
+      const armada::PoseTarget target = to_pose_target(req.target, scene, "compute_ik", "target");
+      std::vector<double> state;
+      if (req.state.name.empty() && req.state.position.empty()) {
+        if (static_cast<int>(first_pose_.size()) != scene.dof())
+          throw RequestError(Codes::INVALID_ROBOT_STATE, "compute_ik", "state",
+                             "empty, and the scene has no named pose to use instead");
+        state = first_pose_;
+      } else {
+        state = to_checked_configuration(req.state, scene, "compute_ik", "state");
+      }
+      if (req.attempts > 10000)
+        throw RequestError(Codes::INVALID_REQUEST, "compute_ik", "attempts",
+                           "at most 10000 (0: 64)");
+      armada::IkOptions options;
+      if (req.attempts > 0) options.attempts = static_cast<int>(req.attempts);
+      options.seed = req.seed == 0 ? 1 : req.seed;
+      const armada::PoseGoal g =
+          armada::solve_pose_goal(checker_, target, state, options, "target");
+      res.position_error = g.position_error;
+      res.orientation_error = g.orientation_error;
+      if (!g.found) {
+        res.error_code.val = Codes::NO_IK_SOLUTION;
+        res.message = "compute_ik: " + g.message;
+        return true;
+      }
+      res.solution.name = joint_names(scene);
+      res.solution.position = g.state;
+      res.error_code.val = Codes::SUCCESS;
+      res.message = g.message;
+    } catch (...) {
+      res.error_code.val = current_error(Codes::INVALID_REQUEST, res.message);
+      res.solution = sensor_msgs::JointState();
+    }
+    return true;  // the answer is in error_code; a false return would hide the message
+  }
+
   SharedScene shared_;
-  // For check_state and get_state_markers; the actions have their own.
+  // For check_state, get_state_markers and compute_ik; the actions have their own.
   std::mutex checker_mutex_;
   armada::SimdChecker checker_;
   std::uint64_t seen_revision_ = 0;
@@ -178,7 +225,8 @@ class PlannerNode {
   std::vector<double> display_;
   tf2_ros::StaticTransformBroadcaster tf_;
   ros::Publisher markers_;
-  ros::ServiceServer check_state_, state_markers_;
+  ros::ServiceServer check_state_, state_markers_, compute_ik_;
+  std::vector<double> first_pose_;  // compute_ik's state when a request gives none
   SceneServices services_;
   MotionActions actions_;
 };

@@ -22,7 +22,7 @@ from visualization_msgs.msg import Marker
 
 from armada.msg import CollisionObject as Obstacle
 from armada.msg import ErrorCodes, PlanAction, PlanGoal, ShortcutAction
-from armada.srv import (AddObstacle, AllowContacts, AttachObject, CheckState,
+from armada.srv import (AddObstacle, AllowContacts, AttachObject, CheckState, ComputeIk,
                         CheckStateRequest, DetachObject, GetScene, GetStateMarkers,
                         MoveObstacle, RemoveObstacle, SetBase, SetCollisionPair)
 
@@ -41,7 +41,7 @@ SERVICES = {
     'add_obstacle': AddObstacle, 'move_obstacle': MoveObstacle,
     'remove_obstacle': RemoveObstacle, 'set_base': SetBase, 'attach_object': AttachObject,
     'detach_object': DetachObject, 'allow_contacts': AllowContacts,
-    'set_collision_pair': SetCollisionPair,
+    'set_collision_pair': SetCollisionPair, 'compute_ik': ComputeIk,
 }
 
 

@@ -17,9 +17,11 @@ from genpy import Duration
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
-from armada.msg import ErrorCodes, ShortcutGoal
+import numpy as np
+from armada.msg import ErrorCodes, LinkPoseGoal, PlanGoal, ShortcutGoal
 from armada_test_support import (SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run,
-                                 interpolate, load_poses, plan_goal, positional, walled_off)
+                                 interpolate, load_poses, plan_goal, pose, positional,
+                                 walled_off)
 
 PKG = 'armada'
 SCENES = ['panda_two', 'panda_two_rod', 'panda_four', 'panda_four_bins', 'panda_single']
@@ -469,6 +471,88 @@ class PlanActionTest(Asserts, unittest.TestCase):
         both = copy.deepcopy(goal)
         both.start_pose = 'ready'
         self.assert_refused(p, both, ErrorCodes.INVALID_REQUEST, 'start_from_current')
+
+    # --- sub-team planning and link pose goals --------------------------------------------
+    def test_sub_team_holds_the_others(self):
+        """robots = [panda1]: panda0 stays exactly at its start in every point, with either
+        planner, and its part of the named goal is not used."""
+        p = self.planners['panda_two']
+        start, goal = self.poses['panda_two']['ready'], self.poses['panda_two']['twist_left']
+        for planner in ('rrt', 'cbs'):
+            with self.soft(planner=planner):
+                g = plan_goal('ready', 'twist_left', planner=planner, time_budget=20.0)
+                g.robots = ['panda1']
+                run = p.run_plan(g, timeout=60.0)
+                self.assert_run(run, OK, ErrorCodes.SUCCESS)
+                points = p.ordered(run.result.trajectory)
+                for i, q in enumerate(points):
+                    self.assertEqual(q[:7], start[:7], 'held panda0 moved at point %d' % i)
+                np.testing.assert_allclose(points[-1][7:], goal[7:], atol=1e-9)
+                self.assertGreater(max(abs(a - b) for a, b in zip(points[0][7:], goal[7:])), 0.1)
+        g = plan_goal('ready', 'twist_left')
+        g.robots = ['panda1', 'nobody']
+        self.assert_refused(p, g, ErrorCodes.INVALID_ROBOT_OR_JOINT, 'robots[1]', 'nobody')
+        g.robots = ['panda1', 'panda1']
+        self.assert_refused(p, g, ErrorCodes.INVALID_REQUEST, 'robots[1]', 'twice')
+
+    def link_goal(self, robot, xyz, quaternion=None, **kw):
+        q = quaternion or (0.0, 0.0, 0.0, 1.0)
+        return LinkPoseGoal(robot=robot, link='panda_hand', pose=pose(*xyz, qx=q[0], qy=q[1],
+                                                                      qz=q[2], qw=q[3]), **kw)
+
+    def test_compute_ik_and_link_pose_goals(self):
+        p = self.planners['panda_two']
+        ready = self.poses['panda_two']['ready']
+        # Hand pointing down, 0.1 m in front of panda0's base at table height + 0.4 m.
+        target = self.link_goal('panda0', (0.5, 0.3, 0.5), (1.0, 0.0, 0.0, 0.0))
+        res = p.compute_ik(target=target, state=positional(ready))
+        self.assert_code(res, ErrorCodes.SUCCESS)
+        self.assertLessEqual(res.position_error, 1e-4)
+        self.assertLessEqual(res.orientation_error, 1e-3)
+        self.assertEqual(list(res.solution.name), p.names)
+        solution = list(res.solution.position)
+        self.assertEqual(solution[7:], ready[7:], 'the other robot is where state put it')
+        self.assertTrue(p.check(solution, False).valid)
+        # The same target as a plan goal: panda0 ends at that solution (same seeds), panda1 at
+        # its start (no composite goal given).
+        g = PlanGoal(start_pose='ready', goal_link_poses=[target], time_budget=20.0, seed=1)
+        run = p.run_plan(g, timeout=60.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        last = p.ordered(run.result.trajectory)[-1]
+        np.testing.assert_allclose(last, solution, atol=1e-9)
+        # Position only, with a tolerance of 5 mm.
+        loose = self.link_goal('panda0', (0.5, -0.2, 0.6), position_tolerance=5e-3,
+                               orientation_tolerance=math.pi)
+        res = p.compute_ik(target=loose, state=JointState())  # empty: the first named pose
+        self.assert_code(res, ErrorCodes.SUCCESS)
+        self.assertLessEqual(res.position_error, 5e-3)
+        # Unreachable: out of reach, and reachable only inside the table.
+        far = self.link_goal('panda0', (3.0, 0.0, 0.5))
+        self.assert_code(p.compute_ik(target=far, state=positional(ready)),
+                         ErrorCodes.NO_IK_SOLUTION, 'out of reach')
+        low = self.link_goal('panda0', (0.5, 0.0, 0.0))
+        self.assert_code(p.compute_ik(target=low, state=positional(ready)),
+                         ErrorCodes.NO_IK_SOLUTION, 'collision')
+        self.assert_refused(p, PlanGoal(start_pose='ready', goal_link_poses=[far]),
+                            ErrorCodes.NO_IK_SOLUTION, 'goal_link_poses[0]', 'out of reach')
+        # Bad targets are refused with the field named.
+        for bad, code, field in (
+                (LinkPoseGoal(robot='nobody', link='panda_hand', pose=pose(0.5, 0, 0.5)),
+                 ErrorCodes.INVALID_ROBOT_OR_JOINT, 'target.robot'),
+                (LinkPoseGoal(robot='panda0', link='panda_elbow', pose=pose(0.5, 0, 0.5)),
+                 ErrorCodes.INVALID_ROBOT_OR_JOINT, 'target.link'),
+                (self.link_goal('panda0', (2e4, 0.0, 0.5)), ErrorCodes.INVALID_REQUEST,
+                 'target.pose'),
+                (self.link_goal('panda0', (0.5, 0.0, 0.5), position_tolerance=-1.0),
+                 ErrorCodes.INVALID_REQUEST, 'position_tolerance')):
+            with self.soft(field=field):
+                self.assert_code(p.compute_ik(target=bad, state=positional(ready)), code, field)
+        # A link goal for a robot that does not move; a goal of nothing at all.
+        g = PlanGoal(start_pose='ready', goal_link_poses=[target], robots=['panda1'])
+        self.assert_refused(p, g, ErrorCodes.INVALID_REQUEST, 'goal_link_poses[0].robot',
+                            'not in robots')
+        self.assert_refused(p, PlanGoal(start_pose='ready'), ErrorCodes.INVALID_REQUEST,
+                            'goal_pose, goal or goal_link_poses')
 
     def test_zz_nodes_alive(self):
         for scene in SCENES:
