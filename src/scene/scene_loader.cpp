@@ -2,8 +2,6 @@
 // YAML path of the offending field.
 #include "armada/scene/scene_loader.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -11,123 +9,23 @@
 #include <map>
 
 #include "armada/common/error.hpp"
+#include "armada/scene/yaml_reader.hpp"
 
 namespace armada {
 namespace fs = std::filesystem;
-namespace {
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  [[noreturn]] void fail(const std::string& field, const std::string& msg) const {
-    throw Error(file_, field, msg);
-  }
-  YAML::Node child(const YAML::Node& n, const std::string& key, const std::string& field) const {
-    if (!n.IsMap()) fail(field, "expected a mapping");
-    YAML::Node c = n[key];
-    if (!c) fail(field + "." + key, "missing");
-    return c;
-  }
-  std::string text(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(field, "expected a string");
-    return n.as<std::string>();
-  }
-  double number(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(field, "expected a number");
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(field, "'" + n.as<std::string>() + "' is not a number");
-    }
-    if (!std::isfinite(v)) fail(field, "not a finite number");
-    return v;
-  }
-  std::vector<double> vector(const YAML::Node& n, const std::string& field, size_t len) const {
-    if (!n.IsSequence()) fail(field, "expected a list of " + std::to_string(len) + " numbers");
-    if (len != 0 && n.size() != len)
-      fail(field, "expected " + std::to_string(len) + " numbers, got " + std::to_string(n.size()));
-    std::vector<double> out;
-    for (size_t i = 0; i < n.size(); ++i)
-      out.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
-    return out;
-  }
-  Pose pose(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsMap()) fail(field, "expected {xyz: [x, y, z], rpy: [r, p, y]}");
-    const auto xyz = n["xyz"] ? vector(n["xyz"], field + ".xyz", 3) : std::vector<double>(3, 0.0);
-    const auto rpy = n["rpy"] ? vector(n["rpy"], field + ".rpy", 3) : std::vector<double>(3, 0.0);
-    return pose_from_xyz_rpy({xyz[0], xyz[1], xyz[2]}, {rpy[0], rpy[1], rpy[2]});
-  }
-  Shape shape(const YAML::Node& n, const std::string& field) const {
-    Shape s;
-    const std::string type = text(child(n, "shape", field), field + ".shape");
-    if (type == "box") {
-      s.type = ShapeType::kBox;
-      const auto v = vector(child(n, "size", field), field + ".size", 3);
-      s.size = {v[0], v[1], v[2]};
-    } else if (type == "sphere") {
-      s.type = ShapeType::kSphere;
-      s.radius = number(child(n, "radius", field), field + ".radius");
-    } else if (type == "cylinder" || type == "capsule") {
-      s.type = type == "cylinder" ? ShapeType::kCylinder : ShapeType::kCapsule;
-      s.radius = number(child(n, "radius", field), field + ".radius");
-      s.length = number(child(n, "length", field), field + ".length");
-    } else {
-      fail(field + ".shape", "unknown shape '" + type + "' (box, sphere, cylinder, capsule)");
-    }
-    return s;
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
-
-YAML::Node load_yaml(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw Error(path, "", "no such file");
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw Error(path, "YAML",
-                "malformed at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-}
-
-// A bare name that is not shipped fails here, listing the names that are.
-std::string resolve(const std::string& name_or_path, const std::string& folder) {
-  if (name_or_path.find('/') != std::string::npos || fs::exists(name_or_path) ||
-      (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".yaml"))
-    return name_or_path;
-  const fs::path dir = fs::path(config_dir()) / folder;
-  const fs::path path = dir / (name_or_path + ".yaml");
-  if (fs::is_regular_file(path)) return path.string();
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  throw Error(name_or_path, folder == "envs" ? "scene" : "poses",
-              "unknown name: no file config/" + folder + "/" + name_or_path +
-                  ".yaml (shipped: " + known + ")");
-}
-
-}  // namespace
-
 std::string config_dir() {
   if (const char* env = std::getenv("ARMADA_CONFIG_DIR"); env && *env) return env;
   return ARMADA_CONFIG_DIR;
 }
 
 std::string resolve_scene_path(const std::string& name_or_path) {
-  return resolve(name_or_path, "envs");
+  return resolve_config_file(name_or_path, "envs", "scene");
 }
 
 Scene load_scene(const std::string& name_or_path) {
   const std::string path = resolve_scene_path(name_or_path);
   const YAML::Node root = load_yaml(path);
-  const Reader rd(path);
+  const YamlReader rd(path);
   if (!root.IsMap()) rd.fail("", "expected a mapping with name, robots, obstacles");
   const std::string name =
       root["name"] ? rd.text(root["name"], "name") : fs::path(path).stem().string();
@@ -209,9 +107,9 @@ Scene load_scene(const std::string& name_or_path) {
 }
 
 std::vector<NamedPose> load_poses(const std::string& name_or_path, const Scene& scene) {
-  const std::string path = resolve(name_or_path, "poses");
+  const std::string path = resolve_config_file(name_or_path, "poses", "poses");
   const YAML::Node root = load_yaml(path);
-  const Reader rd(path);
+  const YamlReader rd(path);
   if (!root.IsMap()) rd.fail("", "expected a mapping with robot_order and poses");
   // robot_order maps the file's per-robot vectors onto the scene's robots.
   std::vector<int> order;
