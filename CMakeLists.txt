@@ -43,7 +43,8 @@ catkin_package(
 # ROS-free core: one folder per layer of the pipeline.
 file(GLOB ARMADA_CORE_SOURCES CONFIGURE_DEPENDS
   src/model/*.cpp src/scene/*.cpp src/collision/*.cpp src/baseline/*.cpp
-  src/common/*.cpp src/planning/*.cpp src/shortcut/*.cpp src/tpg/*.cpp src/execution/*.cpp)
+  src/common/*.cpp src/planning/*.cpp src/shortcut/*.cpp src/tpg/*.cpp src/execution/*.cpp
+  src/task/*.cpp)
 add_library(armada_core ${ARMADA_CORE_SOURCES})
 target_include_directories(armada_core PUBLIC include)
 target_include_directories(armada_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
@@ -68,8 +69,8 @@ target_link_libraries(armada_simd_avx512 PRIVATE armada_core)
 target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
 # Command-line tools wrapped by scripts/armada.
-foreach(tool check ik plan shortcut tpg execute bench_collision bench_planning bench_shortcut bench_tpg
-    bench_execution)
+foreach(tool assemble check ik plan shortcut tpg execute bench_collision bench_planning
+    bench_shortcut bench_tpg bench_execution)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)
@@ -104,7 +105,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(armada_test_support SYSTEM PUBLIC ${GTEST_INCLUDE_DIRS})
   target_compile_options(armada_test_support PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_test_support PUBLIC armada_core ${GTEST_LIBRARIES})
-  foreach(layer model scene collision baseline planning shortcut tpg execution)
+  foreach(layer model scene collision baseline planning shortcut tpg execution task)
     file(GLOB layer_tests CONFIGURE_DEPENDS test/${layer}/*.cpp)
     if(layer_tests)
       catkin_add_gtest(test_${layer} ${layer_tests}

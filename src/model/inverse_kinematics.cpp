@@ -92,12 +92,28 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
           jacobian.block<3, 1>(3, c).setZero();
         }
       }
-      // Damped least squares: dq = J^T (J J^T + d^2 I)^-1 e, its largest joint step bounded so
-      // that one step never jumps across the workspace.
-      const Eigen::Matrix<double, 6, 6> jjt =
-          jacobian * jacobian.transpose() +
-          damping * damping * Eigen::Matrix<double, 6, 6>::Identity();
-      Eigen::VectorXd step = jacobian.transpose() * jjt.ldlt().solve(r.error);
+      // Damped least squares: dq = J^T (J J^T + d^2 I)^-1 e. A joint at a limit that the step
+      // would push further is taken out (its column zeroed) and the step solved again, so the
+      // other joints make up for it instead of the clamp stalling the search.
+      Eigen::VectorXd step;
+      for (int round = 0; round < 4; ++round) {
+        const Eigen::Matrix<double, 6, 6> jjt =
+            jacobian * jacobian.transpose() +
+            damping * damping * Eigen::Matrix<double, 6, 6>::Identity();
+        step = jacobian.transpose() * jjt.ldlt().solve(r.error);
+        bool blocked = false;
+        for (int c = 0; c < n; ++c) {
+          const auto& info = model.joints[chain[c]];
+          const double v = q[chain[c]];
+          if ((v <= info.lower && step[c] < 0) || (v >= info.upper && step[c] > 0)) {
+            jacobian.col(c).setZero();
+            step[c] = 0;
+            blocked = true;
+          }
+        }
+        if (!blocked) break;
+      }
+      // Its largest joint step bounded, so that one step never jumps across the workspace.
       const double largest = step.cwiseAbs().maxCoeff();
       if (largest > 0.4) step *= 0.4 / largest;
       for (int c = 0; c < n; ++c) {

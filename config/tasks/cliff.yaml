@@ -1,0 +1,34 @@
+# armada task: 11 bricks stacked in the middle of panda_two's table, from supply areas
+# on both sides. Written by scripts/make_task.py cliff; metres, radians, world frame.
+name: cliff
+scene: panda_two
+home: ready
+gripper: {link: panda_hand, touch: [panda_hand, panda_leftfinger, panda_rightfinger]}
+# The brick's centre 10.5 cm along the hand's z (between the fingertips), hand z down.
+grasp: {xyz: [0, 0, 0.105], rpy: [3.14159265, 0, 0]}
+approach: 0.08
+retreat: 0.08
+parts:
+  - {name: b0, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.1150]}}
+  - {name: b1, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.1150]}}
+  - {name: b2, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.1150]}}
+  - {name: b3, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.1150]}}
+  - {name: b4, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.1150]}}
+  - {name: b5, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.1150]}}
+  - {name: b6, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1150]}}
+  - {name: b7, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1150]}}
+  - {name: b8, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1150]}}
+  - {name: b9, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.1150]}}
+  - {name: b10, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.1150]}}
+steps:
+  - {part: b0, target: {xyz: [-0.1500, 0.0000, 0.1150]}, robot: any}
+  - {part: b1, target: {xyz: [-0.0750, 0.0000, 0.1150]}, robot: any}
+  - {part: b2, target: {xyz: [0.0000, 0.0000, 0.1150]}, robot: any}
+  - {part: b3, target: {xyz: [0.0750, 0.0000, 0.1150]}, robot: any}
+  - {part: b4, target: {xyz: [0.1500, 0.0000, 0.1150]}, robot: any}
+  - {part: b5, target: {xyz: [-0.1125, 0.0000, 0.1400]}, robot: any}
+  - {part: b6, target: {xyz: [-0.0375, 0.0000, 0.1400]}, robot: any}
+  - {part: b7, target: {xyz: [0.0375, 0.0000, 0.1400]}, robot: any}
+  - {part: b8, target: {xyz: [0.1125, 0.0000, 0.1400]}, robot: any}
+  - {part: b9, target: {xyz: [-0.0375, 0.0000, 0.1650]}, robot: any}
+  - {part: b10, target: {xyz: [0.0375, 0.0000, 0.1650]}, robot: any}
