@@ -9,6 +9,7 @@
 #include "armada/common/error.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
+#include "armada/tpg/modal_tpg.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
 
@@ -51,6 +52,8 @@ int main(int argc, char** argv) {
     const double assignment_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const armada::AssemblyPlan plan = armada::plan_assembly(*checker, task, assignment, options);
+    armada::ModalBuildStats tpg_stats;
+    const armada::ModalTpg tpg = armada::build_modal_tpg(*checker, task, plan, &tpg_stats);
     const armada::Scene& s = checker->scene();
 
     std::cout << "task: " << task.name << " (" << task.parts.size() << " parts, "
@@ -62,9 +65,17 @@ int main(int argc, char** argv) {
                 << s.robots()[sp.robot].name << ", " << sp.duration << " s\n";
     std::cout << std::setprecision(3) << "task_assignment_s: " << assignment_time << "\n"
               << "motion_planning_s: " << plan.planning_time << "\n"
-              << "total_s: " << assignment_time + plan.planning_time << "\n"
-              << std::setprecision(2) << "synchronous_makespan_s: " << plan.synchronous.makespan()
-              << "\n";
+              << "tpg_construction_s: " << tpg_stats.build_seconds << "\n"
+              << "total_s: " << assignment_time + plan.planning_time + tpg_stats.build_seconds
+              << "\n"
+              << "tpg_checks: " << tpg_stats.checks << " (" << tpg_stats.colliding
+              << " colliding)\n"
+              << "tpg_edges: " << tpg_stats.edges_after << " (robot " << tpg_stats.robot_edges
+              << ", object " << tpg_stats.object_edges << ", task " << tpg_stats.task_edges
+              << " before reduction)\n"
+              << std::setprecision(2) << "synchronous_makespan_s: "
+              << plan.synchronous.makespan() << "\n"
+              << "tpg_makespan_s: " << tpg_stats.makespan << "\n";
     if (args.has("--out")) {
       const std::string dir = args.get("--out");
       std::ofstream traj(dir + "/synchronous.csv");

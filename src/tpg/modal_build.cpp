@@ -1,0 +1,486 @@
+// The multi-modal TPG of an assembly plan (see modal_tpg.hpp for the graph and its invariant).
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "armada/common/error.hpp"
+#include "armada/tpg/modal_tpg.hpp"
+
+namespace armada {
+namespace {
+
+// A stretch of one robot's nodes within one activity: the same part held throughout, and the
+// part (if any) it may touch.
+struct Run {
+  int robot = 0, position = 0;  // position: the step's index in the plan's order
+  int first = 0, last = 0;      // nodes; phases first .. last - 1
+  int held = -1, touch = -1;
+  Pose grasp = Pose::Identity();  // of the held part
+};
+
+struct Box {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+  void add(const Eigen::Vector3d& c, double r) {
+    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(r));
+    hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(r));
+  }
+  void add(const Box& b) {
+    lo = lo.cwiseMin(b.lo);
+    hi = hi.cwiseMax(b.hi);
+  }
+  bool meets(const Box& b) const {
+    return (lo.array() <= b.hi.array()).all() && (b.lo.array() <= hi.array()).all();
+  }
+};
+
+// Motion between consecutive nodes is at most 0.1 rad (L1) of one arm: the spheres leave the
+// straight line between their two positions by well under this.
+constexpr double kBulge = 0.005;
+
+double bounding_radius(const Shape& s) {
+  return 0.5 * s.size.norm();
+}
+
+class ModalBuilder {
+ public:
+  ModalBuilder(CollisionChecker& checker, const Task& task, const AssemblyPlan& plan)
+      : checker_(checker), task_(task), plan_(plan), scene_(checker.scene()) {}
+
+  ModalTpg build(ModalBuildStats& stats);
+
+ private:
+  void lay_out_nodes();
+  void bound_phases();
+  // The checker's scene with exactly these parts attached (run.held; robot -1: none) and this
+  // one obstacle (-1: none).
+  void set_mode(const Run* a, const Run* b, int object, const Pose& pose);
+  void robot_edges_into(int l);
+  void refine(const Run& ri, const Run& rj, int i_lo, int i_hi, int j_lo, int& m_min);
+  void object_edges_into(int l, const std::vector<std::vector<int>>& before);
+  bool phase_hits_object(int robot, int n, int held, int object, const Pose& pose);
+  void add_edge(int fr, int fn, int tr, int tn, std::size_t& counter);
+
+  CollisionChecker& checker_;
+  const Task& task_;
+  const AssemblyPlan& plan_;
+  const Scene scene_;  // as given, to restore
+  ModalTpg out_;
+  ModalBuildStats stats_;
+  std::vector<Run> runs_;
+  std::vector<std::vector<int>> runs_of_step_;   // [position] -> runs
+  std::vector<std::vector<int>> runs_of_robot_;  // [robot] -> runs in order
+  std::vector<std::vector<double>> flat_;        // [robot]: nodes, dof values each
+  std::vector<std::vector<Box>> phase_box_;      // [robot][phase]
+  std::vector<std::vector<int>> held_;           // [robot][phase]
+  std::vector<std::vector<Pose>> grasp_;         // [robot][phase], of the held part
+  struct Ended {                                 // a static interval that a pick ended
+    int object, robot, node, position;
+    Pose pose;
+  };
+  std::vector<Ended> ended_;
+  struct StepNodes {  // per plan position
+    int attach = -1, detach = -1, approach_first = -1, descent_first = -1;
+  };
+  std::vector<StepNodes> step_nodes_;
+  std::vector<int> position_of_step_;       // task step -> plan position
+  std::vector<Pose> where_;                 // each part's pose before the step being processed
+  std::vector<std::vector<int>> frontier_;  // [i][j]: latest i node known to precede j's step
+  std::vector<TpgEdge> edges_;
+  // What the checker's scene holds now.
+  std::vector<int> attached_;  // per robot
+  std::vector<Pose> attached_grasp_;
+  int obstacle_ = -1;
+  Pose obstacle_pose_ = Pose::Identity();
+};
+
+void ModalBuilder::lay_out_nodes() {
+  const int robots = scene_.robot_count();
+  out_.graph.dt = plan_.synchronous.dt;
+  out_.graph.nodes.resize(robots);
+  out_.step_of.resize(robots);
+  held_.resize(robots);
+  grasp_.resize(robots);
+  std::vector<Pose> holding_grasp(robots, Pose::Identity());
+  runs_of_robot_.resize(robots);
+  runs_of_step_.resize(plan_.steps.size());
+  step_nodes_.resize(plan_.steps.size());
+  std::vector<int> holding(robots, -1);
+  auto home_of = [&](int r) {
+    const auto& sr = scene_.robots()[r];
+    return std::vector<double>(task_.home.begin() + sr.offset,
+                               task_.home.begin() + sr.offset + sr.model->dof());
+  };
+  for (int r = 0; r < robots; ++r) {
+    out_.graph.nodes[r].push_back(home_of(r));
+    out_.step_of[r].push_back(-1);
+  }
+  for (std::size_t p = 0; p < plan_.steps.size(); ++p) {
+    const StepPlan& sp = plan_.steps[p];
+    const int r = sp.robot;
+    auto& nodes = out_.graph.nodes[r];
+    nodes.push_back(home_of(r));  // the gate: waiting for the step is standing at home
+    out_.step_of[r].back() = -1;
+    out_.step_of[r].push_back(static_cast<int>(p));
+    held_[r].push_back(-1);  // the stationary phase into the gate
+    grasp_[r].push_back(Pose::Identity());
+    for (const Activity& a : sp.activities) {
+      const int here = static_cast<int>(nodes.size()) - 1;
+      if (a.kind == ActivityKind::kAttach) {
+        step_nodes_[p].attach = here;
+        out_.changes.push_back({r, here, true, a.part, a.pose});
+        holding[r] = a.part;
+        holding_grasp[r] = a.pose;
+        continue;
+      }
+      if (a.kind == ActivityKind::kDetach) {
+        step_nodes_[p].detach = here;
+        out_.changes.push_back({r, here, false, a.part, a.pose});
+        holding[r] = -1;
+        continue;
+      }
+      if (a.path.size() < 2) continue;
+      Run run;
+      run.robot = r;
+      run.position = static_cast<int>(p);
+      run.first = here;
+      run.last = here + static_cast<int>(a.path.size()) - 1;
+      run.held = holding[r];
+      run.touch = a.part;
+      run.grasp = holding_grasp[r];
+      for (std::size_t k = 1; k < a.path.size(); ++k) {
+        nodes.push_back(a.path[k]);
+        out_.step_of[r].push_back(static_cast<int>(p));
+        held_[r].push_back(holding[r]);
+        grasp_[r].push_back(holding_grasp[r]);
+      }
+      if (run.touch >= 0 && holding[r] < 0 && step_nodes_[p].attach < 0)
+        step_nodes_[p].approach_first = run.first;
+      if (a.kind == ActivityKind::kSkill || a.kind == ActivityKind::kApproach)
+        if (holding[r] >= 0) step_nodes_[p].descent_first = run.first;  // the last one wins
+      if (a.kind == ActivityKind::kSkill)
+        out_.skills.push_back({r, run.first, run.last, task_.steps[sp.step].skill});
+      if (run.touch >= 0) out_.touches.push_back({r, run.first, run.last, run.touch});
+      runs_of_step_[p].push_back(static_cast<int>(runs_.size()));
+      runs_of_robot_[r].push_back(static_cast<int>(runs_.size()));
+      runs_.push_back(run);
+    }
+    out_.step_of[r].back() = -1;  // back home: its phase waits
+  }
+  for (int r = 0; r < robots; ++r) {
+    held_[r].push_back(-1);  // the last phase, for ever
+    grasp_[r].push_back(Pose::Identity());
+    flat_.emplace_back();
+    for (const auto& q : out_.graph.nodes[r])
+      flat_.back().insert(flat_.back().end(), q.begin(), q.end());
+  }
+}
+
+void ModalBuilder::bound_phases() {
+  phase_box_.resize(scene_.robot_count());
+  for (int r = 0; r < scene_.robot_count(); ++r) {
+    const SceneRobot& sr = scene_.robots()[r];
+    const RobotModel& model = *sr.model;
+    const int gripper = model.link_index(task_.gripper_link);
+    const auto& nodes = out_.graph.nodes[r];
+    std::vector<Box> node_box(nodes.size());
+    std::vector<Pose> grips(nodes.size());
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      const auto frames = model.frame_poses(nodes[c].data());
+      for (const auto& link : model.links)
+        for (const auto& s : link.spheres)
+          node_box[c].add(sr.base * (frames[link.frame] * s.center), s.radius);
+      grips[c] = sr.base * frames[model.links[gripper].frame] * model.links[gripper].frame_to_link;
+    }
+    for (std::size_t n = 0; n + 1 < nodes.size() || n == 0; ++n) {
+      Box b = node_box[n];
+      if (n + 1 < nodes.size()) b.add(node_box[n + 1]);
+      const int held = held_[r][n];
+      if (held >= 0) {
+        const double radius = bounding_radius(task_.parts[held].shape);
+        for (std::size_t c : {n, std::min(n + 1, nodes.size() - 1)}) {
+          const Pose part = grips[c] * grasp_[r][n];
+          b.add(part.translation(), radius);
+        }
+      }
+      b.lo -= Eigen::Vector3d::Constant(kBulge);
+      b.hi += Eigen::Vector3d::Constant(kBulge);
+      phase_box_[r].push_back(b);
+      if (nodes.size() == 1) break;
+    }
+  }
+}
+
+void ModalBuilder::set_mode(const Run* a, const Run* b, int object, const Pose& pose) {
+  Scene& scene = checker_.scene();
+  std::vector<int> want(scene.robot_count(), -1);
+  std::vector<Pose> grasp(scene.robot_count(), Pose::Identity());
+  for (const Run* run : {a, b})
+    if (run) want[run->robot] = run->held, grasp[run->robot] = run->grasp;
+  for (int r = 0; r < scene.robot_count(); ++r) {
+    if (attached_[r] == want[r] &&
+        (want[r] < 0 || attached_grasp_[r].matrix() == grasp[r].matrix()))
+      continue;
+    if (attached_[r] >= 0) scene.detach(task_.parts[attached_[r]].name);
+    if (want[r] >= 0)
+      scene.attach({task_.parts[want[r]].name, r, task_.gripper_link, task_.parts[want[r]].shape,
+                    grasp[r], task_.gripper_links});
+    attached_[r] = want[r];
+    attached_grasp_[r] = grasp[r];
+  }
+  if (obstacle_ != object || (object >= 0 && !(obstacle_pose_.matrix() == pose.matrix()))) {
+    if (obstacle_ >= 0) scene.remove_obstacle(task_.parts[obstacle_].name);
+    if (object >= 0)
+      scene.add_obstacle({task_.parts[object].name, task_.parts[object].shape, pose});
+    obstacle_ = object;
+    obstacle_pose_ = pose;
+  }
+}
+
+void ModalBuilder::add_edge(int fr, int fn, int tr, int tn, std::size_t& counter) {
+  edges_.push_back({fr, fn, tr, tn});
+  ++counter;
+}
+
+void ModalBuilder::refine(const Run& ri, const Run& rj, int i_lo, int i_hi, int j_lo, int& m_min) {
+  const int j_hi = std::min(rj.last, m_min);
+  if (i_lo >= i_hi || j_lo >= j_hi) return;
+  const int i = ri.robot, j = rj.robot;
+  Box bi, bj;
+  for (int n = i_lo; n < i_hi; ++n) bi.add(phase_box_[i][n]);
+  for (int m = j_lo; m < j_hi; ++m) bj.add(phase_box_[j][m]);
+  if (!bi.meets(bj)) return;
+  const int di = scene_.robots()[i].model->dof(), dj = scene_.robots()[j].model->dof();
+  ++stats_.checks;
+  if (!checker_.stretches_collide(i, flat_[i].data() + static_cast<std::size_t>(i_lo) * di,
+                                  static_cast<std::size_t>(i_hi - i_lo + 1), j,
+                                  flat_[j].data() + static_cast<std::size_t>(j_lo) * dj,
+                                  static_cast<std::size_t>(j_hi - j_lo + 1)))
+    return;
+  ++stats_.colliding;
+  if (i_hi - i_lo == 1 && j_hi - j_lo == 1) {
+    // j may not start phase j_lo before i has finished phase i_lo.
+    add_edge(i, i_lo + 1, j, j_lo, stats_.robot_edges);
+    m_min = j_lo;
+    return;
+  }
+  // Later phases of i first, earlier phases of j first: an edge found makes every pair of an
+  // earlier i phase with a later j phase follow from it.
+  if (i_hi - i_lo >= j_hi - j_lo) {
+    const int mid = (i_lo + i_hi) / 2;
+    refine(ri, rj, mid, i_hi, j_lo, m_min);
+    refine(ri, rj, i_lo, mid, j_lo, m_min);
+  } else {
+    const int mid = (j_lo + j_hi) / 2;
+    Run lower = rj;
+    lower.last = mid;
+    refine(ri, lower, i_lo, i_hi, j_lo, m_min);
+    refine(ri, rj, i_lo, i_hi, mid, m_min);
+  }
+}
+
+void ModalBuilder::robot_edges_into(int l) {
+  const int j = plan_.steps[l].robot;
+  for (int i = 0; i < scene_.robot_count(); ++i) {
+    if (i == j) continue;
+    const int known = frontier_[i][j];
+    int m_min = std::numeric_limits<int>::max();
+    const auto& mine = runs_of_robot_[i];
+    for (auto it = mine.rbegin(); it != mine.rend(); ++it) {
+      const Run& ri = runs_[*it];
+      if (ri.position >= l) continue;
+      if (ri.last <= known) break;  // phases n with n + 1 <= known are ordered already
+      for (int k : runs_of_step_[l]) {
+        const Run& rj = runs_[k];
+        if (rj.first >= m_min) break;
+        set_mode(&ri, &rj, -1, Pose::Identity());
+        refine(ri, rj, std::max(ri.first, known), ri.last, rj.first, m_min);
+      }
+    }
+  }
+}
+
+bool ModalBuilder::phase_hits_object(int robot, int n, int held, int object, const Pose& pose) {
+  Run run;
+  run.robot = robot;
+  run.held = held;
+  run.grasp = grasp_[robot][n];
+  set_mode(&run, nullptr, object, pose);
+  const int dof = scene_.robots()[robot].model->dof();
+  const double* a = flat_[robot].data() + static_cast<std::size_t>(n) * dof;
+  ++stats_.checks;
+  const bool hit = !checker_.robot_motion_valid(robot, a, a + dof);
+  stats_.colliding += hit;
+  return hit;
+}
+
+void ModalBuilder::object_edges_into(int l, const std::vector<std::vector<int>>& before) {
+  const StepPlan& sp = plan_.steps[l];
+  const int j = sp.robot;
+  auto object_box = [&](int o, const Pose& pose) {
+    Box b;
+    b.add(pose.translation(), bounding_radius(task_.parts[o].shape));
+    return b;
+  };
+  // (1) Parts picked up earlier by another arm from where this step's phases pass: those
+  // phases start only once the part has gone (after its attach node).
+  for (const Ended& e : ended_) {
+    if (e.robot == j || e.position >= l || e.node <= before[e.robot][j]) continue;
+    const Box ob = object_box(e.object, e.pose);
+    bool found = false;
+    for (int k : runs_of_step_[l]) {
+      const Run& rj = runs_[k];
+      if (rj.touch == e.object) continue;
+      for (int n = rj.first; n < rj.last && !found; ++n) {
+        if (held_[j][n] == e.object || !phase_box_[j][n].meets(ob)) continue;
+        if (phase_hits_object(j, n, held_[j][n], e.object, e.pose)) {
+          add_edge(e.robot, e.node, j, n, stats_.object_edges);
+          found = true;
+        }
+      }
+      if (found) break;
+    }
+  }
+  // (2) The part this step leaves: other arms' earlier phases through its place end before it
+  // lets go.
+  const StepNodes& sn = step_nodes_[l];
+  if (sn.detach >= 0) {
+    const int o = sp.part;
+    const Pose& pose = sp.placed;
+    const Box ob = object_box(o, pose);
+    for (int i = 0; i < scene_.robot_count(); ++i) {
+      if (i == j) continue;
+      const int known = before[i][j];
+      bool found = false;
+      const auto& mine = runs_of_robot_[i];
+      for (auto it = mine.rbegin(); it != mine.rend() && !found; ++it) {
+        const Run& ri = runs_[*it];
+        if (ri.position >= l) continue;
+        if (ri.last <= known) break;
+        if (ri.touch == o) continue;
+        for (int n = ri.last - 1; n >= std::max(ri.first, known) && !found; --n) {
+          if (held_[i][n] == o || !phase_box_[i][n].meets(ob)) continue;
+          if (phase_hits_object(i, n, held_[i][n], o, pose)) {
+            add_edge(i, n + 1, j, sn.detach, stats_.object_edges);
+            found = true;
+          }
+        }
+      }
+    }
+  }
+  // Picks of this step end intervals for the steps after it.
+  if (sn.attach >= 0) {
+    ended_.push_back({sp.part, j, sn.attach, l, where_[sp.part]});
+    where_[sp.part] = sp.placed;
+  }
+}
+
+ModalTpg ModalBuilder::build(ModalBuildStats& stats) {
+  const auto started = std::chrono::steady_clock::now();
+  const int robots = scene_.robot_count();
+  lay_out_nodes();
+  bound_phases();
+  out_.gripper_link = task_.gripper_link;
+  out_.gripper_links = task_.gripper_links;
+  for (const auto& p : task_.parts) out_.objects.push_back({p.name, p.shape, p.source});
+  position_of_step_.assign(task_.steps.size(), -1);
+  for (std::size_t p = 0; p < plan_.steps.size(); ++p)
+    position_of_step_[plan_.steps[p].step] = static_cast<int>(p);
+  for (const auto& part : task_.parts) where_.push_back(part.source);
+  frontier_.assign(robots, std::vector<int>(robots, 0));
+  attached_.assign(robots, -1);
+  attached_grasp_.assign(robots, Pose::Identity());
+
+  // Only robots, the held parts and one part at a time are ever checked here.
+  Scene& scene = checker_.scene();
+  while (!scene.attachments().empty()) scene.detach(scene.attachments().back().name);
+  while (!scene.obstacles().empty()) scene.remove_obstacle(scene.obstacles().back().name);
+  try {
+    for (int l = 0; l < static_cast<int>(plan_.steps.size()); ++l) {
+      const auto before = frontier_;
+      const std::size_t first_edge = edges_.size();
+      const int j = plan_.steps[l].robot;
+      robot_edges_into(l);
+      object_edges_into(l, before);
+      // Task dependencies on other arms' steps.
+      for (const auto& [a, b] : task_.dependencies) {
+        if (b != plan_.steps[l].step) continue;
+        const int pa = position_of_step_[a];
+        const int ra = plan_.steps[pa].robot;
+        if (ra == j) continue;
+        const bool same_part = task_.steps[a].part == task_.steps[b].part;
+        const int target = same_part ? step_nodes_[l].approach_first : step_nodes_[l].descent_first;
+        add_edge(ra, step_nodes_[pa].detach, j, target, stats_.task_edges);
+      }
+      for (std::size_t e = first_edge; e < edges_.size(); ++e)
+        frontier_[edges_[e].from_robot][j] =
+            std::max(frontier_[edges_[e].from_robot][j], edges_[e].from_node);
+    }
+  } catch (...) {
+    checker_.scene() = scene_;
+    throw;
+  }
+  checker_.scene() = scene_;
+
+  // Skills run as one unit: nothing waits on their middle, and they wait only at their start.
+  for (auto& e : edges_)
+    for (const auto& k : out_.skills) {
+      if (e.to_robot == k.robot && e.to_node > k.first && e.to_node <= k.last) e.to_node = k.first;
+      if (e.from_robot == k.robot && e.from_node >= k.first && e.from_node < k.last)
+        e.from_node = k.last;
+    }
+  out_.graph.edges = edges_;
+  if (!tpg_acyclic(out_.graph))
+    throw Error("modal tpg", "edges", "internal error: the edges close a cycle");
+  reduce_transitively(out_.graph);
+  stats_.edges_after = out_.graph.edges.size();
+  stats_.synchronous_makespan = plan_.synchronous.makespan();
+  stats_.makespan = tpg_makespan(out_.graph);
+  stats_.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  stats = stats_;
+  return out_;
+}
+
+}  // namespace
+
+ModalTpg build_modal_tpg(CollisionChecker& checker, const Task& task, const AssemblyPlan& plan,
+                         ModalBuildStats* stats) {
+  ModalBuildStats local;
+  ModalBuilder builder(checker, task, plan);
+  return builder.build(stats ? *stats : local);
+}
+
+std::vector<TpgObjectInterval> object_intervals(const ModalTpg& tpg) {
+  std::vector<TpgObjectInterval> out, open(tpg.objects.size());
+  std::vector<char> active(tpg.objects.size(), 1);
+  for (std::size_t o = 0; o < tpg.objects.size(); ++o) {
+    open[o].object = static_cast<int>(o);
+    open[o].pose = tpg.objects[o].source;
+  }
+  for (const auto& c : tpg.changes) {  // in the plan's order
+    if (c.attach) {
+      open[c.object].end_robot = c.robot;
+      open[c.object].end_node = c.node;
+      out.push_back(open[c.object]);
+      active[c.object] = 0;
+    } else {
+      open[c.object] = TpgObjectInterval{c.object, c.pose, c.robot, c.node, -1, -1};
+      active[c.object] = 1;
+    }
+  }
+  for (std::size_t o = 0; o < tpg.objects.size(); ++o)
+    if (active[o]) out.push_back(open[o]);
+  return out;
+}
+
+int held_in_phase(const ModalTpg& tpg, int robot, int node) {
+  int held = -1;
+  for (const auto& c : tpg.changes) {
+    if (c.robot != robot || c.node > node) continue;
+    held = c.attach ? c.object : -1;
+  }
+  return held;
+}
+
+}  // namespace armada
