@@ -71,8 +71,7 @@ int main(int argc, char** argv) {
               << "tpg_checks: " << tpg_stats.checks << " (" << tpg_stats.colliding
               << " colliding)\n"
               << "tpg_edges: " << tpg_stats.edges_after << " (robot " << tpg_stats.robot_edges
-              << ", object " << tpg_stats.object_edges << ", task " << tpg_stats.task_edges
-              << " before reduction)\n"
+              << ", task " << tpg_stats.task_edges << " before reduction)\n"
               << std::setprecision(2) << "synchronous_makespan_s: "
               << plan.synchronous.makespan() << "\n"
               << "tpg_makespan_s: " << tpg_stats.makespan << "\n";

@@ -52,13 +52,12 @@ class ModalBuilder {
  private:
   void lay_out_nodes();
   void bound_phases();
-  // The checker's scene with exactly these parts attached (run.held; robot -1: none) and this
-  // one obstacle (-1: none).
-  void set_mode(const Run* a, const Run* b, int object, const Pose& pose);
+  // The checker's scene with exactly these runs' parts attached (run.held).
+  void set_mode(const Run* a, const Run* b);
   void robot_edges_into(int l);
-  void refine(const Run& ri, const Run& rj, int i_lo, int i_hi, int j_lo, int& m_min);
-  void object_edges_into(int l, const std::vector<std::vector<int>>& before);
-  bool phase_hits_object(int robot, int n, int held, int object, const Pose& pose);
+  bool stretches_meet(const Run& ri, int i_lo, int i_hi, const Run& rj, int j_lo, int j_hi);
+  void refine_i(const Run& ri, int i_lo, int i_hi, const std::vector<int>& runs_j, int& m_min);
+  void refine_j(const Run& ri, int n, const Run& rj, int j_lo, int j_hi, int& found);
   void add_edge(int fr, int fn, int tr, int tn, std::size_t& counter);
 
   CollisionChecker& checker_;
@@ -74,24 +73,13 @@ class ModalBuilder {
   std::vector<std::vector<Box>> phase_box_;      // [robot][phase]
   std::vector<std::vector<int>> held_;           // [robot][phase]
   std::vector<std::vector<Pose>> grasp_;         // [robot][phase], of the held part
-  struct Ended {                                 // a static interval that a pick ended
-    int object, robot, node, position;
-    Pose pose;
-  };
-  std::vector<Ended> ended_;
-  struct StepNodes {  // per plan position
-    int attach = -1, detach = -1, approach_first = -1, descent_first = -1;
-  };
-  std::vector<StepNodes> step_nodes_;
+  std::vector<TpgStepNodes>& step_nodes_ = out_.steps;
   std::vector<int> position_of_step_;       // task step -> plan position
-  std::vector<Pose> where_;                 // each part's pose before the step being processed
   std::vector<std::vector<int>> frontier_;  // [i][j]: latest i node known to precede j's step
   std::vector<TpgEdge> edges_;
   // What the checker's scene holds now.
   std::vector<int> attached_;  // per robot
   std::vector<Pose> attached_grasp_;
-  int obstacle_ = -1;
-  Pose obstacle_pose_ = Pose::Identity();
 };
 
 void ModalBuilder::lay_out_nodes() {
@@ -120,6 +108,9 @@ void ModalBuilder::lay_out_nodes() {
     const int r = sp.robot;
     auto& nodes = out_.graph.nodes[r];
     nodes.push_back(home_of(r));  // the gate: waiting for the step is standing at home
+    step_nodes_[p].step = sp.step;
+    step_nodes_[p].robot = r;
+    step_nodes_[p].gate = static_cast<int>(nodes.size()) - 1;
     out_.step_of[r].back() = -1;
     out_.step_of[r].push_back(static_cast<int>(p));
     held_[r].push_back(-1);  // the stationary phase into the gate
@@ -166,6 +157,7 @@ void ModalBuilder::lay_out_nodes() {
       runs_.push_back(run);
     }
     out_.step_of[r].back() = -1;  // back home: its phase waits
+    step_nodes_[p].last = static_cast<int>(nodes.size()) - 1;
   }
   for (int r = 0; r < robots; ++r) {
     held_[r].push_back(-1);  // the last phase, for ever
@@ -211,7 +203,7 @@ void ModalBuilder::bound_phases() {
   }
 }
 
-void ModalBuilder::set_mode(const Run* a, const Run* b, int object, const Pose& pose) {
+void ModalBuilder::set_mode(const Run* a, const Run* b) {
   Scene& scene = checker_.scene();
   std::vector<int> want(scene.robot_count(), -1);
   std::vector<Pose> grasp(scene.robot_count(), Pose::Identity());
@@ -228,13 +220,6 @@ void ModalBuilder::set_mode(const Run* a, const Run* b, int object, const Pose& 
     attached_[r] = want[r];
     attached_grasp_[r] = grasp[r];
   }
-  if (obstacle_ != object || (object >= 0 && !(obstacle_pose_.matrix() == pose.matrix()))) {
-    if (obstacle_ >= 0) scene.remove_obstacle(task_.parts[obstacle_].name);
-    if (object >= 0)
-      scene.add_obstacle({task_.parts[object].name, task_.parts[object].shape, pose});
-    obstacle_ = object;
-    obstacle_pose_ = pose;
-  }
 }
 
 void ModalBuilder::add_edge(int fr, int fn, int tr, int tn, std::size_t& counter) {
@@ -242,41 +227,71 @@ void ModalBuilder::add_edge(int fr, int fn, int tr, int tn, std::size_t& counter
   ++counter;
 }
 
-void ModalBuilder::refine(const Run& ri, const Run& rj, int i_lo, int i_hi, int j_lo, int& m_min) {
-  const int j_hi = std::min(rj.last, m_min);
-  if (i_lo >= i_hi || j_lo >= j_hi) return;
+bool ModalBuilder::stretches_meet(const Run& ri, int i_lo, int i_hi, const Run& rj, int j_lo,
+                                  int j_hi) {
+  if (i_lo >= i_hi || j_lo >= j_hi) return false;
   const int i = ri.robot, j = rj.robot;
   Box bi, bj;
   for (int n = i_lo; n < i_hi; ++n) bi.add(phase_box_[i][n]);
   for (int m = j_lo; m < j_hi; ++m) bj.add(phase_box_[j][m]);
-  if (!bi.meets(bj)) return;
+  if (!bi.meets(bj)) return false;
+  set_mode(&ri, &rj);
   const int di = scene_.robots()[i].model->dof(), dj = scene_.robots()[j].model->dof();
   ++stats_.checks;
-  if (!checker_.stretches_collide(i, flat_[i].data() + static_cast<std::size_t>(i_lo) * di,
-                                  static_cast<std::size_t>(i_hi - i_lo + 1), j,
-                                  flat_[j].data() + static_cast<std::size_t>(j_lo) * dj,
-                                  static_cast<std::size_t>(j_hi - j_lo + 1)))
-    return;
-  ++stats_.colliding;
-  if (i_hi - i_lo == 1 && j_hi - j_lo == 1) {
-    // j may not start phase j_lo before i has finished phase i_lo.
-    add_edge(i, i_lo + 1, j, j_lo, stats_.robot_edges);
-    m_min = j_lo;
-    return;
+  const bool hit =
+      checker_.stretches_collide(i, flat_[i].data() + static_cast<std::size_t>(i_lo) * di,
+                                 static_cast<std::size_t>(i_hi - i_lo + 1), j,
+                                 flat_[j].data() + static_cast<std::size_t>(j_lo) * dj,
+                                 static_cast<std::size_t>(j_hi - j_lo + 1));
+  stats_.colliding += hit;
+  return hit;
+}
+
+// Phases [i_lo, i_hi) of ri against the phases of step l's runs below m_min. Later phases of i
+// first: an edge (i, n + 1) -> (j, m) orders every earlier phase of i before every phase of j
+// from m on, so m_min (the earliest target so far) bounds what the earlier phases still check.
+void ModalBuilder::refine_i(const Run& ri, int i_lo, int i_hi, const std::vector<int>& runs_j,
+                            int& m_min) {
+  bool any = false;
+  for (int k : runs_j) {
+    const Run& rj = runs_[k];
+    if (rj.first >= m_min) break;
+    if (stretches_meet(ri, i_lo, i_hi, rj, rj.first, std::min(rj.last, m_min))) {
+      any = true;
+      break;
+    }
   }
-  // Later phases of i first, earlier phases of j first: an edge found makes every pair of an
-  // earlier i phase with a later j phase follow from it.
-  if (i_hi - i_lo >= j_hi - j_lo) {
+  if (!any) return;
+  if (i_hi - i_lo > 1) {
     const int mid = (i_lo + i_hi) / 2;
-    refine(ri, rj, mid, i_hi, j_lo, m_min);
-    refine(ri, rj, i_lo, mid, j_lo, m_min);
-  } else {
-    const int mid = (j_lo + j_hi) / 2;
-    Run lower = rj;
-    lower.last = mid;
-    refine(ri, lower, i_lo, i_hi, j_lo, m_min);
-    refine(ri, rj, i_lo, i_hi, mid, m_min);
+    refine_i(ri, mid, i_hi, runs_j, m_min);
+    refine_i(ri, i_lo, mid, runs_j, m_min);
+    return;
   }
+  // One phase of i: its earliest colliding phase of j; the later ones follow from that edge.
+  for (int k : runs_j) {
+    const Run& rj = runs_[k];
+    if (rj.first >= m_min) break;
+    int found = -1;
+    refine_j(ri, i_lo, rj, rj.first, std::min(rj.last, m_min), found);
+    if (found >= 0) {
+      add_edge(ri.robot, i_lo + 1, rj.robot, found, stats_.robot_edges);
+      m_min = found;
+      return;
+    }
+  }
+}
+
+// The earliest phase of [j_lo, j_hi) of rj that phase n of ri collides with, into `found`.
+void ModalBuilder::refine_j(const Run& ri, int n, const Run& rj, int j_lo, int j_hi, int& found) {
+  if (found >= 0 || !stretches_meet(ri, n, n + 1, rj, j_lo, j_hi)) return;
+  if (j_hi - j_lo == 1) {
+    found = j_lo;
+    return;
+  }
+  const int mid = (j_lo + j_hi) / 2;
+  refine_j(ri, n, rj, j_lo, mid, found);
+  if (found < 0) refine_j(ri, n, rj, mid, j_hi, found);
 }
 
 void ModalBuilder::robot_edges_into(int l) {
@@ -290,88 +305,8 @@ void ModalBuilder::robot_edges_into(int l) {
       const Run& ri = runs_[*it];
       if (ri.position >= l) continue;
       if (ri.last <= known) break;  // phases n with n + 1 <= known are ordered already
-      for (int k : runs_of_step_[l]) {
-        const Run& rj = runs_[k];
-        if (rj.first >= m_min) break;
-        set_mode(&ri, &rj, -1, Pose::Identity());
-        refine(ri, rj, std::max(ri.first, known), ri.last, rj.first, m_min);
-      }
+      refine_i(ri, std::max(ri.first, known), ri.last, runs_of_step_[l], m_min);
     }
-  }
-}
-
-bool ModalBuilder::phase_hits_object(int robot, int n, int held, int object, const Pose& pose) {
-  Run run;
-  run.robot = robot;
-  run.held = held;
-  run.grasp = grasp_[robot][n];
-  set_mode(&run, nullptr, object, pose);
-  const int dof = scene_.robots()[robot].model->dof();
-  const double* a = flat_[robot].data() + static_cast<std::size_t>(n) * dof;
-  ++stats_.checks;
-  const bool hit = !checker_.robot_motion_valid(robot, a, a + dof);
-  stats_.colliding += hit;
-  return hit;
-}
-
-void ModalBuilder::object_edges_into(int l, const std::vector<std::vector<int>>& before) {
-  const StepPlan& sp = plan_.steps[l];
-  const int j = sp.robot;
-  auto object_box = [&](int o, const Pose& pose) {
-    Box b;
-    b.add(pose.translation(), bounding_radius(task_.parts[o].shape));
-    return b;
-  };
-  // (1) Parts picked up earlier by another arm from where this step's phases pass: those
-  // phases start only once the part has gone (after its attach node).
-  for (const Ended& e : ended_) {
-    if (e.robot == j || e.position >= l || e.node <= before[e.robot][j]) continue;
-    const Box ob = object_box(e.object, e.pose);
-    bool found = false;
-    for (int k : runs_of_step_[l]) {
-      const Run& rj = runs_[k];
-      if (rj.touch == e.object) continue;
-      for (int n = rj.first; n < rj.last && !found; ++n) {
-        if (held_[j][n] == e.object || !phase_box_[j][n].meets(ob)) continue;
-        if (phase_hits_object(j, n, held_[j][n], e.object, e.pose)) {
-          add_edge(e.robot, e.node, j, n, stats_.object_edges);
-          found = true;
-        }
-      }
-      if (found) break;
-    }
-  }
-  // (2) The part this step leaves: other arms' earlier phases through its place end before it
-  // lets go.
-  const StepNodes& sn = step_nodes_[l];
-  if (sn.detach >= 0) {
-    const int o = sp.part;
-    const Pose& pose = sp.placed;
-    const Box ob = object_box(o, pose);
-    for (int i = 0; i < scene_.robot_count(); ++i) {
-      if (i == j) continue;
-      const int known = before[i][j];
-      bool found = false;
-      const auto& mine = runs_of_robot_[i];
-      for (auto it = mine.rbegin(); it != mine.rend() && !found; ++it) {
-        const Run& ri = runs_[*it];
-        if (ri.position >= l) continue;
-        if (ri.last <= known) break;
-        if (ri.touch == o) continue;
-        for (int n = ri.last - 1; n >= std::max(ri.first, known) && !found; --n) {
-          if (held_[i][n] == o || !phase_box_[i][n].meets(ob)) continue;
-          if (phase_hits_object(i, n, held_[i][n], o, pose)) {
-            add_edge(i, n + 1, j, sn.detach, stats_.object_edges);
-            found = true;
-          }
-        }
-      }
-    }
-  }
-  // Picks of this step end intervals for the steps after it.
-  if (sn.attach >= 0) {
-    ended_.push_back({sp.part, j, sn.attach, l, where_[sp.part]});
-    where_[sp.part] = sp.placed;
   }
 }
 
@@ -386,22 +321,20 @@ ModalTpg ModalBuilder::build(ModalBuildStats& stats) {
   position_of_step_.assign(task_.steps.size(), -1);
   for (std::size_t p = 0; p < plan_.steps.size(); ++p)
     position_of_step_[plan_.steps[p].step] = static_cast<int>(p);
-  for (const auto& part : task_.parts) where_.push_back(part.source);
   frontier_.assign(robots, std::vector<int>(robots, 0));
   attached_.assign(robots, -1);
   attached_grasp_.assign(robots, Pose::Identity());
 
-  // Only robots, the held parts and one part at a time are ever checked here.
+  // Only robots and the parts they hold are checked here (parts at rest need no checks of
+  // their own: see modal_tpg.hpp).
   Scene& scene = checker_.scene();
   while (!scene.attachments().empty()) scene.detach(scene.attachments().back().name);
   while (!scene.obstacles().empty()) scene.remove_obstacle(scene.obstacles().back().name);
   try {
     for (int l = 0; l < static_cast<int>(plan_.steps.size()); ++l) {
-      const auto before = frontier_;
       const std::size_t first_edge = edges_.size();
       const int j = plan_.steps[l].robot;
       robot_edges_into(l);
-      object_edges_into(l, before);
       // Task dependencies on other arms' steps.
       for (const auto& [a, b] : task_.dependencies) {
         if (b != plan_.steps[l].step) continue;

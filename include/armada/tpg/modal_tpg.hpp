@@ -27,9 +27,17 @@
 //
 // Construction. Every edge goes from an earlier step of the plan to a later one, so the graph
 // is acyclic: for each step, in order, the phases of other arms' earlier steps that collide with
-// it (grouped stretch checks refined by halves), the parts whose static intervals it crosses,
-// and the dependencies. Edges implied by ones already found (along a robot's own order) are not
-// searched for.
+// it (grouped stretch checks refined by halves, the held parts attached), and the dependencies.
+// Edges implied by ones already found (along a robot's own order) are not searched for.
+//
+// Parts at rest need no edges of their own. Take a phase P of arm j and a part at rest at X
+// over an interval that P can co-occur with. If P comes after the interval in the plan's order
+// (the interval ends with a pick by arm k at node a), P collides with the part at X only if it
+// collides with k's phase a, which starts at X carrying the part: the robot edge between them
+// makes P start after k has left a. If P comes before the interval (it starts with a release by
+// arm k at node d), likewise with k's phase d - 1, which ends at X carrying the part: the robot
+// edge makes k reach d - 1 only after P. If P lies within the interval in the plan's order, the
+// plan checked it with the part at X. (The modal TPG test checks this on the shipped tasks.)
 #include <string>
 #include <vector>
 
@@ -63,6 +71,16 @@ struct TpgTouch {
   int object = 0;
 };
 
+// Where each plan step sits in its arm's nodes (plan order).
+struct TpgStepNodes {
+  int step = 0, robot = 0;
+  int gate = -1;            // the step's first node (home)
+  int approach_first = -1;  // where the arm starts down onto the part
+  int attach = -1, detach = -1;
+  int descent_first = -1;  // where it starts down onto the target, carrying the part
+  int last = -1;           // back home
+};
+
 struct ModalTpg {
   Tpg graph;
   std::string gripper_link;
@@ -71,12 +89,14 @@ struct ModalTpg {
   std::vector<TpgModeChange> changes;  // per robot in node order
   std::vector<TpgSkill> skills;
   std::vector<TpgTouch> touches;
-  std::vector<std::vector<int>> step_of;  // [robot][node]: the plan step it belongs to, -1 home
+  std::vector<std::vector<int>> step_of;  // [robot][node]: the plan position of its phase, -1
+                                          // while waiting at home
+  std::vector<TpgStepNodes> steps;        // per plan position
 };
 
 struct ModalBuildStats {
-  std::uint64_t checks = 0, colliding = 0;  // stretch and segment checks
-  std::size_t robot_edges = 0, object_edges = 0, task_edges = 0;
+  std::uint64_t checks = 0, colliding = 0;  // grouped stretch checks
+  std::size_t robot_edges = 0, task_edges = 0;
   std::size_t edges_after = 0;  // after the transitive reduction
   double build_seconds = 0;
   double synchronous_makespan = 0, makespan = 0;

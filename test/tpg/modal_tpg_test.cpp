@@ -1,0 +1,273 @@
+// The multi-modal TPG of a shipped task against the double-precision reference checker: the
+// extended invariant (modal_tpg.hpp) on every pair of phases that can co-occur, arms carrying
+// what they carry, and on every phase against every static interval of a part it can co-occur
+// with; mode changes where the parts are; skills never entered or left half-way; and a makespan
+// below the synchronous plan's.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "armada/collision/simd_checker.hpp"
+#include "armada/scene/scene_loader.hpp"
+#include "armada/task/assembly_plan.hpp"
+#include "armada/tpg/modal_tpg.hpp"
+#include "support/reference_checker.hpp"
+#include "support/tpg_checks.hpp"
+
+namespace armada {
+namespace {
+
+struct Bounds {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  void add(const Eigen::Vector3d& c, double r) {
+    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(r));
+    hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(r));
+  }
+  bool meets(const Bounds& b) const {
+    return (lo.array() <= b.hi.array()).all() && (b.lo.array() <= hi.array()).all();
+  }
+};
+
+class ModalCliff : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new Scene(load_scene("panda_two"));
+    task_ = new Task(load_task("cliff", *scene_));
+    // Two of its placements as skills (a press-fit), one by each arm.
+    task_->steps[2].skill = "press";
+    task_->steps[5].skill = "insert";
+    SimdChecker checker(*scene_);
+    const auto assignment = assign_steps(checker, *task_);
+    plan_ = new AssemblyPlan(plan_assembly(checker, *task_, assignment, AssemblyOptions{}));
+    stats_ = new ModalBuildStats;
+    tpg_ = new ModalTpg(build_modal_tpg(checker, *task_, *plan_, stats_));
+  }
+  static void TearDownTestSuite() {
+    delete tpg_;
+    delete stats_;
+    delete plan_;
+    delete task_;
+    delete scene_;
+  }
+  // States k / (samples - 1) along phase n of robot r (its last phase: the node alone).
+  std::vector<std::vector<double>> states(int r, int n, int samples) const {
+    const auto& nodes = tpg_->graph.nodes[r];
+    const auto& a = nodes[n];
+    const auto& b = nodes[std::min<std::size_t>(n + 1, nodes.size() - 1)];
+    std::vector<std::vector<double>> out;
+    for (int k = 0; k < samples; ++k) {
+      std::vector<double> q = a;
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] += (b[j] - a[j]) * k / (samples - 1.0);
+      out.push_back(q);
+    }
+    return out;
+  }
+  // Bounds of robot r's spheres, and of the part it holds, over phase n's states.
+  Bounds phase_bounds(test::ReferenceChecker& ref, int r, int n, int held, const Pose& grasp) {
+    Bounds b;
+    const int gripper = scene_->robots()[r].model->link_index(task_->gripper_link);
+    for (const auto& q : states(r, n, 3)) {
+      for (const auto& s : ref.robot_spheres(r, q.data())) b.add(s.head<3>(), s[3] + 0.002);
+      if (held >= 0)
+        b.add((ref.link_poses(r, q.data())[gripper] * grasp).translation(),
+              0.5 * task_->parts[held].shape.size.norm());
+    }
+    return b;
+  }
+  // The grasp a robot holds its part with in phase n.
+  Pose grasp_in_phase(int r, int n) const {
+    Pose g = Pose::Identity();
+    for (const auto& c : tpg_->changes)
+      if (c.robot == r && c.node <= n && c.attach) g = c.pose;
+    return g;
+  }
+  // The reference scene with exactly these held parts (robot -> part) and obstacles.
+  void set_mode(test::ReferenceChecker& ref, const std::vector<int>& held,
+                const std::vector<Pose>& grasps, int object, const Pose& pose) {
+    Scene& s = ref.scene();
+    while (!s.attachments().empty()) s.detach(s.attachments().back().name);
+    while (!s.obstacles().empty()) s.remove_obstacle(s.obstacles().back().name);
+    for (std::size_t r = 0; r < held.size(); ++r)
+      if (held[r] >= 0)
+        s.attach({task_->parts[held[r]].name, static_cast<int>(r), task_->gripper_link,
+                  task_->parts[held[r]].shape, grasps[r], task_->gripper_links});
+    if (object >= 0) s.add_obstacle({task_->parts[object].name, task_->parts[object].shape, pose});
+  }
+
+  static Scene* scene_;
+  static Task* task_;
+  static AssemblyPlan* plan_;
+  static ModalBuildStats* stats_;
+  static ModalTpg* tpg_;
+};
+Scene* ModalCliff::scene_ = nullptr;
+Task* ModalCliff::task_ = nullptr;
+AssemblyPlan* ModalCliff::plan_ = nullptr;
+ModalBuildStats* ModalCliff::stats_ = nullptr;
+ModalTpg* ModalCliff::tpg_ = nullptr;
+
+TEST_F(ModalCliff, AcyclicAndFasterThanOneArmAtATime) {
+  EXPECT_TRUE(tpg_acyclic(tpg_->graph));
+  EXPECT_GT(stats_->robot_edges, 0u);
+  EXPECT_GT(stats_->task_edges, 0u);  // cliff stacks bricks of both arms on each other
+  EXPECT_LT(stats_->makespan, 0.9 * stats_->synchronous_makespan);
+  for (const auto& e : tpg_->graph.edges) EXPECT_NE(e.from_robot, e.to_robot);
+}
+
+TEST_F(ModalCliff, SkillsRunAsOneUnit) {
+  ASSERT_EQ(tpg_->skills.size(), 2u);
+  for (const auto& k : tpg_->skills) {
+    EXPECT_GT(k.last, k.first + 1);
+    EXPECT_TRUE(k.name == "press" || k.name == "insert");
+    for (const auto& e : tpg_->graph.edges) {
+      if (e.to_robot == k.robot) {
+        EXPECT_FALSE(e.to_node > k.first && e.to_node <= k.last) << "an edge enters a skill";
+      }
+      if (e.from_robot == k.robot) {
+        EXPECT_FALSE(e.from_node >= k.first && e.from_node < k.last) << "an edge leaves one";
+      }
+    }
+    // It ends where its step lets go of the part.
+    bool releases = false;
+    for (const auto& c : tpg_->changes)
+      releases |= c.robot == k.robot && !c.attach && c.node == k.last;
+    EXPECT_TRUE(releases);
+  }
+}
+
+TEST_F(ModalCliff, DependenciesOnTheOtherArmAreOrdered) {
+  // A brick resting on one the other arm placed starts down only after that one's release.
+  const TpgReach reach(tpg_->graph);
+  std::vector<int> position(task_->steps.size());
+  for (std::size_t p = 0; p < tpg_->steps.size(); ++p)
+    position[tpg_->steps[p].step] = static_cast<int>(p);
+  int across = 0;
+  for (const auto& [a, b] : task_->dependencies) {
+    const TpgStepNodes& sa = tpg_->steps[position[a]];
+    const TpgStepNodes& sb = tpg_->steps[position[b]];
+    if (sa.robot == sb.robot) continue;
+    ++across;
+    EXPECT_TRUE(reach.reaches(sa.robot, sa.detach, sb.robot, sb.descent_first)) << a << " -> " << b;
+  }
+  EXPECT_GT(across, 0);
+  for (const auto& s : tpg_->steps) {
+    EXPECT_LT(s.gate, s.approach_first);
+    EXPECT_LT(s.approach_first, s.attach);
+    EXPECT_LT(s.attach, s.descent_first);
+    EXPECT_LT(s.descent_first, s.detach);
+    EXPECT_LT(s.detach, s.last);
+  }
+}
+
+TEST_F(ModalCliff, RobotPhasesThatCanCoOccurAreApart) {
+  test::ReferenceChecker ref(*scene_);
+  const TpgReach reach(tpg_->graph);
+  const int samples = 3;
+  std::size_t sampled = 0;
+  std::vector<int> held(2, -1);
+  std::vector<Pose> grasps(2, Pose::Identity());
+  std::vector<std::vector<Bounds>> bounds(2);
+  for (int r = 0; r < 2; ++r)
+    for (int n = 0; n < tpg_->graph.node_count(r); ++n)
+      bounds[r].push_back(
+          phase_bounds(ref, r, n, held_in_phase(*tpg_, r, n), grasp_in_phase(r, n)));
+  for (int n = 0; n < tpg_->graph.node_count(0); ++n)
+    for (int m = 0; m < tpg_->graph.node_count(1); ++m) {
+      if (!reach.can_co_occur(0, n, 1, m) || !bounds[0][n].meets(bounds[1][m])) continue;
+      const std::vector<int> want = {held_in_phase(*tpg_, 0, n), held_in_phase(*tpg_, 1, m)};
+      const std::vector<Pose> g = {grasp_in_phase(0, n), grasp_in_phase(1, m)};
+      if (want != held || !(g[0].matrix() == grasps[0].matrix()) ||
+          !(g[1].matrix() == grasps[1].matrix())) {
+        set_mode(ref, want, g, -1, Pose::Identity());
+        held = want;
+        grasps = g;
+      }
+      for (const auto& a : states(0, n, samples))
+        for (const auto& b : states(1, m, samples)) {
+          std::vector<double> q = a;
+          q.insert(q.end(), b.begin(), b.end());
+          const double clearance = ref.query_clearance(q.data(), {}, {{0, 1}});
+          EXPECT_GE(clearance, -kTpgRounding) << "phases (0, " << n << ") and (1, " << m << ")";
+          ++sampled;
+        }
+    }
+  EXPECT_GT(sampled, 1000u);
+  std::printf("robot phase pairs sampled: %zu states\n", sampled);
+}
+
+TEST_F(ModalCliff, PhasesStayClearOfStandingParts) {
+  test::ReferenceChecker ref(*scene_);
+  const TpgReach reach(tpg_->graph);
+  const auto intervals = object_intervals(*tpg_);
+  EXPECT_GE(intervals.size(), task_->parts.size());
+  std::size_t sampled = 0;
+  for (const auto& iv : intervals) {
+    Bounds part;
+    part.add(iv.pose.translation(), 0.5 * task_->parts[iv.object].shape.size.norm());
+    for (int r = 0; r < 2; ++r)
+      for (int n = 0; n < tpg_->graph.node_count(r); ++n) {
+        const int last = tpg_->graph.node_count(r) - 1;
+        // Can phase (r, n) co-occur with the interval?
+        if (iv.start_node >= 0 && n < last &&
+            reach.reaches(r, n + 1, iv.start_robot, iv.start_node))
+          continue;
+        if (iv.end_node >= 0 && reach.reaches(iv.end_robot, iv.end_node, r, n)) continue;
+        const int held = held_in_phase(*tpg_, r, n);
+        if (held == iv.object) continue;
+        bool touching = false;
+        for (const auto& t : tpg_->touches)
+          touching |= t.robot == r && t.object == iv.object && n >= t.first && n < t.last;
+        if (touching) continue;
+        const Pose grasp = grasp_in_phase(r, n);
+        if (!phase_bounds(ref, r, n, held, grasp).meets(part)) continue;
+        std::vector<int> want(2, -1);
+        std::vector<Pose> grasps(2, Pose::Identity());
+        want[r] = held;
+        grasps[r] = grasp;
+        set_mode(ref, want, grasps, iv.object, iv.pose);
+        for (const auto& q : states(r, n, 3)) {
+          EXPECT_GE(ref.robot_signed_clearance(r, q.data()), -kTpgRounding)
+              << "robot " << r << " phase " << n << " vs part " << iv.object;
+          ++sampled;
+        }
+      }
+  }
+  EXPECT_GT(sampled, 10u);
+  std::printf("phase-part states sampled: %zu\n", sampled);
+}
+
+TEST_F(ModalCliff, ModeChangesWhereThePartsAre) {
+  test::ReferenceChecker ref(*scene_);
+  int attaches = 0, detaches = 0;
+  std::vector<Pose> where;
+  for (const auto& p : task_->parts) where.push_back(p.source);
+  for (const auto& c : tpg_->changes) {
+    const auto& q = tpg_->graph.nodes[c.robot][c.node];
+    const int gripper = scene_->robots()[c.robot].model->link_index(task_->gripper_link);
+    const Pose gripper_pose = ref.link_poses(c.robot, q.data())[gripper];
+    if (c.attach) {
+      ++attaches;
+      const Pose part = gripper_pose * c.pose;
+      EXPECT_LE((part.translation() - where[c.object].translation()).norm(), 1e-4);
+    } else {
+      ++detaches;
+      EXPECT_LE(
+          (gripper_pose.translation() - (c.pose * task_->steps[0].grasp.inverse()).translation())
+              .norm(),
+          1e-9);
+      where[c.object] = c.pose;
+    }
+  }
+  EXPECT_EQ(attaches, static_cast<int>(task_->steps.size()));
+  EXPECT_EQ(detaches, attaches);
+  for (std::size_t s = 0; s < task_->steps.size(); ++s)
+    EXPECT_LE(
+        (where[task_->steps[s].part].translation() - task_->steps[s].target.translation()).norm(),
+        1e-4);
+}
+
+}  // namespace
+}  // namespace armada
