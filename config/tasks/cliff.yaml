@@ -1,4 +1,4 @@
-# armada task: 11 bricks stacked in the middle of panda_two's table, from supply areas
+# armada task: 11 bricks stacked in the middle of panda_two's table, from supply stacks
 # on both sides. Written by scripts/make_task.py cliff; metres, radians, world frame.
 name: cliff
 scene: panda_two
@@ -15,11 +15,11 @@ parts:
   - {name: b3, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.1150]}}
   - {name: b4, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.1150]}}
   - {name: b5, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.1150]}}
-  - {name: b6, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1150]}}
-  - {name: b7, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1150]}}
-  - {name: b8, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1150]}}
-  - {name: b9, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.1150]}}
-  - {name: b10, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.1150]}}
+  - {name: b6, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.1150]}}
+  - {name: b7, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.1150]}}
+  - {name: b8, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1150]}}
+  - {name: b9, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1150]}}
+  - {name: b10, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1150]}}
 steps:
   - {part: b0, target: {xyz: [-0.1500, 0.0000, 0.1150]}, robot: any}
   - {part: b1, target: {xyz: [-0.0750, 0.0000, 0.1150]}, robot: any}

@@ -44,20 +44,30 @@ std::vector<int> assign_steps(CollisionChecker& checker, const Task& task) {
       std::stable_sort(candidates.begin(), candidates.end(),
                        [&](int a, int b) { return load[a] < load[b]; });
     }
-    for (int r : candidates)
-      if (reaches(r, s, where[s.part], part) && reaches(r, s, s.target, part)) {
-        robot_of[i] = r;
-        break;
+    std::string missed;  // what the last candidate could not reach
+    for (int r : candidates) {
+      if (!reaches(r, s, where[s.part], part)) {
+        missed = "its pick";
+        continue;
       }
+      if (!reaches(r, s, s.target, part)) {
+        missed = "its target";
+        continue;
+      }
+      robot_of[i] = r;
+      break;
+    }
     if (robot_of[i] < 0) {
       scene = original;
       throw Error("steps[" + std::to_string(i) + "]", s.robot >= 0 ? "robot" : "target",
                   (s.robot >= 0 ? "'" + scene.robots()[s.robot].name + "' does not reach"
                                 : std::string("no arm reaches")) +
-                      " part '" + part + "' at both its pick and its target collision-free");
+                      " part '" + part + "' at both its pick and its target collision-free (" +
+                      missed + " is out of reach or in collision)");
     }
     ++load[robot_of[i]];
     where[s.part] = s.target;
+    scene.move_obstacle(part, s.target);  // the next steps see it placed
   }
   scene = original;
   return robot_of;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "armada/common/error.hpp"
@@ -80,10 +81,18 @@ class StepPlanner {
       t.robot = robot_;
       t.link = task_.gripper_link;
       t.pose = p;
+      // From the previous point: a random restart would leave the line. Where the search from
+      // it stalls (a joint at its limit), from points a few hundredths of a radian away.
       IkOptions ik;
-      ik.attempts = 1;  // from the previous point only: a restart would leave the line
-      ik.iterations = 1000;
-      const PoseGoal g = solve_pose_goal(checker_, t, composite(q), ik, what);
+      ik.attempts = 1;
+      ik.iterations = 400;
+      PoseGoal g = solve_pose_goal(checker_, t, composite(q), ik, what);
+      for (int retry = 0; retry < 6 && !g.found; ++retry) {
+        std::vector<double> seed = q;
+        for (int j = 0; j < dof_; ++j)
+          seed[j] += std::uniform_real_distribution<double>(-0.05, 0.05)(nudge_);
+        g = solve_pose_goal(checker_, t, composite(seed), ik, what);
+      }
       if (!g.found) {
         why = g.message;
         return false;
@@ -124,7 +133,7 @@ class StepPlanner {
     Pose above = at;
     above.translation().z() += height;
     std::string why;
-    for (int attempt = 0; attempt < 8; ++attempt) {
+    for (int attempt = 0; attempt < 24; ++attempt) {
       std::vector<double> seed = home;
       for (int j = 0; attempt > 0 && j < dof_; ++j)
         seed[j] = std::clamp(seed[j] + std::uniform_real_distribution<double>(-1, 1)(rng),
@@ -203,6 +212,7 @@ class StepPlanner {
   CollisionChecker& checker_;
   const Task& task_;
   const AssemblyOptions& options_;
+  std::mt19937_64 nudge_{7};
   const TaskStep& step_;
   int robot_;
   std::string field_, part_;
@@ -211,6 +221,72 @@ class StepPlanner {
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// One step by arm r, in the mode `scene` holds; `where` has every part's pose and is updated.
+StepPlan plan_step(CollisionChecker& checker, const Task& task, const AssemblyOptions& options,
+                   int i, int r, std::vector<Pose>& where, std::uint64_t& seed) {
+  Scene& scene = checker.scene();
+  const TaskStep& s = task.steps[i];
+  const std::string& part = task.parts[s.part].name;
+  StepPlanner plan(checker, task, options, i, r);
+  const std::vector<double> home = plan.arm(task.home);
+  StepPlan sp;
+  sp.step = i;
+  sp.robot = r;
+  sp.part = s.part;
+
+  // Pick: the arm may touch the part while it closes in on it. The approach is the line
+  // from the grasp straight up, walked down.
+  scene.set_robot_obstacle_enabled(r, part, false);
+  std::vector<double> grasp, above;
+  Activity approach =
+      plan.descent(where[s.part] * s.grasp.inverse(), s.approach, ActivityKind::kApproach,
+                   "the approach to the part", grasp, above);
+  scene.set_robot_obstacle_enabled(r, part, true);
+  approach.part = s.part;
+  sp.activities.push_back(plan.motion(home, above, "home -> above the part", ++seed));
+  sp.activities.push_back(std::move(approach));
+  scene.remove_obstacle(part);
+  Attachment held;
+  held.name = part;
+  held.robot = r;
+  held.link = task.gripper_link;
+  held.shape = task.parts[s.part].shape;
+  held.pose = s.grasp;
+  held.allowed_contacts = task.gripper_links;
+  scene.attach(held);
+  sp.activities.push_back({ActivityKind::kAttach, {}, s.part, s.grasp});
+
+  // Carry and place.
+  std::vector<double> lift;
+  sp.activities.push_back(plan.line_or_fail(grasp, gripper_pose(where[s.part], s.grasp, s.retreat),
+                                            ActivityKind::kApproach, "the lift", lift));
+  std::vector<double> placed, above_target;
+  Activity down = plan.descent(s.target * s.grasp.inverse(), s.approach,
+                               s.skill.empty() ? ActivityKind::kApproach : ActivityKind::kSkill,
+                               "the approach to the target", placed, above_target);
+  sp.activities.push_back(plan.motion(lift, above_target, "carrying to the target", ++seed));
+  sp.activities.push_back(std::move(down));
+  const RobotModel& model = *scene.robots()[r].model;
+  sp.placed = scene.robots()[r].base *
+              model.link_poses(placed.data())[model.link_index(task.gripper_link)] * s.grasp;
+  scene.detach(part);
+  scene.add_obstacle({part, task.parts[s.part].shape, sp.placed});
+  where[s.part] = sp.placed;
+  sp.activities.push_back({ActivityKind::kDetach, {}, s.part, sp.placed});
+
+  // Leave and go home; the arm may touch the part until it is clear of it.
+  scene.set_robot_obstacle_enabled(r, part, false);
+  std::vector<double> retreat;
+  sp.activities.push_back(plan.line_or_fail(placed, gripper_pose(s.target, s.grasp, s.retreat),
+                                            ActivityKind::kApproach, "the retreat", retreat));
+  sp.activities.back().part = s.part;
+  scene.set_robot_obstacle_enabled(r, part, true);
+  sp.activities.push_back(plan.motion(retreat, home, "the way home", ++seed));
+  for (const auto& a : sp.activities)
+    if (!a.path.empty()) sp.duration += options.dt * static_cast<double>(a.path.size() - 1);
+  return sp;
 }
 
 }  // namespace
@@ -228,69 +304,30 @@ AssemblyPlan plan_assembly(CollisionChecker& checker, const Task& task,
     for (std::size_t k = 0; k < task.parts.size(); ++k) where[k] = task.parts[k].source;
     std::uint64_t seed = options.seed;
     for (int i : step_order(task)) {
-      const TaskStep& s = task.steps[i];
-      const int r = assignment[i];
-      const std::string& part = task.parts[s.part].name;
-      StepPlanner plan(checker, task, options, i, r);
-      const std::vector<double> home = plan.arm(task.home);
-      StepPlan sp;
-      sp.step = i;
-      sp.robot = r;
-      sp.part = s.part;
-
-      // Pick: the arm may touch the part while it closes in on it. The approach is the line
-      // from the grasp straight up, walked down.
-      scene.set_robot_obstacle_enabled(r, part, false);
-      std::vector<double> grasp, above;
-      Activity approach =
-          plan.descent(where[s.part] * s.grasp.inverse(), s.approach, ActivityKind::kApproach,
-                       "the approach to the part", grasp, above);
-      scene.set_robot_obstacle_enabled(r, part, true);
-      approach.part = s.part;
-      sp.activities.push_back(plan.motion(home, above, "home -> above the part", ++seed));
-      sp.activities.push_back(std::move(approach));
-      scene.remove_obstacle(part);
-      Attachment held;
-      held.name = part;
-      held.robot = r;
-      held.link = task.gripper_link;
-      held.shape = task.parts[s.part].shape;
-      held.pose = s.grasp;
-      held.allowed_contacts = task.gripper_links;
-      scene.attach(held);
-      sp.activities.push_back({ActivityKind::kAttach, {}, s.part, s.grasp});
-
-      // Carry and place.
-      std::vector<double> lift;
-      sp.activities.push_back(plan.line_or_fail(grasp,
-                                                gripper_pose(where[s.part], s.grasp, s.retreat),
-                                                ActivityKind::kApproach, "the lift", lift));
-      std::vector<double> placed, above_target;
-      Activity down = plan.descent(s.target * s.grasp.inverse(), s.approach,
-                                   s.skill.empty() ? ActivityKind::kApproach : ActivityKind::kSkill,
-                                   "the approach to the target", placed, above_target);
-      sp.activities.push_back(plan.motion(lift, above_target, "carrying to the target", ++seed));
-      sp.activities.push_back(std::move(down));
-      const RobotModel& model = *scene.robots()[r].model;
-      sp.placed = scene.robots()[r].base *
-                  model.link_poses(placed.data())[model.link_index(task.gripper_link)] * s.grasp;
-      scene.detach(part);
-      scene.add_obstacle({part, task.parts[s.part].shape, sp.placed});
-      where[s.part] = sp.placed;
-      sp.activities.push_back({ActivityKind::kDetach, {}, s.part, sp.placed});
-
-      // Leave and go home; the arm may touch the part until it is clear of it.
-      scene.set_robot_obstacle_enabled(r, part, false);
-      std::vector<double> retreat;
-      sp.activities.push_back(plan.line_or_fail(placed, gripper_pose(s.target, s.grasp, s.retreat),
-                                                ActivityKind::kApproach, "the retreat", retreat));
-      sp.activities.back().part = s.part;
-      scene.set_robot_obstacle_enabled(r, part, true);
-      sp.activities.push_back(plan.motion(retreat, home, "the way home", ++seed));
-      out.motions += 3;
-      for (const auto& a : sp.activities)
-        if (!a.path.empty()) sp.duration += options.dt * static_cast<double>(a.path.size() - 1);
-      out.steps.push_back(std::move(sp));
+      // The assigned arm first; an "any" step the assignment's reach test let through but that
+      // cannot be planned with it goes to another arm.
+      std::vector<int> arms{assignment[i]};
+      if (task.steps[i].robot < 0)
+        for (int r = 0; r < scene.robot_count(); ++r)
+          if (r != assignment[i]) arms.push_back(r);
+      std::optional<Error> first_failure;
+      bool planned = false;
+      for (int r : arms) {
+        const Scene before = scene;
+        const std::vector<Pose> where_before = where;
+        try {
+          out.steps.push_back(plan_step(checker, task, options, i, r, where, seed));
+          out.assignment[i] = r;
+          out.motions += 3;
+          planned = true;
+          break;
+        } catch (const Error& e) {
+          scene = before;
+          where = where_before;
+          if (!first_failure) first_failure = e;
+        }
+      }
+      if (!planned) throw *first_failure;  // the assigned arm's reason
     }
   } catch (...) {
     scene = original;

@@ -210,6 +210,16 @@ Task load_task(const std::string& name_or_path, const Scene& scene) {
       const Shape& sa = task.parts[task.steps[a].part].shape;
       if (rests_on(sb, task.steps[b].target, sa, task.steps[a].target)) deps.insert({a, b});
     }
+  // Supply stacks: a part lying on another at the sources is picked first.
+  std::vector<int> first_step(task.parts.size(), -1);
+  for (int i = n - 1; i >= 0; --i) first_step[task.steps[i].part] = i;
+  for (std::size_t top = 0; top < task.parts.size(); ++top)
+    for (std::size_t below = 0; below < task.parts.size(); ++below) {
+      if (top == below || first_step[top] < 0 || first_step[below] < 0) continue;
+      if (rests_on(task.parts[top].shape, task.parts[top].source, task.parts[below].shape,
+                   task.parts[below].source))
+        deps.insert({first_step[top], first_step[below]});
+    }
   task.dependencies.assign(deps.begin(), deps.end());
 
   // Final placements must not overlap each other.
@@ -223,6 +233,26 @@ Task load_task(const std::string& name_or_path, const Scene& scene) {
                 "'" + task.parts[i].name + "' and '" + task.parts[j].name +
                     "' overlap at their targets (keep 4 mm apart)");
     }
+  // A spot where a step leaves a part on its way (a handover) is clear of every other part's
+  // source and final place.
+  for (int i = 0; i < n; ++i) {
+    const int p = task.steps[i].part;
+    if (last_step[p] == i) continue;
+    for (std::size_t q = 0; q < task.parts.size(); ++q) {
+      if (static_cast<int>(q) == p) continue;
+      const bool at_source = boxes_overlap(task.parts[p].shape, task.steps[i].target,
+                                           task.parts[q].shape, task.parts[q].source,
+                                           0.5 * kPartGap);
+      const bool at_place = last_step[q] >= 0 &&
+                            boxes_overlap(task.parts[p].shape, task.steps[i].target,
+                                          task.parts[q].shape, task.steps[last_step[q]].target,
+                                          0.5 * kPartGap);
+      if (at_source || at_place)
+        rd.fail("steps[" + std::to_string(i) + "].target",
+                "'" + task.parts[p].name + "' overlaps '" + task.parts[q].name + "' at its " +
+                    (at_source ? "source" : "target") + " (keep 4 mm apart)");
+    }
+  }
   try {
     step_order(task);
   } catch (const Error& e) {

@@ -59,8 +59,9 @@ struct AssemblyPlan {
   int motions = 0;                                // planned free motions
 };
 
-// Chooses an arm for every "any" step: among the arms that reach its grasp and place
-// collision-free (with the parts at their sources), the one with the fewest steps so far.
+// Chooses an arm for every "any" step, in step order: among the arms that reach its grasp and
+// place collision-free (the parts of earlier steps at their targets, the others at their
+// sources, every other arm at home), the one with the fewest steps so far.
 // Throws armada::Error naming the step when no arm can.
 std::vector<int> assign_steps(CollisionChecker& checker, const Task& task);
 

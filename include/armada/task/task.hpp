@@ -35,8 +35,9 @@ struct Task {
   std::vector<double> home;                // composite: each arm waits here between steps
   std::vector<TaskPart> parts;
   std::vector<TaskStep> steps;
-  // Step a before step b: explicit ones and those the targets imply (a part resting on
-  // another's target needs that one placed first; a later step of a part follows its earlier).
+  // Step a before step b: explicit ones and those the poses imply (a part resting on another's
+  // target needs that one placed first; a part lying on another at the supply is picked first;
+  // a later step of a part follows its earlier).
   std::vector<std::pair<int, int>> dependencies;
 };
 

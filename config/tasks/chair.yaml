@@ -1,0 +1,528 @@
+# armada task: 258 bricks stacked in the middle of panda_two's table, from supply stacks
+# on both sides. Written by scripts/make_task.py chair; metres, radians, world frame.
+name: chair
+scene: panda_two
+home: ready
+gripper: {link: panda_hand, touch: [panda_hand, panda_leftfinger, panda_rightfinger]}
+# The brick's centre 10.5 cm along the hand's z (between the fingertips), hand z down.
+grasp: {xyz: [0, 0, 0.105], rpy: [3.14159265, 0, 0]}
+approach: 0.08
+retreat: 0.08
+parts:
+  - {name: b0, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.3400]}}
+  - {name: b1, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.3400]}}
+  - {name: b2, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.3400]}}
+  - {name: b3, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.3400]}}
+  - {name: b4, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.3400]}}
+  - {name: b5, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.3400]}}
+  - {name: b6, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.3150]}}
+  - {name: b7, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.3150]}}
+  - {name: b8, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.3150]}}
+  - {name: b9, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.3150]}}
+  - {name: b10, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.3150]}}
+  - {name: b11, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.3150]}}
+  - {name: b12, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.3150]}}
+  - {name: b13, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.3150]}}
+  - {name: b14, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.3150]}}
+  - {name: b15, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.3150]}}
+  - {name: b16, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.3150]}}
+  - {name: b17, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.3150]}}
+  - {name: b18, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.3150]}}
+  - {name: b19, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.3150]}}
+  - {name: b20, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.3150]}}
+  - {name: b21, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.3150]}}
+  - {name: b22, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.3150]}}
+  - {name: b23, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.3150]}}
+  - {name: b24, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.3150]}}
+  - {name: b25, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.3150]}}
+  - {name: b26, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.3150]}}
+  - {name: b27, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.3150]}}
+  - {name: b28, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.3150]}}
+  - {name: b29, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.3150]}}
+  - {name: b30, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.3150]}}
+  - {name: b31, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.3150]}}
+  - {name: b32, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.3150]}}
+  - {name: b33, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.3150]}}
+  - {name: b34, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.2900]}}
+  - {name: b35, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.2900]}}
+  - {name: b36, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.2900]}}
+  - {name: b37, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.2900]}}
+  - {name: b38, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.2900]}}
+  - {name: b39, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.2900]}}
+  - {name: b40, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.2900]}}
+  - {name: b41, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.2900]}}
+  - {name: b42, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.2900]}}
+  - {name: b43, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.2900]}}
+  - {name: b44, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.2900]}}
+  - {name: b45, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.2900]}}
+  - {name: b46, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.2900]}}
+  - {name: b47, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.2900]}}
+  - {name: b48, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.2900]}}
+  - {name: b49, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.2900]}}
+  - {name: b50, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.2900]}}
+  - {name: b51, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.2900]}}
+  - {name: b52, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.2900]}}
+  - {name: b53, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.2900]}}
+  - {name: b54, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.2900]}}
+  - {name: b55, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.2900]}}
+  - {name: b56, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.2900]}}
+  - {name: b57, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.2900]}}
+  - {name: b58, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.2900]}}
+  - {name: b59, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.2900]}}
+  - {name: b60, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.2900]}}
+  - {name: b61, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.2900]}}
+  - {name: b62, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.2650]}}
+  - {name: b63, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.2650]}}
+  - {name: b64, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.2650]}}
+  - {name: b65, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.2650]}}
+  - {name: b66, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.2650]}}
+  - {name: b67, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.2650]}}
+  - {name: b68, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.2650]}}
+  - {name: b69, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.2650]}}
+  - {name: b70, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.2650]}}
+  - {name: b71, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.2650]}}
+  - {name: b72, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.2650]}}
+  - {name: b73, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.2650]}}
+  - {name: b74, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.2650]}}
+  - {name: b75, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.2650]}}
+  - {name: b76, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.2650]}}
+  - {name: b77, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.2650]}}
+  - {name: b78, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.2650]}}
+  - {name: b79, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.2650]}}
+  - {name: b80, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.2650]}}
+  - {name: b81, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.2650]}}
+  - {name: b82, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.2650]}}
+  - {name: b83, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.2650]}}
+  - {name: b84, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.2650]}}
+  - {name: b85, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.2650]}}
+  - {name: b86, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.2650]}}
+  - {name: b87, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.2650]}}
+  - {name: b88, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.2650]}}
+  - {name: b89, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.2650]}}
+  - {name: b90, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.2400]}}
+  - {name: b91, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.2400]}}
+  - {name: b92, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.2400]}}
+  - {name: b93, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.2400]}}
+  - {name: b94, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.2400]}}
+  - {name: b95, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.2400]}}
+  - {name: b96, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.2400]}}
+  - {name: b97, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.2400]}}
+  - {name: b98, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.2400]}}
+  - {name: b99, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.2400]}}
+  - {name: b100, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.2400]}}
+  - {name: b101, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.2400]}}
+  - {name: b102, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.2400]}}
+  - {name: b103, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.2400]}}
+  - {name: b104, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.2400]}}
+  - {name: b105, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.2400]}}
+  - {name: b106, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.2400]}}
+  - {name: b107, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.2400]}}
+  - {name: b108, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.2400]}}
+  - {name: b109, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.2400]}}
+  - {name: b110, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.2400]}}
+  - {name: b111, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.2400]}}
+  - {name: b112, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.2400]}}
+  - {name: b113, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.2400]}}
+  - {name: b114, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.2400]}}
+  - {name: b115, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.2400]}}
+  - {name: b116, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.2400]}}
+  - {name: b117, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.2400]}}
+  - {name: b118, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.2150]}}
+  - {name: b119, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.2150]}}
+  - {name: b120, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.2150]}}
+  - {name: b121, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.2150]}}
+  - {name: b122, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.2150]}}
+  - {name: b123, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.2150]}}
+  - {name: b124, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.2150]}}
+  - {name: b125, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.2150]}}
+  - {name: b126, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.2150]}}
+  - {name: b127, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.2150]}}
+  - {name: b128, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.2150]}}
+  - {name: b129, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.2150]}}
+  - {name: b130, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.2150]}}
+  - {name: b131, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.2150]}}
+  - {name: b132, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.2150]}}
+  - {name: b133, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.2150]}}
+  - {name: b134, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.2150]}}
+  - {name: b135, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.2150]}}
+  - {name: b136, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.2150]}}
+  - {name: b137, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.2150]}}
+  - {name: b138, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.2150]}}
+  - {name: b139, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.2150]}}
+  - {name: b140, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.2150]}}
+  - {name: b141, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.2150]}}
+  - {name: b142, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.2150]}}
+  - {name: b143, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.2150]}}
+  - {name: b144, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.2150]}}
+  - {name: b145, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.2150]}}
+  - {name: b146, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.1900]}}
+  - {name: b147, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.1900]}}
+  - {name: b148, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1900]}}
+  - {name: b149, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1900]}}
+  - {name: b150, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1900]}}
+  - {name: b151, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.1900]}}
+  - {name: b152, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.1900]}}
+  - {name: b153, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.1900]}}
+  - {name: b154, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.1900]}}
+  - {name: b155, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.1900]}}
+  - {name: b156, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.1900]}}
+  - {name: b157, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.1900]}}
+  - {name: b158, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.1900]}}
+  - {name: b159, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.1900]}}
+  - {name: b160, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.1900]}}
+  - {name: b161, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.1900]}}
+  - {name: b162, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.1900]}}
+  - {name: b163, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.1900]}}
+  - {name: b164, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.1900]}}
+  - {name: b165, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.1900]}}
+  - {name: b166, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.1900]}}
+  - {name: b167, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.1900]}}
+  - {name: b168, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.1900]}}
+  - {name: b169, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.1900]}}
+  - {name: b170, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.1900]}}
+  - {name: b171, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.1900]}}
+  - {name: b172, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.1900]}}
+  - {name: b173, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.1900]}}
+  - {name: b174, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.1650]}}
+  - {name: b175, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.1650]}}
+  - {name: b176, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1650]}}
+  - {name: b177, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1650]}}
+  - {name: b178, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1650]}}
+  - {name: b179, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.1650]}}
+  - {name: b180, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.1650]}}
+  - {name: b181, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.1650]}}
+  - {name: b182, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.1650]}}
+  - {name: b183, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.1650]}}
+  - {name: b184, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.1650]}}
+  - {name: b185, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.1650]}}
+  - {name: b186, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.1650]}}
+  - {name: b187, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.1650]}}
+  - {name: b188, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.1650]}}
+  - {name: b189, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.1650]}}
+  - {name: b190, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.1650]}}
+  - {name: b191, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.1650]}}
+  - {name: b192, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.1650]}}
+  - {name: b193, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.1650]}}
+  - {name: b194, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.1650]}}
+  - {name: b195, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.1650]}}
+  - {name: b196, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.1650]}}
+  - {name: b197, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.1650]}}
+  - {name: b198, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.1650]}}
+  - {name: b199, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.1650]}}
+  - {name: b200, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.1650]}}
+  - {name: b201, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.1650]}}
+  - {name: b202, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.1400]}}
+  - {name: b203, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.1400]}}
+  - {name: b204, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1400]}}
+  - {name: b205, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1400]}}
+  - {name: b206, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1400]}}
+  - {name: b207, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.1400]}}
+  - {name: b208, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.1400]}}
+  - {name: b209, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.1400]}}
+  - {name: b210, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.1400]}}
+  - {name: b211, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.1400]}}
+  - {name: b212, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.1400]}}
+  - {name: b213, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.1400]}}
+  - {name: b214, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.1400]}}
+  - {name: b215, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.1400]}}
+  - {name: b216, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.1400]}}
+  - {name: b217, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.1400]}}
+  - {name: b218, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.1400]}}
+  - {name: b219, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.1400]}}
+  - {name: b220, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.1400]}}
+  - {name: b221, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.1400]}}
+  - {name: b222, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.1400]}}
+  - {name: b223, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.1400]}}
+  - {name: b224, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.1400]}}
+  - {name: b225, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.1400]}}
+  - {name: b226, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.1400]}}
+  - {name: b227, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.1400]}}
+  - {name: b228, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.1400]}}
+  - {name: b229, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.1400]}}
+  - {name: b230, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.3000, 0.1150]}}
+  - {name: b231, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.3000, 0.1150]}}
+  - {name: b232, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.4300, 0.1150]}}
+  - {name: b233, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.4300, 0.1150]}}
+  - {name: b234, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.4300, 0.1150]}}
+  - {name: b235, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.4300, 0.1150]}}
+  - {name: b236, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.4300, 0.1150]}}
+  - {name: b237, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.4300, 0.1150]}}
+  - {name: b238, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.4300, 0.1150]}}
+  - {name: b239, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.4300, 0.1150]}}
+  - {name: b240, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.5600, 0.1150]}}
+  - {name: b241, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.5600, 0.1150]}}
+  - {name: b242, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.5600, 0.1150]}}
+  - {name: b243, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.5600, 0.1150]}}
+  - {name: b244, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.5600, 0.1150]}}
+  - {name: b245, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.5600, 0.1150]}}
+  - {name: b246, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0800, 0.5600, 0.1150]}}
+  - {name: b247, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0800, -0.5600, 0.1150]}}
+  - {name: b248, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.6900, 0.1150]}}
+  - {name: b249, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.6900, 0.1150]}}
+  - {name: b250, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.6900, 0.1150]}}
+  - {name: b251, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.6900, 0.1150]}}
+  - {name: b252, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.1200, 0.3000, 0.1150]}}
+  - {name: b253, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.1200, -0.3000, 0.1150]}}
+  - {name: b254, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.2200, 0.3000, 0.1150]}}
+  - {name: b255, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.2200, -0.3000, 0.1150]}}
+  - {name: b256, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [0.0200, 0.3000, 0.1150]}}
+  - {name: b257, shape: box, size: [0.0600, 0.0300, 0.0200], pose: {xyz: [-0.0200, -0.3000, 0.1150]}}
+steps:
+  - {part: b0, target: {xyz: [-0.1500, -0.1800, 0.1150]}, robot: any}
+  - {part: b1, target: {xyz: [-0.0750, -0.1800, 0.1150]}, robot: any}
+  - {part: b2, target: {xyz: [0.0000, -0.1800, 0.1150]}, robot: any}
+  - {part: b3, target: {xyz: [0.0750, -0.1800, 0.1150]}, robot: any}
+  - {part: b4, target: {xyz: [0.1500, -0.1800, 0.1150]}, robot: any}
+  - {part: b5, target: {xyz: [-0.1500, -0.0600, 0.1150]}, robot: any}
+  - {part: b6, target: {xyz: [-0.0750, -0.0600, 0.1150]}, robot: any, skill: press}
+  - {part: b7, target: {xyz: [0.0000, -0.0600, 0.1150]}, robot: any}
+  - {part: b8, target: {xyz: [0.0750, -0.0600, 0.1150]}, robot: any}
+  - {part: b9, target: {xyz: [0.1500, -0.0600, 0.1150]}, robot: any}
+  - {part: b10, target: {xyz: [-0.1500, 0.0600, 0.1150]}, robot: any}
+  - {part: b11, target: {xyz: [-0.0750, 0.0600, 0.1150]}, robot: any}
+  - {part: b12, target: {xyz: [0.0000, 0.0600, 0.1150]}, robot: any}
+  - {part: b13, target: {xyz: [0.0750, 0.0600, 0.1150]}, robot: any, skill: press}
+  - {part: b14, target: {xyz: [0.1500, 0.0600, 0.1150]}, robot: any}
+  - {part: b15, target: {xyz: [-0.1500, 0.1800, 0.1150]}, robot: any}
+  - {part: b16, target: {xyz: [-0.0750, 0.1800, 0.1150]}, robot: any}
+  - {part: b17, target: {xyz: [0.0000, 0.1800, 0.1150]}, robot: any}
+  - {part: b18, target: {xyz: [0.0750, 0.1800, 0.1150]}, robot: any}
+  - {part: b19, target: {xyz: [0.1500, 0.1800, 0.1150]}, robot: any}
+  - {part: b20, target: {xyz: [-0.1125, -0.1800, 0.1400]}, robot: any, skill: press}
+  - {part: b21, target: {xyz: [-0.0375, -0.1800, 0.1400]}, robot: any}
+  - {part: b22, target: {xyz: [0.0375, -0.1800, 0.1400]}, robot: any}
+  - {part: b23, target: {xyz: [0.1125, -0.1800, 0.1400]}, robot: any}
+  - {part: b24, target: {xyz: [-0.1125, -0.0600, 0.1400]}, robot: any}
+  - {part: b25, target: {xyz: [-0.0375, -0.0600, 0.1400]}, robot: any}
+  - {part: b26, target: {xyz: [0.0375, -0.0600, 0.1400]}, robot: any}
+  - {part: b27, target: {xyz: [0.1125, -0.0600, 0.1400]}, robot: any, skill: press}
+  - {part: b28, target: {xyz: [-0.1125, 0.0600, 0.1400]}, robot: any}
+  - {part: b29, target: {xyz: [-0.0375, 0.0600, 0.1400]}, robot: any}
+  - {part: b30, target: {xyz: [0.0375, 0.0600, 0.1400]}, robot: any}
+  - {part: b31, target: {xyz: [0.1125, 0.0600, 0.1400]}, robot: any}
+  - {part: b32, target: {xyz: [-0.1125, 0.1800, 0.1400]}, robot: any}
+  - {part: b33, target: {xyz: [-0.0375, 0.1800, 0.1400]}, robot: any}
+  - {part: b34, target: {xyz: [0.0375, 0.1800, 0.1400]}, robot: any, skill: press}
+  - {part: b35, target: {xyz: [0.1125, 0.1800, 0.1400]}, robot: any}
+  - {part: b36, target: {xyz: [-0.1500, -0.1800, 0.1650]}, robot: any}
+  - {part: b37, target: {xyz: [-0.0750, -0.1800, 0.1650]}, robot: any}
+  - {part: b38, target: {xyz: [0.0000, -0.1800, 0.1650]}, robot: any}
+  - {part: b39, target: {xyz: [0.0750, -0.1800, 0.1650]}, robot: any}
+  - {part: b40, target: {xyz: [0.1500, -0.1800, 0.1650]}, robot: any}
+  - {part: b41, target: {xyz: [-0.1500, -0.0600, 0.1650]}, robot: any, skill: press}
+  - {part: b42, target: {xyz: [-0.0750, -0.0600, 0.1650]}, robot: any}
+  - {part: b43, target: {xyz: [0.0000, -0.0600, 0.1650]}, robot: any}
+  - {part: b44, target: {xyz: [0.0750, -0.0600, 0.1650]}, robot: any}
+  - {part: b45, target: {xyz: [0.1500, -0.0600, 0.1650]}, robot: any}
+  - {part: b46, target: {xyz: [-0.1500, 0.0600, 0.1650]}, robot: any}
+  - {part: b47, target: {xyz: [-0.0750, 0.0600, 0.1650]}, robot: any}
+  - {part: b48, target: {xyz: [0.0000, 0.0600, 0.1650]}, robot: any, skill: press}
+  - {part: b49, target: {xyz: [0.0750, 0.0600, 0.1650]}, robot: any}
+  - {part: b50, target: {xyz: [0.1500, 0.0600, 0.1650]}, robot: any}
+  - {part: b51, target: {xyz: [-0.1500, 0.1800, 0.1650]}, robot: any}
+  - {part: b52, target: {xyz: [-0.0750, 0.1800, 0.1650]}, robot: any}
+  - {part: b53, target: {xyz: [0.0000, 0.1800, 0.1650]}, robot: any}
+  - {part: b54, target: {xyz: [0.0750, 0.1800, 0.1650]}, robot: any}
+  - {part: b55, target: {xyz: [0.1500, 0.1800, 0.1650]}, robot: any, skill: press}
+  - {part: b56, target: {xyz: [-0.1125, -0.1800, 0.1900]}, robot: any}
+  - {part: b57, target: {xyz: [-0.0375, -0.1800, 0.1900]}, robot: any}
+  - {part: b58, target: {xyz: [0.0375, -0.1800, 0.1900]}, robot: any}
+  - {part: b59, target: {xyz: [0.1125, -0.1800, 0.1900]}, robot: any}
+  - {part: b60, target: {xyz: [-0.1125, -0.0600, 0.1900]}, robot: any}
+  - {part: b61, target: {xyz: [-0.0375, -0.0600, 0.1900]}, robot: any}
+  - {part: b62, target: {xyz: [0.0375, -0.0600, 0.1900]}, robot: any, skill: press}
+  - {part: b63, target: {xyz: [0.1125, -0.0600, 0.1900]}, robot: any}
+  - {part: b64, target: {xyz: [-0.1125, 0.0600, 0.1900]}, robot: any}
+  - {part: b65, target: {xyz: [-0.0375, 0.0600, 0.1900]}, robot: any}
+  - {part: b66, target: {xyz: [0.0375, 0.0600, 0.1900]}, robot: any}
+  - {part: b67, target: {xyz: [0.1125, 0.0600, 0.1900]}, robot: any}
+  - {part: b68, target: {xyz: [-0.1125, 0.1800, 0.1900]}, robot: any}
+  - {part: b69, target: {xyz: [-0.0375, 0.1800, 0.1900]}, robot: any, skill: press}
+  - {part: b70, target: {xyz: [0.0375, 0.1800, 0.1900]}, robot: any}
+  - {part: b71, target: {xyz: [0.1125, 0.1800, 0.1900]}, robot: any}
+  - {part: b72, target: {xyz: [-0.1500, -0.1800, 0.2150]}, robot: any}
+  - {part: b73, target: {xyz: [-0.0750, -0.1800, 0.2150]}, robot: any}
+  - {part: b74, target: {xyz: [0.0000, -0.1800, 0.2150]}, robot: any}
+  - {part: b75, target: {xyz: [0.0750, -0.1800, 0.2150]}, robot: any}
+  - {part: b76, target: {xyz: [0.1500, -0.1800, 0.2150]}, robot: any, skill: press}
+  - {part: b77, target: {xyz: [-0.1500, -0.0600, 0.2150]}, robot: any}
+  - {part: b78, target: {xyz: [-0.0750, -0.0600, 0.2150]}, robot: any}
+  - {part: b79, target: {xyz: [0.0000, -0.0600, 0.2150]}, robot: any}
+  - {part: b80, target: {xyz: [0.0750, -0.0600, 0.2150]}, robot: any}
+  - {part: b81, target: {xyz: [0.1500, -0.0600, 0.2150]}, robot: any}
+  - {part: b82, target: {xyz: [-0.1500, 0.0600, 0.2150]}, robot: any}
+  - {part: b83, target: {xyz: [-0.0750, 0.0600, 0.2150]}, robot: any, skill: press}
+  - {part: b84, target: {xyz: [0.0000, 0.0600, 0.2150]}, robot: any}
+  - {part: b85, target: {xyz: [0.0750, 0.0600, 0.2150]}, robot: any}
+  - {part: b86, target: {xyz: [0.1500, 0.0600, 0.2150]}, robot: any}
+  - {part: b87, target: {xyz: [-0.1500, 0.1800, 0.2150]}, robot: any}
+  - {part: b88, target: {xyz: [-0.0750, 0.1800, 0.2150]}, robot: any}
+  - {part: b89, target: {xyz: [0.0000, 0.1800, 0.2150]}, robot: any}
+  - {part: b90, target: {xyz: [0.0750, 0.1800, 0.2150]}, robot: any, skill: press}
+  - {part: b91, target: {xyz: [0.1500, 0.1800, 0.2150]}, robot: any}
+  - {part: b92, target: {xyz: [-0.1125, -0.1800, 0.2400]}, robot: any}
+  - {part: b93, target: {xyz: [-0.0375, -0.1800, 0.2400]}, robot: any}
+  - {part: b94, target: {xyz: [0.0375, -0.1800, 0.2400]}, robot: any}
+  - {part: b95, target: {xyz: [0.1125, -0.1800, 0.2400]}, robot: any}
+  - {part: b96, target: {xyz: [-0.1125, -0.0600, 0.2400]}, robot: any}
+  - {part: b97, target: {xyz: [-0.0375, -0.0600, 0.2400]}, robot: any, skill: press}
+  - {part: b98, target: {xyz: [0.0375, -0.0600, 0.2400]}, robot: any}
+  - {part: b99, target: {xyz: [0.1125, -0.0600, 0.2400]}, robot: any}
+  - {part: b100, target: {xyz: [-0.1125, 0.0600, 0.2400]}, robot: any}
+  - {part: b101, target: {xyz: [-0.0375, 0.0600, 0.2400]}, robot: any}
+  - {part: b102, target: {xyz: [0.0375, 0.0600, 0.2400]}, robot: any}
+  - {part: b103, target: {xyz: [0.1125, 0.0600, 0.2400]}, robot: any}
+  - {part: b104, target: {xyz: [-0.1125, 0.1800, 0.2400]}, robot: any, skill: press}
+  - {part: b105, target: {xyz: [-0.0375, 0.1800, 0.2400]}, robot: any}
+  - {part: b106, target: {xyz: [0.0375, 0.1800, 0.2400]}, robot: any}
+  - {part: b107, target: {xyz: [0.1125, 0.1800, 0.2400]}, robot: any}
+  - {part: b108, target: {xyz: [-0.1500, -0.1800, 0.2650]}, robot: any}
+  - {part: b109, target: {xyz: [-0.0750, -0.1800, 0.2650]}, robot: any}
+  - {part: b110, target: {xyz: [0.0000, -0.1800, 0.2650]}, robot: any}
+  - {part: b111, target: {xyz: [0.0750, -0.1800, 0.2650]}, robot: any, skill: press}
+  - {part: b112, target: {xyz: [0.1500, -0.1800, 0.2650]}, robot: any}
+  - {part: b113, target: {xyz: [-0.1500, -0.0600, 0.2650]}, robot: any}
+  - {part: b114, target: {xyz: [-0.0750, -0.0600, 0.2650]}, robot: any}
+  - {part: b115, target: {xyz: [0.0000, -0.0600, 0.2650]}, robot: any}
+  - {part: b116, target: {xyz: [0.0750, -0.0600, 0.2650]}, robot: any}
+  - {part: b117, target: {xyz: [0.1500, -0.0600, 0.2650]}, robot: any}
+  - {part: b118, target: {xyz: [-0.1500, 0.0600, 0.2650]}, robot: any, skill: press}
+  - {part: b119, target: {xyz: [-0.0750, 0.0600, 0.2650]}, robot: any}
+  - {part: b120, target: {xyz: [0.0000, 0.0600, 0.2650]}, robot: any}
+  - {part: b121, target: {xyz: [0.0750, 0.0600, 0.2650]}, robot: any}
+  - {part: b122, target: {xyz: [0.1500, 0.0600, 0.2650]}, robot: any}
+  - {part: b123, target: {xyz: [-0.1500, 0.1800, 0.2650]}, robot: any}
+  - {part: b124, target: {xyz: [-0.0750, 0.1800, 0.2650]}, robot: any}
+  - {part: b125, target: {xyz: [0.0000, 0.1800, 0.2650]}, robot: any, skill: press}
+  - {part: b126, target: {xyz: [0.0750, 0.1800, 0.2650]}, robot: any}
+  - {part: b127, target: {xyz: [0.1500, 0.1800, 0.2650]}, robot: any}
+  - {part: b128, target: {xyz: [-0.1125, -0.1800, 0.2900]}, robot: any}
+  - {part: b129, target: {xyz: [-0.0375, -0.1800, 0.2900]}, robot: any}
+  - {part: b130, target: {xyz: [0.0375, -0.1800, 0.2900]}, robot: any}
+  - {part: b131, target: {xyz: [0.1125, -0.1800, 0.2900]}, robot: any}
+  - {part: b132, target: {xyz: [-0.1125, -0.0600, 0.2900]}, robot: any, skill: press}
+  - {part: b133, target: {xyz: [-0.0375, -0.0600, 0.2900]}, robot: any}
+  - {part: b134, target: {xyz: [0.0375, -0.0600, 0.2900]}, robot: any}
+  - {part: b135, target: {xyz: [0.1125, -0.0600, 0.2900]}, robot: any}
+  - {part: b136, target: {xyz: [-0.1125, 0.0600, 0.2900]}, robot: any}
+  - {part: b137, target: {xyz: [-0.0375, 0.0600, 0.2900]}, robot: any}
+  - {part: b138, target: {xyz: [0.0375, 0.0600, 0.2900]}, robot: any}
+  - {part: b139, target: {xyz: [0.1125, 0.0600, 0.2900]}, robot: any, skill: press}
+  - {part: b140, target: {xyz: [-0.1125, 0.1800, 0.2900]}, robot: any}
+  - {part: b141, target: {xyz: [-0.0375, 0.1800, 0.2900]}, robot: any}
+  - {part: b142, target: {xyz: [0.0375, 0.1800, 0.2900]}, robot: any}
+  - {part: b143, target: {xyz: [0.1125, 0.1800, 0.2900]}, robot: any}
+  - {part: b144, target: {xyz: [-0.1500, -0.1800, 0.3150]}, robot: any}
+  - {part: b145, target: {xyz: [-0.0750, -0.1800, 0.3150]}, robot: any}
+  - {part: b146, target: {xyz: [0.0000, -0.1800, 0.3150]}, robot: any, skill: press}
+  - {part: b147, target: {xyz: [0.0750, -0.1800, 0.3150]}, robot: any}
+  - {part: b148, target: {xyz: [0.1500, -0.1800, 0.3150]}, robot: any}
+  - {part: b149, target: {xyz: [-0.1500, -0.0600, 0.3150]}, robot: any}
+  - {part: b150, target: {xyz: [-0.0750, -0.0600, 0.3150]}, robot: any}
+  - {part: b151, target: {xyz: [0.0000, -0.0600, 0.3150]}, robot: any}
+  - {part: b152, target: {xyz: [0.0750, -0.0600, 0.3150]}, robot: any}
+  - {part: b153, target: {xyz: [0.1500, -0.0600, 0.3150]}, robot: any, skill: press}
+  - {part: b154, target: {xyz: [-0.1500, 0.0600, 0.3150]}, robot: any}
+  - {part: b155, target: {xyz: [-0.0750, 0.0600, 0.3150]}, robot: any}
+  - {part: b156, target: {xyz: [0.0000, 0.0600, 0.3150]}, robot: any}
+  - {part: b157, target: {xyz: [0.0750, 0.0600, 0.3150]}, robot: any}
+  - {part: b158, target: {xyz: [0.1500, 0.0600, 0.3150]}, robot: any}
+  - {part: b159, target: {xyz: [-0.1500, 0.1800, 0.3150]}, robot: any}
+  - {part: b160, target: {xyz: [-0.0750, 0.1800, 0.3150]}, robot: any, skill: press}
+  - {part: b161, target: {xyz: [0.0000, 0.1800, 0.3150]}, robot: any}
+  - {part: b162, target: {xyz: [0.0750, 0.1800, 0.3150]}, robot: any}
+  - {part: b163, target: {xyz: [0.1500, 0.1800, 0.3150]}, robot: any}
+  - {part: b164, target: {xyz: [-0.1125, -0.1800, 0.3400]}, robot: any}
+  - {part: b165, target: {xyz: [-0.0375, -0.1800, 0.3400]}, robot: any}
+  - {part: b166, target: {xyz: [0.0375, -0.1800, 0.3400]}, robot: any}
+  - {part: b167, target: {xyz: [0.1125, -0.1800, 0.3400]}, robot: any, skill: press}
+  - {part: b168, target: {xyz: [-0.1125, -0.0600, 0.3400]}, robot: any}
+  - {part: b169, target: {xyz: [-0.0375, -0.0600, 0.3400]}, robot: any}
+  - {part: b170, target: {xyz: [0.0375, -0.0600, 0.3400]}, robot: any}
+  - {part: b171, target: {xyz: [0.1125, -0.0600, 0.3400]}, robot: any}
+  - {part: b172, target: {xyz: [-0.1125, 0.0600, 0.3400]}, robot: any}
+  - {part: b173, target: {xyz: [-0.0375, 0.0600, 0.3400]}, robot: any}
+  - {part: b174, target: {xyz: [0.0375, 0.0600, 0.3400]}, robot: any, skill: press}
+  - {part: b175, target: {xyz: [0.1125, 0.0600, 0.3400]}, robot: any}
+  - {part: b176, target: {xyz: [-0.1125, 0.1800, 0.3400]}, robot: any}
+  - {part: b177, target: {xyz: [-0.0375, 0.1800, 0.3400]}, robot: any}
+  - {part: b178, target: {xyz: [0.0375, 0.1800, 0.3400]}, robot: any}
+  - {part: b179, target: {xyz: [0.1125, 0.1800, 0.3400]}, robot: any}
+  - {part: b180, target: {xyz: [-0.1500, -0.1800, 0.3650]}, robot: any}
+  - {part: b181, target: {xyz: [-0.0750, -0.1800, 0.3650]}, robot: any, skill: press}
+  - {part: b182, target: {xyz: [0.0000, -0.1800, 0.3650]}, robot: any}
+  - {part: b183, target: {xyz: [0.0750, -0.1800, 0.3650]}, robot: any}
+  - {part: b184, target: {xyz: [0.1500, -0.1800, 0.3650]}, robot: any}
+  - {part: b185, target: {xyz: [-0.1500, -0.0600, 0.3650]}, robot: any}
+  - {part: b186, target: {xyz: [-0.0750, -0.0600, 0.3650]}, robot: any}
+  - {part: b187, target: {xyz: [0.0000, -0.0600, 0.3650]}, robot: any}
+  - {part: b188, target: {xyz: [0.0750, -0.0600, 0.3650]}, robot: any, skill: press}
+  - {part: b189, target: {xyz: [0.1500, -0.0600, 0.3650]}, robot: any}
+  - {part: b190, target: {xyz: [-0.1500, 0.0600, 0.3650]}, robot: any}
+  - {part: b191, target: {xyz: [-0.0750, 0.0600, 0.3650]}, robot: any}
+  - {part: b192, target: {xyz: [0.0000, 0.0600, 0.3650]}, robot: any}
+  - {part: b193, target: {xyz: [0.0750, 0.0600, 0.3650]}, robot: any}
+  - {part: b194, target: {xyz: [0.1500, 0.0600, 0.3650]}, robot: any}
+  - {part: b195, target: {xyz: [-0.1500, 0.1800, 0.3650]}, robot: any, skill: press}
+  - {part: b196, target: {xyz: [-0.0750, 0.1800, 0.3650]}, robot: any}
+  - {part: b197, target: {xyz: [0.0000, 0.1800, 0.3650]}, robot: any}
+  - {part: b198, target: {xyz: [0.0750, 0.1800, 0.3650]}, robot: any}
+  - {part: b199, target: {xyz: [0.1500, 0.1800, 0.3650]}, robot: any}
+  - {part: b200, target: {xyz: [-0.1125, -0.1800, 0.3900]}, robot: any}
+  - {part: b201, target: {xyz: [-0.0375, -0.1800, 0.3900]}, robot: any}
+  - {part: b202, target: {xyz: [0.0375, -0.1800, 0.3900]}, robot: any, skill: press}
+  - {part: b203, target: {xyz: [0.1125, -0.1800, 0.3900]}, robot: any}
+  - {part: b204, target: {xyz: [-0.1125, -0.0600, 0.3900]}, robot: any}
+  - {part: b205, target: {xyz: [-0.0375, -0.0600, 0.3900]}, robot: any}
+  - {part: b206, target: {xyz: [0.0375, -0.0600, 0.3900]}, robot: any}
+  - {part: b207, target: {xyz: [0.1125, -0.0600, 0.3900]}, robot: any}
+  - {part: b208, target: {xyz: [-0.1125, 0.0600, 0.3900]}, robot: any}
+  - {part: b209, target: {xyz: [-0.0375, 0.0600, 0.3900]}, robot: any, skill: press}
+  - {part: b210, target: {xyz: [0.0375, 0.0600, 0.3900]}, robot: any}
+  - {part: b211, target: {xyz: [0.1125, 0.0600, 0.3900]}, robot: any}
+  - {part: b212, target: {xyz: [-0.1125, 0.1800, 0.3900]}, robot: any}
+  - {part: b213, target: {xyz: [-0.0375, 0.1800, 0.3900]}, robot: any}
+  - {part: b214, target: {xyz: [0.0375, 0.1800, 0.3900]}, robot: any}
+  - {part: b215, target: {xyz: [0.1125, 0.1800, 0.3900]}, robot: any}
+  - {part: b216, target: {xyz: [-0.1500, -0.1800, 0.4150]}, robot: any, skill: press}
+  - {part: b217, target: {xyz: [-0.0750, -0.1800, 0.4150]}, robot: any}
+  - {part: b218, target: {xyz: [0.0000, -0.1800, 0.4150]}, robot: any}
+  - {part: b219, target: {xyz: [0.0750, -0.1800, 0.4150]}, robot: any}
+  - {part: b220, target: {xyz: [0.1500, -0.1800, 0.4150]}, robot: any}
+  - {part: b221, target: {xyz: [-0.1500, -0.0600, 0.4150]}, robot: any}
+  - {part: b222, target: {xyz: [-0.0750, -0.0600, 0.4150]}, robot: any}
+  - {part: b223, target: {xyz: [0.0000, -0.0600, 0.4150]}, robot: any, skill: press}
+  - {part: b224, target: {xyz: [0.0750, -0.0600, 0.4150]}, robot: any}
+  - {part: b225, target: {xyz: [0.1500, -0.0600, 0.4150]}, robot: any}
+  - {part: b226, target: {xyz: [-0.1500, 0.0600, 0.4150]}, robot: any}
+  - {part: b227, target: {xyz: [-0.0750, 0.0600, 0.4150]}, robot: any}
+  - {part: b228, target: {xyz: [0.0000, 0.0600, 0.4150]}, robot: any}
+  - {part: b229, target: {xyz: [0.0750, 0.0600, 0.4150]}, robot: any}
+  - {part: b230, target: {xyz: [0.1500, 0.0600, 0.4150]}, robot: any, skill: press}
+  - {part: b231, target: {xyz: [-0.1500, 0.1800, 0.4150]}, robot: any}
+  - {part: b232, target: {xyz: [-0.0750, 0.1800, 0.4150]}, robot: any}
+  - {part: b233, target: {xyz: [0.0000, 0.1800, 0.4150]}, robot: any}
+  - {part: b234, target: {xyz: [0.0750, 0.1800, 0.4150]}, robot: any}
+  - {part: b235, target: {xyz: [0.1500, 0.1800, 0.4150]}, robot: any}
+  - {part: b236, target: {xyz: [-0.1125, -0.1800, 0.4400]}, robot: any}
+  - {part: b237, target: {xyz: [-0.0375, -0.1800, 0.4400]}, robot: any, skill: press}
+  - {part: b238, target: {xyz: [0.0375, -0.1800, 0.4400]}, robot: any}
+  - {part: b239, target: {xyz: [0.1125, -0.1800, 0.4400]}, robot: any}
+  - {part: b240, target: {xyz: [-0.1125, -0.0600, 0.4400]}, robot: any}
+  - {part: b241, target: {xyz: [-0.0375, -0.0600, 0.4400]}, robot: any}
+  - {part: b242, target: {xyz: [0.0375, -0.0600, 0.4400]}, robot: any}
+  - {part: b243, target: {xyz: [0.1125, -0.0600, 0.4400]}, robot: any}
+  - {part: b244, target: {xyz: [-0.1125, 0.0600, 0.4400]}, robot: any, skill: press}
+  - {part: b245, target: {xyz: [-0.0375, 0.0600, 0.4400]}, robot: any}
+  - {part: b246, target: {xyz: [0.0375, 0.0600, 0.4400]}, robot: any}
+  - {part: b247, target: {xyz: [0.1125, 0.0600, 0.4400]}, robot: any}
+  - {part: b248, target: {xyz: [-0.1125, 0.1800, 0.4400]}, robot: any}
+  - {part: b249, target: {xyz: [-0.0375, 0.1800, 0.4400]}, robot: any}
+  - {part: b250, target: {xyz: [0.0375, 0.1800, 0.4400]}, robot: any}
+  - {part: b251, target: {xyz: [0.1125, 0.1800, 0.4400]}, robot: any, skill: press}
+  - {part: b252, target: {xyz: [-0.1500, -0.1800, 0.4650]}, robot: any}
+  - {part: b253, target: {xyz: [-0.0750, -0.1800, 0.4650]}, robot: any}
+  - {part: b254, target: {xyz: [0.0000, -0.1800, 0.4650]}, robot: any}
+  - {part: b255, target: {xyz: [0.0750, -0.1800, 0.4650]}, robot: any}
+  - {part: b256, target: {xyz: [0.1500, -0.1800, 0.4650]}, robot: any}
+  - {part: b257, target: {xyz: [-0.1500, -0.0600, 0.4650]}, robot: any}
