@@ -70,7 +70,7 @@ target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined
 
 # Command-line tools wrapped by scripts/armada.
 foreach(tool assemble check ik plan shortcut tpg execute bench_collision bench_planning
-    bench_shortcut bench_tpg bench_execution)
+    bench_shortcut bench_tpg bench_execution bench_assembly)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
   target_link_libraries(armada_${tool} armada_core)
