@@ -2,9 +2,9 @@
 #include "armada/execution/simulation.hpp"
 
 #include <chrono>
+#include <iomanip>
 #include <memory>
 #include <sstream>
-#include <iomanip>
 
 #include "armada/common/error.hpp"
 
@@ -46,9 +46,9 @@ void check_inputs(const CollisionChecker& checker, const Tpg& graph,
   std::vector<int> dofs;
   for (const SceneRobot& r : scene.robots()) dofs.push_back(r.model->dof());
   if (graph.robot_count() != scene.robot_count())
-    throw Error("execute", "graph", "has " + std::to_string(graph.robot_count()) +
-                                        " robots, scene " + scene.name() + " " +
-                                        std::to_string(scene.robot_count()));
+    throw Error("execute", "graph",
+                "has " + std::to_string(graph.robot_count()) + " robots, scene " + scene.name() +
+                    " " + std::to_string(scene.robot_count()));
   validate_tpg(graph, dofs, "execute");
   if (!(options.tick >= 1e-4) || !(options.tick <= 1))
     throw Error("execute", "tick", "must lie in [1e-4, 1] s");
@@ -102,6 +102,12 @@ struct Recorder {
 ExecutionResult simulate_tpg_execution(CollisionChecker& checker, const Tpg& graph,
                                        const DelayModel& delays, std::uint64_t seed,
                                        const SimulationOptions& options) {
+  return simulate_tpg_execution(checker, graph, delays, seed, options, TickHook());
+}
+
+ExecutionResult simulate_tpg_execution(CollisionChecker& checker, const Tpg& graph,
+                                       const DelayModel& delays, std::uint64_t seed,
+                                       const SimulationOptions& options, const TickHook& on_tick) {
   check_inputs(checker, graph, options);
   const Scene& scene = checker.scene();
   std::vector<JointLimits> limits;
@@ -127,6 +133,7 @@ ExecutionResult simulate_tpg_execution(CollisionChecker& checker, const Tpg& gra
     if (s != ExecutionStatus::kRunning) break;
     team.tick();
     t = (k + 1) * options.tick;
+    if (on_tick) on_tick(t, executor, team.arms);
     if (!recorder.record(t, team, contact)) {
       executor.abort(team.arms, ExecutionStatus::kCollision, contact);
       break;
@@ -174,7 +181,8 @@ ExecutionResult simulate_naive_execution(CollisionChecker& checker, const Tpg& g
   recorder.record(0, team, contact);
   for (int r = 0; r < graph.robot_count(); ++r) {
     std::string error;
-    if (!team.arms[r]->send(composite.joints(scene.robots()[r].offset, scene.robots()[r].model->dof()), error))
+    if (!team.arms[r]->send(
+            composite.joints(scene.robots()[r].offset, scene.robots()[r].model->dof()), error))
       throw Error("execute", scene.robots()[r].name, error);
   }
   const double limit = time_limit(options, result.planned_makespan);

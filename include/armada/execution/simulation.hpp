@@ -3,6 +3,7 @@
 // replay) and the safety monitor on one fixed tick, in simulated time that runs as fast as it
 // computes. Same graph, delays and seed: the same run, tick for tick.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,13 +26,13 @@ struct SimulationOptions {
 struct ExecutionResult {
   ExecutionStatus status = ExecutionStatus::kRunning;
   std::string message;
-  double planned_makespan = 0;   // TPG: its earliest schedule; naive: the trajectory's
-  double executed_makespan = 0;  // until every arm stood at its goal (when it succeeded)
-  std::vector<double> wait_time; // per robot (TPG execution)
+  double planned_makespan = 0;    // TPG: its earliest schedule; naive: the trajectory's
+  double executed_makespan = 0;   // until every arm stood at its goal (when it succeeded)
+  std::vector<double> wait_time;  // per robot (TPG execution)
   std::vector<std::vector<double>> reached_at;  // TPG execution: per robot and node (s)
   std::vector<ContactEvent> contacts;
   std::size_t ticks = 0, contact_ticks = 0;
-  double compute_seconds = 0;    // wall time in the executor and the monitor, all ticks
+  double compute_seconds = 0;      // wall time in the executor and the monitor, all ticks
   std::vector<double> log_times;   // every tick (with log)
   std::vector<double> log_states;  // composite state per tick, row-major
 };
@@ -40,6 +41,14 @@ struct ExecutionResult {
 ExecutionResult simulate_tpg_execution(CollisionChecker& checker, const Tpg& graph,
                                        const DelayModel& delays, std::uint64_t seed,
                                        const SimulationOptions& options = {});
+
+// The same, with `on_tick` called every tick after the controllers moved and before the
+// monitor checks the arms' state (which may change the checker's scene: modal execution).
+using TickHook = std::function<void(double t, const TpgExecutor& executor,
+                                    const std::vector<ArmController*>& arms)>;
+ExecutionResult simulate_tpg_execution(CollisionChecker& checker, const Tpg& graph,
+                                       const DelayModel& delays, std::uint64_t seed,
+                                       const SimulationOptions& options, const TickHook& on_tick);
 
 // The naive baseline: the same motion played by the clock, as one composite trajectory timed
 // over every arm's joints together (what a user gets without a TPG). Each arm receives its
