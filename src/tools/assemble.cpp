@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "armada/common/error.hpp"
+#include "armada/execution/modal_execution.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
 #include "armada/tpg/modal_tpg.hpp"
@@ -17,21 +18,27 @@ namespace {
 
 const char* kUsage =
     "usage: armada assemble --task NAME|FILE [--backend simd|fcl] [--seed N] [--motion-time S]\n"
-    "                       [--shortcut S] [--out DIR]\n"
+    "                       [--shortcut S] [--out DIR] [--execute [--delays M] [--exec-seed N]]\n"
     "  Assigns every step of the task to an arm (config/tasks/NAME.yaml), then plans each step\n"
     "  in dependency order with that arm alone (the others at home), in its mode: pick (attach),\n"
     "  carry, place (detach). Prints per step the arm and its duration, then the stage times\n"
     "  (task assignment, motion planning, total) and the synchronous makespan.\n"
     "  --motion-time: RRT-Connect seconds per free motion (default 5); --shortcut: DTS seconds\n"
     "  per free motion (default 0.1). --out DIR writes synchronous.csv (the trajectory) and\n"
-    "  steps.csv (step, part, robot, activity, first and last row in the trajectory).\n";
+    "  steps.csv (step, part, robot, activity, first and last row in the trajectory).\n"
+    "  --execute: then runs the multi-modal TPG on simulated controllers under --delays\n"
+    "  (none, mild, heavy or a spec as for armada execute; default mild), seed --exec-seed,\n"
+    "  the safety monitor checking every tick with the parts where they are; prints the\n"
+    "  executed makespan, contacts and how far each part ended from its target; exit 1 on a\n"
+    "  contact or a part more than 2 mm off.\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "assemble",
-                         {"--task", "--backend", "--seed", "--motion-time", "--shortcut", "--out"},
-                         {});
+                         {"--task", "--backend", "--seed", "--motion-time", "--shortcut", "--out",
+                          "--delays", "--exec-seed"},
+                         {"--execute"});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -72,14 +79,52 @@ int main(int argc, char** argv) {
               << " colliding)\n"
               << "tpg_edges: " << tpg_stats.edges_after << " (robot " << tpg_stats.robot_edges
               << ", task " << tpg_stats.task_edges << " before reduction)\n"
-              << std::setprecision(2) << "synchronous_makespan_s: "
-              << plan.synchronous.makespan() << "\n"
+              << std::setprecision(2) << "synchronous_makespan_s: " << plan.synchronous.makespan()
+              << "\n"
               << "tpg_makespan_s: " << tpg_stats.makespan << "\n";
     if (args.has("--out")) {
       const std::string dir = args.get("--out");
       std::ofstream traj(dir + "/synchronous.csv");
       if (!traj) args.fail(dir + "/synchronous.csv: cannot write");
       traj << armada::trajectory_csv(s, plan.synchronous);
+      std::ofstream steps(dir + "/steps.csv");
+      if (!steps) args.fail(dir + "/steps.csv: cannot write");
+      steps << "step,part,robot,activity,first_row,last_row\n";
+      std::size_t row = 0;  // the synchronous trajectory's rows, walked as plan_assembly laid them
+      for (const auto& sp : plan.steps)
+        for (const auto& a : sp.activities) {
+          const std::size_t last = a.path.empty() ? row : row + a.path.size() - 1;
+          steps << sp.step << "," << task.parts[sp.part].name << "," << s.robots()[sp.robot].name
+                << "," << armada::activity_name(a.kind) << "," << row << "," << last << "\n";
+          row = last;
+        }
+    }
+    if (args.has("--execute")) {
+      const armada::DelayModel delays = armada::parse_delay_model(args.get("--delays", "mild"));
+      armada::SimulationOptions sim;
+      sim.log = false;
+      sim.stop_on_contact = true;
+      const auto seed = static_cast<std::uint64_t>(args.integer("--exec-seed", 1));
+      const armada::ModalExecutionResult r =
+          armada::simulate_modal_execution(*checker, tpg, delays, seed, sim);
+      std::vector<int> last(task.parts.size(), -1);
+      for (std::size_t k = 0; k < task.steps.size(); ++k)
+        last[task.steps[k].part] = static_cast<int>(k);
+      double worst = 0;
+      for (std::size_t p = 0; p < task.parts.size(); ++p)
+        worst = std::max(
+            worst,
+            (r.final_poses[p].translation() - task.steps[last[p]].target.translation()).norm());
+      std::cout << "execution: "
+                << (r.run.status == armada::ExecutionStatus::kSucceeded ? "done" : r.run.message)
+                << "\n"
+                << std::setprecision(2) << "executed_makespan_s: " << r.run.executed_makespan
+                << "\n"
+                << "contact_ticks: " << r.run.contact_ticks << "\n"
+                << std::setprecision(2) << "parts_off_target_max_mm: " << worst * 1e3 << "\n";
+      if (r.run.status != armada::ExecutionStatus::kSucceeded || r.run.contact_ticks > 0 ||
+          worst > 2e-3)
+        return 1;
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());
