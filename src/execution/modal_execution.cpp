@@ -8,10 +8,6 @@ ModalExecutionResult simulate_modal_execution(CollisionChecker& checker, const M
   const Scene original = checker.scene();
   Scene& scene = checker.scene();
   ModalExecutionResult out;
-  for (const auto& o : tpg.objects) {
-    scene.add_obstacle({o.name, o.shape, o.source});
-    out.final_poses.push_back(o.source);
-  }
   const int robots = tpg.graph.robot_count();
   std::vector<std::size_t> next(robots, 0);  // per robot: its next change in tpg.changes order
   std::vector<std::vector<const TpgModeChange*>> changes(robots);
@@ -59,6 +55,10 @@ ModalExecutionResult simulate_modal_execution(CollisionChecker& checker, const M
     }
   };
   try {
+    for (const auto& o : tpg.objects) {
+      scene.add_obstacle({o.name, o.shape, o.source});
+      out.final_poses.push_back(o.source);
+    }
     out.run = simulate_tpg_execution(checker, tpg.graph, delays, seed, options, on_tick);
   } catch (...) {
     checker.scene() = original;

@@ -60,6 +60,23 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
   std::mt19937_64 rng(options.seed);
 
   IkSolution out;
+  if (n == 0) {  // no joint moves the link: it is where it is, or nowhere
+    ++out.attempts;
+    const std::vector<double> q(static_cast<std::size_t>(dof), 0.0);
+    const auto frames = model.frame_poses(q.data());
+    const Residual r = residual(frames[l.frame] * l.frame_to_link, target, with_orientation);
+    out.position_error = r.position;
+    out.orientation_error = r.orientation;
+    out.found = r.position <= options.position_tolerance &&
+                (!with_orientation || r.orientation <= options.orientation_tolerance);
+    if (out.found) {
+      out.joints = q;
+      for (int j = 0; j < dof; ++j)
+        out.joints[j] =
+            std::clamp(seed ? seed[j] : 0.0, model.joints[j].lower, model.joints[j].upper);
+    }
+    return out;
+  }
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> q(static_cast<std::size_t>(dof));
   Eigen::MatrixXd jacobian(6, n);

@@ -28,6 +28,8 @@ PoseGoal solve_pose_goal(CollisionChecker& checker, const PoseTarget& target,
   const int link = model.link_index(target.link);
   if (link < 0)
     throw Error(field, "link", "robot '" + robot.name + "' has no link '" + target.link + "'");
+  if (model.links[link].frame == 0)
+    throw Error(field, "link", "no joint of '" + robot.name + "' moves '" + target.link + "'");
   if (static_cast<int>(around.size()) != scene.dof())
     throw Error(field, "state", "expected " + std::to_string(scene.dof()) + " joint values");
   if (!target.pose.matrix().allFinite() ||

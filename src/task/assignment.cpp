@@ -59,7 +59,8 @@ std::vector<int> assign_steps(CollisionChecker& checker, const Task& task) {
     }
     if (robot_of[i] < 0) {
       scene = original;
-      throw Error("steps[" + std::to_string(i) + "]", s.robot >= 0 ? "robot" : "target",
+      throw Error("steps[" + std::to_string(i) + "]",
+                  s.robot >= 0 ? "robot" : (missed == "its pick" ? "part" : "target"),
                   (s.robot >= 0 ? "'" + scene.robots()[s.robot].name + "' does not reach"
                                 : std::string("no arm reaches")) +
                       " part '" + part + "' at both its pick and its target collision-free (" +

@@ -194,6 +194,7 @@ class StepPlanner {
     if (options_.shortcut_time > 0 && t.points.size() > 2) {
       ShortcutOptions s;
       s.time_budget = options_.shortcut_time;
+      s.max_velocity = options_.max_velocity;
       s.seed = seed;
       const ShortcutOutcome out = shortcut_trajectory(checker_, t, s);
       if (out.status == ShortcutStatus::kInvalidInput) fail("shortcut: " + out.message);
@@ -337,6 +338,7 @@ AssemblyPlan plan_assembly(CollisionChecker& checker, const Task& task,
 
   // The synchronous trajectory: the steps' motions one after another, the other arms at home.
   out.synchronous.dt = options.dt;
+  out.max_velocity = options.max_velocity;
   out.synchronous.points.push_back(task.home);
   for (const auto& sp : out.steps) {
     const int offset = original.robots()[sp.robot].offset;

@@ -109,9 +109,11 @@ Task load_task(const std::string& name_or_path, const Scene& scene) {
 
   TaskStep defaults;
   if (root["grasp"]) defaults.grasp = rd.pose(root["grasp"], "grasp");
+  // At least a centimetre: the approach and the retreat are motions of their own (the
+  // multi-modal TPG orders dependencies against their first nodes).
   auto distance = [&](const YAML::Node& n, const std::string& field) {
     const double v = rd.number(n, field);
-    if (v < 0 || v > 0.5) rd.fail(field, "must lie in [0, 0.5] m");
+    if (!(v >= 0.01) || v > 0.5) rd.fail(field, "must lie in [0.01, 0.5] m");
     return v;
   };
   if (root["approach"]) defaults.approach = distance(root["approach"], "approach");
@@ -240,13 +242,13 @@ Task load_task(const std::string& name_or_path, const Scene& scene) {
     if (last_step[p] == i) continue;
     for (std::size_t q = 0; q < task.parts.size(); ++q) {
       if (static_cast<int>(q) == p) continue;
-      const bool at_source = boxes_overlap(task.parts[p].shape, task.steps[i].target,
-                                           task.parts[q].shape, task.parts[q].source,
-                                           0.5 * kPartGap);
-      const bool at_place = last_step[q] >= 0 &&
-                            boxes_overlap(task.parts[p].shape, task.steps[i].target,
-                                          task.parts[q].shape, task.steps[last_step[q]].target,
-                                          0.5 * kPartGap);
+      const bool at_source =
+          boxes_overlap(task.parts[p].shape, task.steps[i].target, task.parts[q].shape,
+                        task.parts[q].source, 0.5 * kPartGap);
+      const bool at_place =
+          last_step[q] >= 0 &&
+          boxes_overlap(task.parts[p].shape, task.steps[i].target, task.parts[q].shape,
+                        task.steps[last_step[q]].target, 0.5 * kPartGap);
       if (at_source || at_place)
         rd.fail("steps[" + std::to_string(i) + "].target",
                 "'" + task.parts[p].name + "' overlaps '" + task.parts[q].name + "' at its " +

@@ -34,9 +34,14 @@ struct Box {
   }
 };
 
-// Motion between consecutive nodes is at most 0.1 rad (L1) of one arm: the spheres leave the
-// straight line between their two positions by well under this.
-constexpr double kBulge = 0.005;
+// How far a sphere may leave the straight line between its positions at two consecutive nodes,
+// whose joints differ by at most theta = dt * max_velocity (L1) of one arm: about R theta^2 / 8
+// for a radius R up to 1.2 m, taken generously (5 mm at the plans' 0.1 rad). The phase boxes
+// only pass pairs over before the certified checks, so they must not be too small.
+double bulge(const AssemblyPlan& plan) {
+  const double theta = plan.synchronous.dt * plan.max_velocity;
+  return 0.005 + 0.5 * theta * theta;
+}
 
 double bounding_radius(const Shape& s) {
   return 0.5 * s.size.norm();
@@ -195,8 +200,8 @@ void ModalBuilder::bound_phases() {
           b.add(part.translation(), radius);
         }
       }
-      b.lo -= Eigen::Vector3d::Constant(kBulge);
-      b.hi += Eigen::Vector3d::Constant(kBulge);
+      b.lo -= Eigen::Vector3d::Constant(bulge(plan_));
+      b.hi += Eigen::Vector3d::Constant(bulge(plan_));
       phase_box_[r].push_back(b);
       if (nodes.size() == 1) break;
     }
@@ -343,6 +348,10 @@ ModalTpg ModalBuilder::build(ModalBuildStats& stats) {
         if (ra == j) continue;
         const bool same_part = task_.steps[a].part == task_.steps[b].part;
         const int target = same_part ? step_nodes_[l].approach_first : step_nodes_[l].descent_first;
+        if (target < 0 || step_nodes_[pa].detach < 0)
+          throw Error(
+              "modal tpg", "steps",
+              "internal error: step " + std::to_string(b) + " has no approach or release node");
         add_edge(ra, step_nodes_[pa].detach, j, target, stats_.task_edges);
       }
       for (std::size_t e = first_edge; e < edges_.size(); ++e)

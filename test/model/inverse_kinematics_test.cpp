@@ -154,6 +154,21 @@ TEST(InverseKinematics, AcceptTurnsCandidatesDown) {
   }
 }
 
+TEST(InverseKinematics, ALinkNoJointMoves) {
+  // panda_link0 sits on the base: reached only where it already is, and no search runs.
+  const auto model = shipped_robots().front();
+  const int base = model->link_index("panda_link0");
+  ASSERT_GE(base, 0);
+  const std::vector<double> q(model->dof(), 0.0);
+  const Pose here = model->link_poses(q.data())[base];
+  EXPECT_TRUE(solve_ik(*model, base, here, nullptr, IkOptions{}).found);
+  Pose turned = here;
+  turned.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const IkSolution s = solve_ik(*model, base, turned, nullptr, IkOptions{});
+  EXPECT_FALSE(s.found);
+  EXPECT_NEAR(s.orientation_error, 0.6, 1e-9);
+}
+
 TEST(InverseKinematics, UnreachableTargets) {
   const auto model = shipped_robots().front();
   const int tip = tip_link(*model);

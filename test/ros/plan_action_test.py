@@ -544,7 +544,11 @@ class PlanActionTest(Asserts, unittest.TestCase):
                 (self.link_goal('panda0', (2e4, 0.0, 0.5)), ErrorCodes.INVALID_REQUEST,
                  'target.pose'),
                 (self.link_goal('panda0', (0.5, 0.0, 0.5), position_tolerance=-1.0),
-                 ErrorCodes.INVALID_REQUEST, 'position_tolerance')):
+                 ErrorCodes.INVALID_REQUEST, 'position_tolerance'),
+                # No joint moves the base link: refused (once crashed the node).
+                (LinkPoseGoal(robot='panda0', link='panda_link0',
+                              pose=pose(0.4, 0, 0.1, qz=0.3, qw=0.95)),
+                 ErrorCodes.INVALID_REQUEST, 'panda_link0')):
             with self.soft(field=field):
                 self.assert_code(p.compute_ik(target=bad, state=positional(ready)), code, field)
         # A link goal for a robot that does not move; a goal of nothing at all.

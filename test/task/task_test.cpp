@@ -101,6 +101,7 @@ TEST_F(BadTasks, RefusedNamingTheStepAndField) {
   EXPECT_TRUE(refused(replace_once(cliff, "robot: any}", "robot: any, skill: glue}"),
                       {"steps[0].skill", "glue"}));
   EXPECT_TRUE(refused(replace_once(cliff, "approach: 0.08", "approach: 3"), {"approach"}));
+  EXPECT_TRUE(refused(replace_once(cliff, "retreat: 0.08", "retreat: 0"), {"retreat", "0.01"}));
 }
 
 TEST_F(BadTasks, UnreachableTargetNamesTheStep) {
@@ -112,6 +113,28 @@ TEST_F(BadTasks, UnreachableTargetNamesTheStep) {
   SimdChecker checker(scene);
   EXPECT_TRUE(throws_error_mentioning([&] { assign_steps(checker, task); },
                                       {"steps[2]", "no arm reaches", "b2"}));
+}
+
+TEST(Assembly, MotionsKeepTheRequestedSpeed) {
+  // At half speed every arm moves at most dt * 0.5 (L1) between samples, shortcut motions too.
+  const Scene scene = load_scene("panda_two");
+  Task task = load_task("cliff", scene);
+  task.steps.resize(2);
+  task.dependencies.clear();
+  SimdChecker checker(scene);
+  AssemblyOptions options;
+  options.max_velocity = 0.5;
+  const AssemblyPlan plan = plan_assembly(checker, task, assign_steps(checker, task), options);
+  EXPECT_EQ(plan.max_velocity, 0.5);
+  const auto& pts = plan.synchronous.points;
+  for (std::size_t k = 1; k < pts.size(); ++k)
+    for (int r = 0; r < scene.robot_count(); ++r) {
+      const auto& sr = scene.robots()[r];
+      double l1 = 0;
+      for (int j = 0; j < sr.model->dof(); ++j)
+        l1 += std::abs(pts[k][sr.offset + j] - pts[k - 1][sr.offset + j]);
+      EXPECT_LE(l1, plan.synchronous.dt * 0.5 + 1e-9) << "sample " << k;
+    }
 }
 
 TEST(Assembly, CliffPlannedInItsModes) {

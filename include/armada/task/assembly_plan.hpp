@@ -55,6 +55,7 @@ struct AssemblyPlan {
   std::vector<StepPlan> steps;  // in execution order
   // Every arm's joints over time, one arm moving at a time (composite, dt apart).
   Trajectory synchronous;
+  double max_velocity = 1.0;                      // rad/s every joint, as planned
   double assignment_time = 0, planning_time = 0;  // seconds
   int motions = 0;                                // planned free motions
 };
