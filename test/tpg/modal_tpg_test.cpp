@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,26 +33,44 @@ struct Bounds {
   }
 };
 
-class ModalCliff : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    scene_ = new Scene(load_scene("panda_two"));
-    task_ = new Task(load_task("cliff", *scene_));
-    // Two of its placements as skills (a press-fit), one by each arm.
-    task_->steps[2].skill = "press";
-    task_->steps[5].skill = "insert";
-    SimdChecker checker(*scene_);
-    const auto assignment = assign_steps(checker, *task_);
-    plan_ = new AssemblyPlan(plan_assembly(checker, *task_, assignment, AssemblyOptions{}));
-    stats_ = new ModalBuildStats;
-    tpg_ = new ModalTpg(build_modal_tpg(checker, *task_, *plan_, stats_));
+// One shipped task planned and turned into its multi-modal TPG, once per test binary.
+struct Built {
+  Scene scene;
+  Task task;
+  AssemblyPlan plan;
+  ModalBuildStats stats;
+  ModalTpg tpg;
+};
+
+const Built& built(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Built>> cache;
+  auto& slot = cache[name];
+  if (!slot) {
+    slot = std::make_unique<Built>();
+    slot->scene = load_scene(task_scene(name));
+    slot->task = load_task(name, slot->scene);
+    if (name == "cliff") {  // two of its placements as skills, one by each arm
+      slot->task.steps[2].skill = "press";
+      slot->task.steps[5].skill = "insert";
+    }
+    SimdChecker checker(slot->scene);
+    const auto assignment = assign_steps(checker, slot->task);
+    slot->plan = plan_assembly(checker, slot->task, assignment, AssemblyOptions{});
+    slot->tpg = build_modal_tpg(checker, slot->task, slot->plan, &slot->stats);
   }
-  static void TearDownTestSuite() {
-    delete tpg_;
-    delete stats_;
-    delete plan_;
-    delete task_;
-    delete scene_;
+  return *slot;
+}
+
+// cliff (with two skills) and fish (two handovers, press skills).
+class ModalTasks : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override {
+    const Built& b = built(GetParam());
+    scene_ = &b.scene;
+    task_ = &b.task;
+    plan_ = &b.plan;
+    stats_ = &b.stats;
+    tpg_ = &b.tpg;
   }
   // States k / (samples - 1) along phase n of robot r (its last phase: the node alone).
   std::vector<std::vector<double>> states(int r, int n, int samples) const {
@@ -97,28 +117,23 @@ class ModalCliff : public ::testing::Test {
     if (object >= 0) s.add_obstacle({task_->parts[object].name, task_->parts[object].shape, pose});
   }
 
-  static Scene* scene_;
-  static Task* task_;
-  static AssemblyPlan* plan_;
-  static ModalBuildStats* stats_;
-  static ModalTpg* tpg_;
+  const Scene* scene_ = nullptr;
+  const Task* task_ = nullptr;
+  const AssemblyPlan* plan_ = nullptr;
+  const ModalBuildStats* stats_ = nullptr;
+  const ModalTpg* tpg_ = nullptr;
 };
-Scene* ModalCliff::scene_ = nullptr;
-Task* ModalCliff::task_ = nullptr;
-AssemblyPlan* ModalCliff::plan_ = nullptr;
-ModalBuildStats* ModalCliff::stats_ = nullptr;
-ModalTpg* ModalCliff::tpg_ = nullptr;
 
-TEST_F(ModalCliff, AcyclicAndFasterThanOneArmAtATime) {
+TEST_P(ModalTasks, AcyclicAndFasterThanOneArmAtATime) {
   EXPECT_TRUE(tpg_acyclic(tpg_->graph));
   EXPECT_GT(stats_->robot_edges, 0u);
-  EXPECT_GT(stats_->task_edges, 0u);  // cliff stacks bricks of both arms on each other
+  EXPECT_GT(stats_->task_edges, 0u);  // the arms stack bricks on each other's
   EXPECT_LT(stats_->makespan, 0.9 * stats_->synchronous_makespan);
   for (const auto& e : tpg_->graph.edges) EXPECT_NE(e.from_robot, e.to_robot);
 }
 
-TEST_F(ModalCliff, SkillsRunAsOneUnit) {
-  ASSERT_EQ(tpg_->skills.size(), 2u);
+TEST_P(ModalTasks, SkillsRunAsOneUnit) {
+  ASSERT_GE(tpg_->skills.size(), 2u);
   for (const auto& k : tpg_->skills) {
     EXPECT_GT(k.last, k.first + 1);
     EXPECT_TRUE(k.name == "press" || k.name == "insert");
@@ -138,7 +153,7 @@ TEST_F(ModalCliff, SkillsRunAsOneUnit) {
   }
 }
 
-TEST_F(ModalCliff, DependenciesOnTheOtherArmAreOrdered) {
+TEST_P(ModalTasks, DependenciesOnTheOtherArmAreOrdered) {
   // A brick resting on one the other arm placed starts down only after that one's release.
   const TpgReach reach(tpg_->graph);
   std::vector<int> position(task_->steps.size());
@@ -162,7 +177,7 @@ TEST_F(ModalCliff, DependenciesOnTheOtherArmAreOrdered) {
   }
 }
 
-TEST_F(ModalCliff, RobotPhasesThatCanCoOccurAreApart) {
+TEST_P(ModalTasks, RobotPhasesThatCanCoOccurAreApart) {
   test::ReferenceChecker ref(*scene_);
   const TpgReach reach(tpg_->graph);
   const int samples = 3;
@@ -198,7 +213,7 @@ TEST_F(ModalCliff, RobotPhasesThatCanCoOccurAreApart) {
   std::printf("robot phase pairs sampled: %zu states\n", sampled);
 }
 
-TEST_F(ModalCliff, PhasesStayClearOfStandingParts) {
+TEST_P(ModalTasks, PhasesStayClearOfStandingParts) {
   test::ReferenceChecker ref(*scene_);
   const TpgReach reach(tpg_->graph);
   const auto intervals = object_intervals(*tpg_);
@@ -239,7 +254,7 @@ TEST_F(ModalCliff, PhasesStayClearOfStandingParts) {
   std::printf("phase-part states sampled: %zu\n", sampled);
 }
 
-TEST_F(ModalCliff, ModeChangesWhereThePartsAre) {
+TEST_P(ModalTasks, ModeChangesWhereThePartsAre) {
   test::ReferenceChecker ref(*scene_);
   int attaches = 0, detaches = 0;
   std::vector<Pose> where;
@@ -263,11 +278,16 @@ TEST_F(ModalCliff, ModeChangesWhereThePartsAre) {
   }
   EXPECT_EQ(attaches, static_cast<int>(task_->steps.size()));
   EXPECT_EQ(detaches, attaches);
+  // Every part ends at the target of its last step (a handed-over one went through a spot).
+  std::vector<int> last(task_->parts.size(), -1);
   for (std::size_t s = 0; s < task_->steps.size(); ++s)
-    EXPECT_LE(
-        (where[task_->steps[s].part].translation() - task_->steps[s].target.translation()).norm(),
-        1e-4);
+    last[task_->steps[s].part] = static_cast<int>(s);
+  for (std::size_t p = 0; p < task_->parts.size(); ++p)
+    EXPECT_LE((where[p].translation() - task_->steps[last[p]].target.translation()).norm(), 1e-4)
+        << task_->parts[p].name;
 }
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ModalTasks, ::testing::Values("cliff", "fish"));
 
 }  // namespace
 }  // namespace armada
