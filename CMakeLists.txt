@@ -24,11 +24,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
 
 add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
-  RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg CollisionPair.msg LinkPoseGoal.msg)
+  RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg CollisionPair.msg LinkPoseGoal.msg
+  GraphModeChange.msg GraphSkill.msg ModalPlanGraph.msg)
 add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
   MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
   AllowContacts.srv SetCollisionPair.srv SetDelays.srv ComputeIk.srv)
 add_action_files(FILES Plan.action Shortcut.action BuildTpg.action FollowJointTrajectory.action
+  PlanTask.action
   ExecuteTpg.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs shape_msgs trajectory_msgs
   visualization_msgs actionlib_msgs)

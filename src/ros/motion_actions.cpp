@@ -2,10 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "armada/planning/pose_goal.hpp"
 #include "armada/shortcut/shortcutter.hpp"
+#include "armada/task/assembly_plan.hpp"
 #include "armada/tpg/build.hpp"
+#include "armada/tpg/modal_tpg.hpp"
 #include "armada/tpg/tpg_shortcut.hpp"
 #include "conversions.hpp"
 #include "pose_goal_conversions.hpp"
@@ -72,6 +75,7 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       plan_server_(nh, "plan", false),
       shortcut_server_(nh, "shortcut", false),
       build_tpg_server_(nh, "build_tpg", false),
+      plan_task_server_(nh, "plan_task", false),
       tpg_markers_(nh.advertise<visualization_msgs::MarkerArray>("tpg_markers", 1, true)),
       current_(nh, scene.snapshot(), settings_.controllers, settings_.state_timeout),
       queue_(settings_.max_queued_goals) {
@@ -90,18 +94,23 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       [this](BuildTpgServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_build_tpg); });
   build_tpg_server_.registerCancelCallback(
       [this](BuildTpgServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+  plan_task_server_.registerGoalCallback(
+      [this](PlanTaskServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan_task); });
+  plan_task_server_.registerCancelCallback(
+      [this](PlanTaskServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
   // actionlib's goal subscriber keeps 50 messages by default: a burst of goals behind a long
   // one would lose goals before they reach the queue, leaving their clients waiting for ever.
   // Room for every goal the queue may refuse at once, and for their results.
   const int queue =
       static_cast<int>(std::min<std::size_t>(settings_.max_queued_goals, 100000)) + 1000;
-  for (const char* action : {"plan", "shortcut", "build_tpg"}) {
+  for (const char* action : {"plan", "shortcut", "build_tpg", "plan_task"}) {
     nh.setParam(std::string(action) + "/actionlib_server_sub_queue_size", queue);
     nh.setParam(std::string(action) + "/actionlib_server_pub_queue_size", queue);
   }
   plan_server_.start();
   shortcut_server_.start();
   build_tpg_server_.start();
+  plan_task_server_.start();
 }
 
 template <class Action>
@@ -415,6 +424,79 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
     if (stop)  // during shortcutting: the graph so far is valid and goes back with the code
       return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
     finish(gh, result, Codes::SUCCESS, message);
+  } catch (...) {
+    finish_with_current_exception(gh, result);
+  }
+}
+
+void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atomic<bool>& stop) {
+  armada::PlanTaskResult result;
+  try {
+    scene_.sync(checker_, seen_revision_);
+    const armada::PlanTaskGoal& goal = *gh.getGoal();
+    const armada::Scene& scene = checker_.scene();
+    if (goal.task.empty() || goal.task.size() > 4096)
+      throw RequestError(Codes::INVALID_REQUEST, "plan_task", "task",
+                         "a task name (config/tasks/NAME.yaml) or a path, at most 4096 characters");
+    // The task plans on this node's scene (with its changes so far), which must be the one the
+    // task was written for. A file the loader refuses is the request's fault.
+    std::string wanted;
+    armada::Task task;
+    try {
+      wanted = armada::load_scene(armada::task_scene(goal.task)).name();
+      if (wanted == scene.name()) task = armada::load_task(goal.task, scene);
+    } catch (const armada::Error& e) {
+      throw RequestError(Codes::INVALID_REQUEST, "plan_task", "", e.what());
+    }
+    if (wanted != scene.name())
+      throw RequestError(Codes::INVALID_REQUEST, "plan_task", "task",
+                         "'" + goal.task + "' is a task for scene " + wanted +
+                             "; this node plans " + scene.name());
+    armada::AssemblyOptions options;
+    options.seed = goal.seed == 0 ? 1 : goal.seed;
+    options.motion_time = budget("plan_task", goal.motion_time, 5.0, "motion_time");
+    options.shortcut_time = budget("plan_task", goal.shortcut_time, 0.1, "shortcut_time");
+    const auto started = std::chrono::steady_clock::now();
+    const auto feedback = [&](const char* stage) {
+      armada::PlanTaskFeedback f;
+      f.stage = stage;
+      f.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      gh.publishFeedback(f);
+    };
+    auto seconds = [](std::chrono::steady_clock::time_point t) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    feedback("assignment");
+    auto t = std::chrono::steady_clock::now();
+    const std::vector<int> assignment = armada::assign_steps(checker_, task);
+    result.assignment_time = seconds(t);
+    if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after the assignment");
+    feedback("planning");
+    t = std::chrono::steady_clock::now();
+    const armada::AssemblyPlan plan = armada::plan_assembly(checker_, task, assignment, options);
+    result.planning_time = seconds(t);
+    if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after planning");
+    feedback("tpg");
+    armada::ModalBuildStats stats;
+    const armada::ModalTpg tpg = armada::build_modal_tpg(checker_, task, plan, &stats);
+    result.tpg_time = stats.build_seconds;
+    result.graph = to_msg(tpg, scene);
+    for (int r : plan.assignment) result.step_robots.push_back(scene.robots()[r].name);
+    result.synchronous_makespan = stats.synchronous_makespan;
+    result.makespan = stats.makespan;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%zu steps planned, graph of %zu edges; makespan %.1f s one arm at a time, "
+                  "%.1f s with the graph",
+                  plan.steps.size(), tpg.graph.edges.size(), result.synchronous_makespan,
+                  result.makespan);
+    finish(gh, result, Codes::SUCCESS, text);
+  } catch (const RequestError&) {
+    finish_with_current_exception(gh, result);
+    return;
+  } catch (const armada::Error& e) {  // a step no arm can do, with the step and the reason
+    finish(gh, result, Codes::PLANNING_FAILED, std::string("plan_task: ") + e.what());
+    return;
   } catch (...) {
     finish_with_current_exception(gh, result);
   }

@@ -1,11 +1,12 @@
 #pragma once
-// The ~plan, ~shortcut and ~build_tpg action servers, and the latched ~tpg_markers of the last
-// graph built. Goals are queued (job_queue.hpp) and run on the worker
-// thread against the worker's own checker, synced to the shared scene when a goal starts, so a
-// running goal keeps the scene it started with.
+// The ~plan, ~shortcut, ~build_tpg and ~plan_task action servers, and the latched ~tpg_markers of
+// the last graph built. Goals are queued (job_queue.hpp) and run on the worker thread against the
+// worker's own checker, synced to the shared scene when a goal starts, so a running goal keeps the
+// scene it started with.
 #include <actionlib/server/action_server.h>
 #include <armada/BuildTpgAction.h>
 #include <armada/PlanAction.h>
+#include <armada/PlanTaskAction.h>
 #include <armada/ShortcutAction.h>
 #include <ros/ros.h>
 
@@ -50,6 +51,7 @@ class MotionActions {
   using PlanServer = actionlib::ActionServer<armada::PlanAction>;
   using ShortcutServer = actionlib::ActionServer<armada::ShortcutAction>;
   using BuildTpgServer = actionlib::ActionServer<armada::BuildTpgAction>;
+  using PlanTaskServer = actionlib::ActionServer<armada::PlanTaskAction>;
 
   template <class Action>
   void enqueue(actionlib::ServerGoalHandle<Action> gh,
@@ -58,6 +60,7 @@ class MotionActions {
   void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop);
+  void run_plan_task(PlanTaskServer::GoalHandle gh, const std::atomic<bool>& stop);
   // Throws `collision_code` when the state is in collision, naming the first contact.
   void require_free(const std::vector<double>& q, const std::string& field, int collision_code);
   // Sets request.robots and request.goal (after request.start) from the Plan goal.
@@ -82,6 +85,7 @@ class MotionActions {
   PlanServer plan_server_;
   ShortcutServer shortcut_server_;
   BuildTpgServer build_tpg_server_;
+  PlanTaskServer plan_task_server_;
   ros::Publisher tpg_markers_;
   CurrentStates current_;
   JobQueue queue_;  // last: destroyed first, so the worker stops before what it uses goes

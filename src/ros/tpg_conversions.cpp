@@ -4,6 +4,7 @@
 
 #include "conversions.hpp"
 #include "request_error.hpp"
+#include "scene_conversions.hpp"
 #include "scene_markers.hpp"
 
 namespace armada_ros {
@@ -38,14 +39,14 @@ armada::Tpg from_msg(const armada::TemporalPlanGraph& msg, const armada::Scene& 
   graph.dt = msg.dt;
   std::string expected;
   for (const auto& r : scene.robots()) expected += (expected.empty() ? "" : ", ") + r.name;
-  bool same = msg.robot_names.size() == scene.robots().size() &&
-              msg.robots.size() == scene.robots().size();
+  bool same =
+      msg.robot_names.size() == scene.robots().size() && msg.robots.size() == scene.robots().size();
   for (std::size_t r = 0; same && r < msg.robot_names.size(); ++r)
     same = msg.robot_names[r] == scene.robots()[r].name;
   if (!same)
-    throw RequestError(Codes::INVALID_ROBOT_OR_JOINT, source, "graph.robot_names",
-                       "expected the scene's robots in scene order [" + expected +
-                           "], one trajectory each");
+    throw RequestError(
+        Codes::INVALID_ROBOT_OR_JOINT, source, "graph.robot_names",
+        "expected the scene's robots in scene order [" + expected + "], one trajectory each");
   for (int r = 0; r < scene.robot_count(); ++r) {
     const armada::SceneRobot& robot = scene.robots()[r];
     const auto& t = msg.robots[r];
@@ -170,6 +171,33 @@ visualization_msgs::MarkerArray tpg_markers(const armada::Tpg& graph, const arma
     out.markers.push_back(std::move(m));
   }
   return out;
+}
+
+armada::ModalPlanGraph to_msg(const armada::ModalTpg& tpg, const armada::Scene& scene) {
+  armada::ModalPlanGraph msg;
+  msg.graph = to_msg(tpg.graph, scene);
+  for (const auto& o : tpg.objects)
+    msg.objects.push_back(to_msg(armada::Obstacle{o.name, o.shape, o.source}));
+  for (const auto& c : tpg.changes) {
+    armada::GraphModeChange m;
+    m.robot = c.robot;
+    m.node = c.node;
+    m.attach = c.attach;
+    m.object = tpg.objects[c.object].name;
+    m.pose = to_msg(c.pose);
+    msg.changes.push_back(m);
+  }
+  for (const auto& k : tpg.skills) {
+    armada::GraphSkill m;
+    m.robot = k.robot;
+    m.first = k.first;
+    m.last = k.last;
+    m.name = k.name;
+    msg.skills.push_back(m);
+  }
+  msg.gripper_link = tpg.gripper_link;
+  msg.gripper_links = tpg.gripper_links;
+  return msg;
 }
 
 }  // namespace armada_ros

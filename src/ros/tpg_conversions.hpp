@@ -1,5 +1,6 @@
 #pragma once
 // Temporal plan graphs -> armada/TemporalPlanGraph messages and RViz markers.
+#include <armada/ModalPlanGraph.h>
 #include <armada/TemporalPlanGraph.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -7,12 +8,16 @@
 
 #include "armada/scene/scene.hpp"
 #include "armada/tpg/graph.hpp"
+#include "armada/tpg/modal_tpg.hpp"
 
 namespace armada_ros {
 
 // Per robot its nodes as a JointTrajectory (joints "robot/joint"; time_from_start = the node's
 // time in the earliest schedule), the edges flattened four numbers each.
 armada::TemporalPlanGraph to_msg(const armada::Tpg& graph, const armada::Scene& scene);
+
+// The graph as above, with its parts, mode changes and skills.
+armada::ModalPlanGraph to_msg(const armada::ModalTpg& tpg, const armada::Scene& scene);
 
 // The message back to a graph of `scene`: robot_names in scene order, each robot's joints
 // "robot/joint" once (any order), finite positions within the joints' limits, edges four numbers

@@ -5,7 +5,9 @@ own ~check_state, shortcutting, the goal queue with two clients, and a request t
 error code."""
 import copy
 import math
+import os
 import random
+import tempfile
 import threading
 import time
 import unittest
@@ -18,7 +20,9 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 import numpy as np
-from armada.msg import ErrorCodes, LinkPoseGoal, PlanGoal, ShortcutGoal
+import actionlib
+from armada.msg import (ErrorCodes, LinkPoseGoal, PlanGoal, PlanTaskAction, PlanTaskGoal,
+                        ShortcutGoal)
 from armada_test_support import (SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run,
                                  interpolate, load_poses, plan_goal, pose, positional,
                                  walled_off)
@@ -557,6 +561,55 @@ class PlanActionTest(Asserts, unittest.TestCase):
                             'not in robots')
         self.assert_refused(p, PlanGoal(start_pose='ready'), ErrorCodes.INVALID_REQUEST,
                             'goal_pose, goal or goal_link_poses')
+
+    # --- assembly tasks ----------------------------------------------------------------------
+    def test_plan_task(self):
+        p = self.planners['panda_two']
+        client = actionlib.ActionClient(p.node + '/plan_task', PlanTaskAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30.0)))
+        run = Run(client, PlanTaskGoal(task='cliff')).wait(120.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        r = run.result
+        self.assertEqual(len(r.step_robots), 11)
+        self.assertEqual(set(r.step_robots), {'panda0', 'panda1'})
+        g = r.graph
+        self.assertEqual(len(g.graph.robots), 2)
+        self.assertEqual(len(g.objects), 11)
+        self.assertEqual(sum(c.attach for c in g.changes), 11)
+        self.assertEqual(sum(not c.attach for c in g.changes), 11)
+        self.assertGreater(len(g.graph.edges), 0)
+        self.assertEqual(len(g.graph.edges) % 4, 0)
+        self.assertEqual(g.gripper_link, 'panda_hand')
+        self.assertLess(r.makespan, 0.9 * r.synchronous_makespan)
+        self.assertGreater(r.planning_time, 0.0)
+        self.assertGreater(r.tpg_time, 0.0)
+        stages = [fb.stage for _, fb in run.feedback]
+        self.assertEqual([s for i, s in enumerate(stages) if s not in stages[:i]],
+                         ['assignment', 'planning', 'tpg'])
+        # Refusals: no such task; a task written for another scene; a bad budget.
+        for goal, code, names in (
+                (PlanTaskGoal(task='no_such_task'), ErrorCodes.INVALID_REQUEST,
+                 ('task', 'no_such_task')),
+                (PlanTaskGoal(task=self.other_scene_task()), ErrorCodes.INVALID_REQUEST,
+                 ('task', 'panda_four', 'panda_two')),
+                (PlanTaskGoal(task='cliff', motion_time=-1.0), ErrorCodes.INVALID_REQUEST,
+                 ('motion_time',))):
+            with self.soft(goal=goal.task):
+                bad = Run(client, goal).wait(60.0)
+                self.assert_run(bad, GoalStatus.ABORTED, code)
+                self.assertTrue(bad.result.message.startswith('plan_task: '),
+                                bad.result.message)
+                for n in names:
+                    self.assertIn(n, bad.result.message)
+
+    def other_scene_task(self):
+        path = os.path.join(tempfile.mkdtemp(), 'elsewhere.yaml')
+        with open(os.path.join(os.path.dirname(__file__), '..', '..', 'config', 'tasks',
+                               'cliff.yaml')) as f:
+            text = f.read().replace('scene: panda_two', 'scene: panda_four')
+        with open(path, 'w') as f:
+            f.write(text)
+        return path
 
     def test_zz_nodes_alive(self):
         for scene in SCENES:
