@@ -2,6 +2,7 @@
 // arm at a time), with the paper's Table III stages timed.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -10,7 +11,9 @@
 #include "armada/execution/modal_execution.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
+#include "armada/tpg/modal_shortcut.hpp"
 #include "armada/tpg/modal_tpg.hpp"
+#include "armada/tpg/modal_tpg_file.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
 
@@ -18,14 +21,18 @@ namespace {
 
 const char* kUsage =
     "usage: armada assemble --task NAME|FILE [--backend simd|fcl] [--seed N] [--motion-time S]\n"
-    "                       [--shortcut S] [--out DIR] [--execute [--delays M] [--exec-seed N]]\n"
+    "                       [--shortcut S] [--tpg-shortcut S] [--out DIR]\n"
+    "                       [--execute [--delays M] [--exec-seed N]]\n"
     "  Assigns every step of the task to an arm (config/tasks/NAME.yaml), then plans each step\n"
     "  in dependency order with that arm alone (the others at home), in its mode: pick (attach),\n"
     "  carry, place (detach). Prints per step the arm and its duration, then the stage times\n"
-    "  (task assignment, motion planning, total) and the synchronous makespan.\n"
+    "  (task assignment, motion planning, multi-modal TPG construction, TPG shortcutting) and\n"
+    "  the makespans: one arm at a time, the TPG's, and after shortcutting.\n"
     "  --motion-time: RRT-Connect seconds per free motion (default 5); --shortcut: DTS seconds\n"
-    "  per free motion (default 0.1). --out DIR writes synchronous.csv (the trajectory) and\n"
-    "  steps.csv (step, part, robot, activity, first and last row in the trajectory).\n"
+    "  per free motion (default 0.1); --tpg-shortcut: seconds of TPG shortcutting (default 1,\n"
+    "  0: none; seed --seed). --out DIR writes tpg.json (the multi-modal TPG: armada-tpg-1 with\n"
+    "  its modes, for armada execute), synchronous.csv (the one-arm-at-a-time trajectory) and\n"
+    "  steps.csv (step, part, robot, activity, first and last row in that trajectory).\n"
     "  --execute: then runs the multi-modal TPG on simulated controllers under --delays\n"
     "  (none, mild, heavy or a spec as for armada execute; default mild), seed --exec-seed,\n"
     "  the safety monitor checking every tick with the parts where they are; prints the\n"
@@ -36,8 +43,8 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "assemble",
-                         {"--task", "--backend", "--seed", "--motion-time", "--shortcut", "--out",
-                          "--delays", "--exec-seed"},
+                         {"--task", "--backend", "--seed", "--motion-time", "--shortcut",
+                          "--tpg-shortcut", "--out", "--delays", "--exec-seed"},
                          {"--execute"});
   if (args.help()) {
     std::cout << kUsage;
@@ -52,6 +59,10 @@ int main(int argc, char** argv) {
     options.motion_time = armada::cli::seconds(args, "--motion-time", "5");
     if (args.has("--shortcut"))
       options.shortcut_time = armada::cli::seconds(args, "--shortcut", "");
+    const double tpg_shortcut_time = armada::cli::seconds(args, "--tpg-shortcut", "1", true);
+    const std::string out_dir = args.get("--out", "");
+    if (!out_dir.empty() && !std::filesystem::is_directory(out_dir))
+      args.fail("--out: '" + out_dir + "' is not a directory");
     auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -60,7 +71,15 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const armada::AssemblyPlan plan = armada::plan_assembly(*checker, task, assignment, options);
     armada::ModalBuildStats tpg_stats;
-    const armada::ModalTpg tpg = armada::build_modal_tpg(*checker, task, plan, &tpg_stats);
+    armada::ModalTpg tpg = armada::build_modal_tpg(*checker, task, plan, &tpg_stats);
+    armada::TpgShortcutOptions shortcut_options;
+    shortcut_options.time_budget = tpg_shortcut_time;
+    shortcut_options.seed = options.seed;
+    shortcut_options.max_velocity = plan.max_velocity;
+    armada::TpgShortcutStats shortcut;
+    shortcut.makespan_before = shortcut.makespan_after = tpg_stats.makespan;
+    if (tpg_shortcut_time > 0)
+      shortcut = armada::shortcut_modal_tpg(*checker, tpg, shortcut_options);
     const armada::Scene& s = checker->scene();
 
     std::cout << "task: " << task.name << " (" << task.parts.size() << " parts, "
@@ -75,15 +94,32 @@ int main(int argc, char** argv) {
               << "tpg_construction_s: " << tpg_stats.build_seconds << "\n"
               << "total_s: " << assignment_time + plan.planning_time + tpg_stats.build_seconds
               << "\n"
+              << "tpg_shortcut_s: " << shortcut.seconds << " (" << shortcut.accepted << " of "
+              << shortcut.attempts << " attempts accepted)\n"
+              << "end_to_end_s: "
+              << assignment_time + plan.planning_time + tpg_stats.build_seconds + shortcut.seconds
+              << "\n"
               << "tpg_checks: " << tpg_stats.checks << " (" << tpg_stats.colliding
               << " colliding)\n"
               << "tpg_edges: " << tpg_stats.edges_after << " (robot " << tpg_stats.robot_edges
               << ", task " << tpg_stats.task_edges << " before reduction)\n"
               << std::setprecision(2) << "synchronous_makespan_s: " << plan.synchronous.makespan()
               << "\n"
-              << "tpg_makespan_s: " << tpg_stats.makespan << "\n";
-    if (args.has("--out")) {
-      const std::string dir = args.get("--out");
+              << "tpg_makespan_s: " << tpg_stats.makespan << "\n"
+              << "final_makespan_s: " << shortcut.makespan_after << " ("
+              << std::setprecision(1)
+              << 100.0 * (1.0 - shortcut.makespan_after / plan.synchronous.makespan())
+              << "% below one arm at a time)\n";
+    if (!out_dir.empty()) {
+      const std::string& dir = out_dir;
+      std::ofstream graph(dir + "/tpg.json");
+      if (!graph) args.fail(dir + "/tpg.json: cannot write");
+      graph << armada::modal_tpg_json(
+          s, s.name(), tpg,
+          {{"assignment_s", assignment_time}, {"planning_s", plan.planning_time},
+           {"tpg_build_s", tpg_stats.build_seconds}, {"tpg_shortcut_s", shortcut.seconds},
+           {"synchronous_makespan_s", plan.synchronous.makespan()},
+           {"tpg_makespan_s", tpg_stats.makespan}});
       std::ofstream traj(dir + "/synchronous.csv");
       if (!traj) args.fail(dir + "/synchronous.csv: cannot write");
       traj << armada::trajectory_csv(s, plan.synchronous);

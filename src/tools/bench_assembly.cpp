@@ -1,6 +1,6 @@
 // armada bench assembly: the paper's Table III on our shipped tasks, our checker against the
 // FCL baseline in one run: task assignment, motion planning, TPG construction, total, and the
-// makespans (one arm at a time, and the multi-modal TPG's).
+// makespans (one arm at a time, the multi-modal TPG's, and after TPG shortcutting).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +10,7 @@
 #include "armada/common/error.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
+#include "armada/tpg/modal_shortcut.hpp"
 #include "armada/tpg/modal_tpg.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
@@ -17,22 +18,23 @@
 namespace {
 
 const char* kUsage =
-    "usage: armada bench assembly [--task A,B,..] [--seed N] [--csv FILE]\n"
+    "usage: armada bench assembly [--task A,B,..] [--seed N] [--tpg-shortcut S] [--csv FILE]\n"
     "  For each task (default cliff, fish, vessel, chair: config/tasks/), the whole pipeline\n"
     "  with our checker and with FCL, the same algorithm and seeds on both, certified motion\n"
     "  checks: task assignment, motion planning (every step in its mode, RRT-Connect 5 s and DTS\n"
-    "  0.1 s per free motion), multi-modal TPG construction (one thread); both checkers warmed up\n"
-    "  on the scene first. Prints seconds per\n"
-    "  stage for both and FCL / ours, and the makespans; --csv writes one row per task and\n"
-    "  backend.\n";
+    "  0.1 s per free motion), multi-modal TPG construction (one thread), TPG shortcutting\n"
+    "  (--tpg-shortcut seconds, default 1, the same on both); both checkers warmed up on the\n"
+    "  scene first. Prints seconds per stage for both and FCL / ours (total: up to the TPG;\n"
+    "  end to end: with the shortcutting), and the makespans; --csv writes one row per task\n"
+    "  and backend.\n";
 
 struct Row {
   std::string task, backend;
   std::size_t parts = 0, steps = 0;
-  double assignment = 0, planning = 0, tpg = 0, total = 0;
-  double synchronous = 0, makespan = 0;
+  double assignment = 0, planning = 0, tpg = 0, total = 0, shortcut = 0, end_to_end = 0;
+  double synchronous = 0, makespan = 0, final_makespan = 0;
   int motions = 0;
-  std::uint64_t checks = 0;
+  std::uint64_t checks = 0, shortcut_attempts = 0, shortcut_accepted = 0;
   std::size_t edges = 0;
 };
 
@@ -41,7 +43,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 
 Row run(const armada::cli::Args& args, const std::string& task_name, const std::string& backend,
-        std::uint64_t seed) {
+        std::uint64_t seed, double shortcut_budget) {
   armada::Scene scene = armada::load_scene(armada::task_scene(task_name));
   const armada::Task task = armada::load_task(task_name, scene);
   auto checker = armada::cli::make_checker(args, backend, std::move(scene));
@@ -63,11 +65,23 @@ Row run(const armada::cli::Args& args, const std::string& task_name, const std::
   row.planning = seconds_since(t);
   armada::ModalBuildStats stats;
   t = std::chrono::steady_clock::now();
-  armada::build_modal_tpg(*checker, task, plan, &stats);
+  armada::ModalTpg tpg = armada::build_modal_tpg(*checker, task, plan, &stats);
   row.tpg = seconds_since(t);
   row.total = row.assignment + row.planning + row.tpg;
   row.synchronous = plan.synchronous.makespan();
-  row.makespan = stats.makespan;
+  row.makespan = row.final_makespan = stats.makespan;
+  if (shortcut_budget > 0) {
+    armada::TpgShortcutOptions o;
+    o.time_budget = shortcut_budget;
+    o.seed = seed;
+    o.max_velocity = plan.max_velocity;
+    const armada::TpgShortcutStats s = armada::shortcut_modal_tpg(*checker, tpg, o);
+    row.shortcut = s.seconds;
+    row.final_makespan = s.makespan_after;
+    row.shortcut_attempts = s.attempts;
+    row.shortcut_accepted = s.accepted;
+  }
+  row.end_to_end = row.total + row.shortcut;
   row.motions = plan.motions;
   row.checks = stats.checks;
   row.edges = stats.edges_after;
@@ -77,7 +91,8 @@ Row run(const armada::cli::Args& args, const std::string& task_name, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
-  armada::cli::Args args(argc, argv, "bench assembly", {"--task", "--seed", "--csv"}, {});
+  armada::cli::Args args(argc, argv, "bench assembly",
+                         {"--task", "--seed", "--tpg-shortcut", "--csv"}, {});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -86,6 +101,7 @@ int main(int argc, char** argv) {
   try {
     const auto tasks = armada::cli::split(args.get("--task", "cliff,fish,vessel,chair"), ',');
     const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
+    const double shortcut_budget = armada::cli::seconds(args, "--tpg-shortcut", "1", true);
     std::cout << "armada bench assembly: ours (SIMD) and FCL, the same algorithm and seeds; "
                  "certified motion checks; one thread\n";
     std::cout << std::left << std::setw(8) << "task" << std::right << std::setw(6) << "parts"
@@ -93,14 +109,15 @@ int main(int argc, char** argv) {
               << std::setw(10) << "FCL/ours"
               << "\n";
     for (const auto& name : tasks) {
-      const Row ours = run(args, name, "simd", seed);
-      const Row fcl = run(args, name, "fcl", seed);
+      const Row ours = run(args, name, "simd", seed, shortcut_budget);
+      const Row fcl = run(args, name, "fcl", seed, shortcut_budget);
       rows.push_back(ours);
       rows.push_back(fcl);
       const std::pair<const char*, double Row::*> stages[] = {{"task assignment", &Row::assignment},
                                                               {"motion planning", &Row::planning},
                                                               {"TPG construction", &Row::tpg},
-                                                              {"total", &Row::total}};
+                                                              {"total", &Row::total},
+                                                              {"end to end", &Row::end_to_end}};
       for (const auto& [label, field] : stages)
         std::cout << std::left << std::setw(8) << ours.task << std::right << std::setw(6)
                   << ours.parts << std::setw(18) << label << std::fixed << std::setprecision(3)
@@ -109,9 +126,14 @@ int main(int argc, char** argv) {
       std::cout << std::left << std::setw(8) << ours.task << std::right << std::setw(6)
                 << ours.parts << std::setw(18) << "makespan" << std::fixed << std::setprecision(1)
                 << "   one arm at a time " << ours.synchronous << " s, TPG " << ours.makespan
-                << " s (" << 100.0 * (1.0 - ours.makespan / ours.synchronous)
+                << " s, shortcut " << ours.final_makespan << " s ("
+                << 100.0 * (1.0 - ours.final_makespan / ours.synchronous)
                 << "% less); FCL's plan " << fcl.synchronous << " s, TPG " << fcl.makespan
-                << " s\n";
+                << " s, shortcut " << fcl.final_makespan << " s\n";
+      std::cout << std::left << std::setw(8) << ours.task << std::right << std::setw(6)
+                << ours.parts << std::setw(18) << "shortcutting" << "   accepted "
+                << ours.shortcut_accepted << " of " << ours.shortcut_attempts << " attempts; FCL "
+                << fcl.shortcut_accepted << " of " << fcl.shortcut_attempts << "\n";
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());
@@ -120,11 +142,14 @@ int main(int argc, char** argv) {
     std::ofstream out(args.get("--csv"));
     if (!out) args.fail(args.get("--csv") + ": cannot write");
     out << "task,parts,steps,backend,assignment_s,planning_s,tpg_s,total_s,"
-           "synchronous_makespan_s,tpg_makespan_s,motions,tpg_checks,tpg_edges\n";
+           "synchronous_makespan_s,tpg_makespan_s,motions,tpg_checks,tpg_edges,tpg_shortcut_s,"
+           "shortcut_attempts,shortcut_accepted,final_makespan_s,end_to_end_s\n";
     for (const auto& r : rows)
       out << r.task << "," << r.parts << "," << r.steps << "," << r.backend << "," << r.assignment
           << "," << r.planning << "," << r.tpg << "," << r.total << "," << r.synchronous << ","
-          << r.makespan << "," << r.motions << "," << r.checks << "," << r.edges << "\n";
+          << r.makespan << "," << r.motions << "," << r.checks << "," << r.edges << ","
+          << r.shortcut << "," << r.shortcut_attempts << "," << r.shortcut_accepted << ","
+          << r.final_makespan << "," << r.end_to_end << "\n";
   }
   return 0;
 }

@@ -7,8 +7,10 @@
 
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
+#include "armada/execution/modal_execution.hpp"
 #include "armada/execution/simulation.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "armada/tpg/modal_tpg_file.hpp"
 #include "armada/tpg/tpg_file.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
@@ -18,12 +20,15 @@ namespace {
 const char* kUsage =
     "usage: armada execute --env SCENE --tpg GRAPH.json [--delays none|mild|heavy|SPEC]\n"
     "                      [--seed N] [--naive] [--log OUT.csv] [--tick S] [--threshold R]\n"
-    "  Runs the temporal plan graph (as armada tpg --out or plan --tpg write it) on one\n"
-    "  simulated controller per arm, in simulated time, with the safety monitor's full\n"
-    "  collision check on every tick. --naive plays the same motion by the clock instead, as\n"
-    "  one composite trajectory (what you get without a TPG). Prints the status, planned and\n"
-    "  executed makespans, each arm's wait and every contact; exit 1 unless the run succeeded\n"
-    "  without contact.\n"
+    "  Runs the temporal plan graph (as armada tpg --out, plan --tpg or assemble --out write\n"
+    "  it) on one simulated controller per arm, in simulated time, with the safety monitor's\n"
+    "  full collision check on every tick. --naive plays the same motion by the clock\n"
+    "  instead, as one composite trajectory (what you get without a TPG). Prints the status,\n"
+    "  planned and executed makespans, each arm's wait and every contact; exit 1 unless the run\n"
+    "  succeeded without contact. A multi-modal TPG (assemble --out DIR writes DIR/tpg.json;\n"
+    "  --env is then the task's scene) runs with its parts: each stands at its source, is\n"
+    "  attached at its attach node and released where the arm lets go; prints how many were\n"
+    "  taken and released.\n"
     "  --delays: none, mild (default), heavy, or key=value items: latency=MIN:MAX (s before\n"
     "    an arm's first motion), pause_rate=R (per s of motion), pause=MIN:MAX (s),\n"
     "    speed=MIN:MAX (factor per arm, <= 1), lag=S (tracking lag), fail_after=S (a fault\n"
@@ -50,7 +55,13 @@ int main(int argc, char** argv) {
   try {
     scene = load_scene(args.require("--env"));
     const std::string path = args.require("--tpg");
-    const Tpg graph = tpg_from_json(scene, cli::read_text(args, path), path);
+    const std::string text = cli::read_text(args, path);
+    const bool modal = tpg_json_has_modes(text, path);
+    if (modal && args.has("--naive"))
+      args.fail("--naive replays a TPG of one mode; " + path + " holds a multi-modal one");
+    ModalTpg modal_graph;
+    if (modal) modal_graph = modal_tpg_from_json(scene, text, path);
+    const Tpg graph = modal ? modal_graph.graph : tpg_from_json(scene, text, path);
     const DelayModel delays = parse_delay_model(args.get("--delays", "mild"));
     SimulationOptions o;
     if (args.has("--tick")) o.tick = cli::number_in(args, "--tick", 1e-4, 1);
@@ -61,8 +72,16 @@ int main(int argc, char** argv) {
     SimdChecker checker(scene);
     std::cout << (args.has("--naive") ? "naive clock replay" : "TPG execution") << ", delays "
               << describe_delay_model(delays) << ", seed " << seed << "\n";
-    r = args.has("--naive") ? simulate_naive_execution(checker, graph, delays, seed, o)
-                            : simulate_tpg_execution(checker, graph, delays, seed, o);
+    if (modal) {
+      const ModalExecutionResult m =
+          simulate_modal_execution(checker, modal_graph, delays, seed, o);
+      r = m.run;
+      std::cout << "parts: " << modal_graph.objects.size() << ", attached " << m.attaches
+                << ", released " << m.detaches << "\n";
+    } else {
+      r = args.has("--naive") ? simulate_naive_execution(checker, graph, delays, seed, o)
+                              : simulate_tpg_execution(checker, graph, delays, seed, o);
+    }
     if (args.has("--log")) {
       std::ofstream out(args.get("--log"));
       if (!out) args.fail(args.get("--log") + ": cannot write");

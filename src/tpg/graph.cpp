@@ -13,7 +13,8 @@ namespace {
 // Nodes numbered robot after robot; successors of each node (type-1 first, then type-2).
 struct Flat {
   std::vector<int> base, robot_of, node_of;
-  std::vector<std::vector<int>> out;
+  // Successors in compressed rows: node v's are succ[first[v] .. first[v + 1]).
+  std::vector<int> first, succ;
   int total = 0;
 
   explicit Flat(const Tpg& g) {
@@ -23,28 +24,36 @@ struct Flat {
     total = base[robots];
     robot_of.resize(total);
     node_of.resize(total);
-    out.assign(total, {});
+    std::vector<int> degree(total + 1, 0);
     for (int r = 0; r < robots; ++r)
       for (int c = 0; c < g.node_count(r); ++c) {
         robot_of[base[r] + c] = r;
         node_of[base[r] + c] = c;
-        if (c + 1 < g.node_count(r)) out[base[r] + c].push_back(base[r] + c + 1);
+        if (c + 1 < g.node_count(r)) ++degree[base[r] + c];
       }
+    for (const TpgEdge& e : g.edges) ++degree[base[e.from_robot] + e.from_node];
+    first.assign(total + 1, 0);
+    for (int v = 0; v < total; ++v) first[v + 1] = first[v] + degree[v];
+    succ.resize(first[total]);
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int r = 0; r < robots; ++r)
+      for (int c = 0; c + 1 < g.node_count(r); ++c) succ[fill[base[r] + c]++] = base[r] + c + 1;
     for (const TpgEdge& e : g.edges)
-      out[base[e.from_robot] + e.from_node].push_back(base[e.to_robot] + e.to_node);
+      succ[fill[base[e.from_robot] + e.from_node]++] = base[e.to_robot] + e.to_node;
   }
+  const int* begin(int v) const { return succ.data() + first[v]; }
+  const int* end(int v) const { return succ.data() + first[v + 1]; }
 
   // Kahn's order; shorter than `total` when there is a cycle.
   std::vector<int> topological() const {
     std::vector<int> indegree(total, 0), order;
     order.reserve(total);
-    for (const auto& o : out)
-      for (int w : o) ++indegree[w];
+    for (int w : succ) ++indegree[w];
     for (int v = 0; v < total; ++v)
       if (indegree[v] == 0) order.push_back(v);
     for (std::size_t k = 0; k < order.size(); ++k)
-      for (int w : out[order[k]])
-        if (--indegree[w] == 0) order.push_back(w);
+      for (const int* w = begin(order[k]); w != end(order[k]); ++w)
+        if (--indegree[*w] == 0) order.push_back(*w);
     return order;
   }
 };
@@ -75,9 +84,9 @@ TpgReach::TpgReach(const Tpg& graph) : robots_(graph.robot_count()) {
     for (int r = 0; r < robots_; ++r)
       first_[v * robots_ + r] = r == flat.robot_of[v] ? flat.node_of[v] : counts_[r];
   for (auto it = order.rbegin(); it != order.rend(); ++it)
-    for (int w : flat.out[*it])
+    for (const int* w = flat.begin(*it); w != flat.end(*it); ++w)
       for (int r = 0; r < robots_; ++r)
-        first_[*it * robots_ + r] = std::min(first_[*it * robots_ + r], first_[w * robots_ + r]);
+        first_[*it * robots_ + r] = std::min(first_[*it * robots_ + r], first_[*w * robots_ + r]);
 }
 
 bool TpgReach::add(const TpgEdge& e) {
@@ -133,16 +142,34 @@ void reduce_transitively(Tpg& graph) {
   graph.edges.swap(kept);
 }
 
-std::vector<std::vector<int>> earliest_ticks(const Tpg& graph) {
-  const Flat flat(graph);
+namespace {
+
+// The earliest schedule's ticks, flat; empty when the edges close a cycle.
+std::vector<int> flat_ticks(const Flat& flat) {
   const std::vector<int> order = flat.topological();
-  if (static_cast<int>(order.size()) != flat.total)
-    throw Error("tpg", "edges", "the graph has a cycle");
+  if (static_cast<int>(order.size()) != flat.total) return {};
   std::vector<int> tick(flat.total, 0);
   // A node is reached one tick after the latest of its predecessors (its robot's previous node
   // and the edges' sources); node 0 at tick 0.
   for (int v : order)
-    for (int w : flat.out[v]) tick[w] = std::max(tick[w], tick[v] + 1);
+    for (const int* w = flat.begin(v); w != flat.end(v); ++w)
+      tick[*w] = std::max(tick[*w], tick[v] + 1);
+  return tick;
+}
+
+double last_tick_seconds(const Tpg& graph, const Flat& flat, const std::vector<int>& tick) {
+  int last = 0;
+  for (int r = 0; r < graph.robot_count(); ++r)
+    if (graph.node_count(r) > 0) last = std::max(last, tick[flat.base[r + 1] - 1]);
+  return last * graph.dt;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> earliest_ticks(const Tpg& graph) {
+  const Flat flat(graph);
+  const std::vector<int> tick = flat_ticks(flat);
+  if (tick.empty() && flat.total > 0) throw Error("tpg", "edges", "the graph has a cycle");
   std::vector<std::vector<int>> out(graph.robot_count());
   for (int r = 0; r < graph.robot_count(); ++r)
     out[r].assign(tick.begin() + flat.base[r], tick.begin() + flat.base[r + 1]);
@@ -150,10 +177,17 @@ std::vector<std::vector<int>> earliest_ticks(const Tpg& graph) {
 }
 
 double tpg_makespan(const Tpg& graph) {
-  int last = 0;
-  for (const auto& robot : earliest_ticks(graph))
-    if (!robot.empty()) last = std::max(last, robot.back());
-  return last * graph.dt;
+  const Flat flat(graph);
+  const std::vector<int> tick = flat_ticks(flat);
+  if (tick.empty() && flat.total > 0) throw Error("tpg", "edges", "the graph has a cycle");
+  return last_tick_seconds(graph, flat, tick);
+}
+
+double tpg_makespan_if_acyclic(const Tpg& graph) {
+  const Flat flat(graph);
+  const std::vector<int> tick = flat_ticks(flat);
+  if (tick.empty() && flat.total > 0) return -1;
+  return last_tick_seconds(graph, flat, tick);
 }
 
 void validate_tpg(const Tpg& graph, const std::vector<int>& dofs,

@@ -5,9 +5,12 @@
 
 #include "armada/common/error.hpp"
 #include "armada/tpg/modal_tpg.hpp"
+#include "modal_internal.hpp"
 
 namespace armada {
 namespace {
+
+using tpg::Box;
 
 // A stretch of one robot's nodes within one activity: the same part held throughout, and the
 // part (if any) it may touch.
@@ -17,35 +20,6 @@ struct Run {
   int held = -1, touch = -1;
   Pose grasp = Pose::Identity();  // of the held part
 };
-
-struct Box {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
-  void add(const Eigen::Vector3d& c, double r) {
-    lo = lo.cwiseMin(c - Eigen::Vector3d::Constant(r));
-    hi = hi.cwiseMax(c + Eigen::Vector3d::Constant(r));
-  }
-  void add(const Box& b) {
-    lo = lo.cwiseMin(b.lo);
-    hi = hi.cwiseMax(b.hi);
-  }
-  bool meets(const Box& b) const {
-    return (lo.array() <= b.hi.array()).all() && (b.lo.array() <= hi.array()).all();
-  }
-};
-
-// How far a sphere may leave the straight line between its positions at two consecutive nodes,
-// whose joints differ by at most theta = dt * max_velocity (L1) of one arm: about R theta^2 / 8
-// for a radius R up to 1.2 m, taken generously (5 mm at the plans' 0.1 rad). The phase boxes
-// only pass pairs over before the certified checks, so they must not be too small.
-double bulge(const AssemblyPlan& plan) {
-  const double theta = plan.synchronous.dt * plan.max_velocity;
-  return 0.005 + 0.5 * theta * theta;
-}
-
-double bounding_radius(const Shape& s) {
-  return 0.5 * s.size.norm();
-}
 
 class ModalBuilder {
  public:
@@ -154,6 +128,8 @@ void ModalBuilder::lay_out_nodes() {
         step_nodes_[p].approach_first = run.first;
       if (a.kind == ActivityKind::kSkill || a.kind == ActivityKind::kApproach)
         if (holding[r] >= 0) step_nodes_[p].descent_first = run.first;  // the last one wins
+      if (a.kind == ActivityKind::kSkill || a.kind == ActivityKind::kApproach)
+        out_.lines.push_back({r, run.first, run.last});
       if (a.kind == ActivityKind::kSkill)
         out_.skills.push_back({r, run.first, run.last, task_.steps[sp.step].skill});
       if (run.touch >= 0) out_.touches.push_back({r, run.first, run.last, run.touch});
@@ -174,38 +150,10 @@ void ModalBuilder::lay_out_nodes() {
 }
 
 void ModalBuilder::bound_phases() {
-  phase_box_.resize(scene_.robot_count());
-  for (int r = 0; r < scene_.robot_count(); ++r) {
-    const SceneRobot& sr = scene_.robots()[r];
-    const RobotModel& model = *sr.model;
-    const int gripper = model.link_index(task_.gripper_link);
-    const auto& nodes = out_.graph.nodes[r];
-    std::vector<Box> node_box(nodes.size());
-    std::vector<Pose> grips(nodes.size());
-    for (std::size_t c = 0; c < nodes.size(); ++c) {
-      const auto frames = model.frame_poses(nodes[c].data());
-      for (const auto& link : model.links)
-        for (const auto& s : link.spheres)
-          node_box[c].add(sr.base * (frames[link.frame] * s.center), s.radius);
-      grips[c] = sr.base * frames[model.links[gripper].frame] * model.links[gripper].frame_to_link;
-    }
-    for (std::size_t n = 0; n + 1 < nodes.size() || n == 0; ++n) {
-      Box b = node_box[n];
-      if (n + 1 < nodes.size()) b.add(node_box[n + 1]);
-      const int held = held_[r][n];
-      if (held >= 0) {
-        const double radius = bounding_radius(task_.parts[held].shape);
-        for (std::size_t c : {n, std::min(n + 1, nodes.size() - 1)}) {
-          const Pose part = grips[c] * grasp_[r][n];
-          b.add(part.translation(), radius);
-        }
-      }
-      b.lo -= Eigen::Vector3d::Constant(bulge(plan_));
-      b.hi += Eigen::Vector3d::Constant(bulge(plan_));
-      phase_box_[r].push_back(b);
-      if (nodes.size() == 1) break;
-    }
-  }
+  const double bulge = tpg::phase_bulge(plan_.synchronous.dt, plan_.max_velocity);
+  for (int r = 0; r < scene_.robot_count(); ++r)
+    phase_box_.push_back(tpg::phase_boxes(scene_.robots()[r], task_.gripper_link, out_.objects,
+                                          out_.graph.nodes[r], held_[r], grasp_[r], bulge));
 }
 
 void ModalBuilder::set_mode(const Run* a, const Run* b) {
@@ -318,11 +266,11 @@ void ModalBuilder::robot_edges_into(int l) {
 ModalTpg ModalBuilder::build(ModalBuildStats& stats) {
   const auto started = std::chrono::steady_clock::now();
   const int robots = scene_.robot_count();
-  lay_out_nodes();
-  bound_phases();
   out_.gripper_link = task_.gripper_link;
   out_.gripper_links = task_.gripper_links;
   for (const auto& p : task_.parts) out_.objects.push_back({p.name, p.shape, p.source});
+  lay_out_nodes();
+  bound_phases();
   position_of_step_.assign(task_.steps.size(), -1);
   for (std::size_t p = 0; p < plan_.steps.size(); ++p)
     position_of_step_[plan_.steps[p].step] = static_cast<int>(p);

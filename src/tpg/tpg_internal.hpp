@@ -21,6 +21,22 @@ struct Polylines {
   }
 };
 
+// TPG shortcutting's replacement: robot i's nodes ni..nj replaced by `steps` equal steps of the
+// straight line between them (steps < nj - ni). Edges into the removed inner nodes move to the
+// line's end; edges out of them to its end too (kToEnd), or to its start (kOutToStart: the
+// others wait only for the line to begin, so more of their phases co-occur with it; a path that
+// went into an inner node and out of a later one becomes a direct edge between the two other
+// robots). Either way every path between nodes that remain survives. spliced_node says where a
+// node of robot i lands (an inner node: the end).
+enum class InnerEdges { kToEnd, kOutToStart };
+Tpg splice(const Tpg& g, int i, int ni, int nj, int steps,
+           InnerEdges policy = InnerEdges::kToEnd);
+inline int spliced_node(int node, int ni, int nj, int steps) {
+  return node <= ni ? node : node >= nj ? node - (nj - ni - steps) : ni + steps;
+}
+// The L1 distance of two configurations.
+double l1_distance(const std::vector<double>& a, const std::vector<double>& b);
+
 // Whether any state of robot i in phases a0..a1 may collide with any state of robot j in phases
 // b0..b1 (a phase's segment runs to the next node; the last phase is its node).
 bool phases_collide(CollisionChecker& checker, const Polylines& p, int i, int a0, int a1, int j,

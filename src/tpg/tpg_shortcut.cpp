@@ -7,11 +7,9 @@
 #include "tpg_internal.hpp"
 
 namespace armada {
-namespace {
+namespace tpg {
 
-// Robot i's nodes ni..nj replaced by `steps` equal steps of the straight line between them;
-// edges into and out of the removed inner nodes moved to the stretch's end.
-Tpg splice(const Tpg& g, int i, int ni, int nj, int steps) {
+Tpg splice(const Tpg& g, int i, int ni, int nj, int steps, InnerEdges policy) {
   Tpg out;
   out.dt = g.dt;
   out.nodes = g.nodes;
@@ -25,23 +23,33 @@ Tpg splice(const Tpg& g, int i, int ni, int nj, int steps) {
   }
   robot.insert(robot.end(), old.begin() + nj, old.end());
   out.nodes[i] = std::move(robot);
-  const int end = ni + steps, shift = nj - end;
-  const auto renumber = [&](int node) { return node <= ni ? node : node >= nj ? node - shift : end; };
+  const auto inner = [&](int node) { return node > ni && node < nj; };
   for (TpgEdge e : g.edges) {
-    if (e.from_robot == i) e.from_node = renumber(e.from_node);
-    if (e.to_robot == i) e.to_node = renumber(e.to_node);
+    if (e.from_robot == i)
+      e.from_node = policy == InnerEdges::kOutToStart && inner(e.from_node)
+                        ? ni
+                        : spliced_node(e.from_node, ni, nj, steps);
+    if (e.to_robot == i) e.to_node = spliced_node(e.to_node, ni, nj, steps);
     out.edges.push_back(e);
   }
+  if (policy == InnerEdges::kOutToStart)
+    for (const TpgEdge& in : g.edges) {
+      if (in.to_robot != i || !inner(in.to_node)) continue;
+      for (const TpgEdge& o : g.edges)
+        if (o.from_robot == i && inner(o.from_node) && o.from_node >= in.to_node &&
+            o.to_robot != in.from_robot)
+          out.edges.push_back({in.from_robot, in.from_node, o.to_robot, o.to_node});
+    }
   return out;
 }
 
-double l1(const std::vector<double>& a, const std::vector<double>& b) {
+double l1_distance(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0;
   for (std::size_t j = 0; j < a.size(); ++j) d += std::abs(b[j] - a[j]);
   return d;
 }
 
-}  // namespace
+}  // namespace tpg
 
 TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
                               const TpgShortcutOptions& options, const std::atomic<bool>* stop) {
@@ -69,11 +77,12 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
     if (nj - ni < 2) continue;
     const auto& qa = graph.nodes[i][ni];
     const auto& qb = graph.nodes[i][nj];
-    const int steps = std::max(1, static_cast<int>(std::ceil(l1(qa, qb) / step_length - 1e-9)));
+    const int steps = std::max(
+        1, static_cast<int>(std::ceil(tpg::l1_distance(qa, qb) / step_length - 1e-9)));
     if (steps >= nj - ni) continue;
     ++stats.checks;
     if (!checker.robot_motion_valid(i, qa.data(), qb.data())) continue;
-    Tpg candidate = splice(graph, i, ni, nj, steps);
+    Tpg candidate = tpg::splice(graph, i, ni, nj, steps);
     if (!tpg_acyclic(candidate)) continue;
     const TpgReach reach(candidate);
     const int end = ni + steps;

@@ -1,6 +1,7 @@
 // Multi-modal TPGs executed on simulated controllers under heavy delays: 100 seeds per task
 // with zero contacts (arms, held parts, parts at rest, by the full check every tick), every arm
-// done, every part at its target; the same graph replayed with its edges dropped collides.
+// done, every part at its target; the same after TPG shortcutting; the same graph replayed with
+// its edges dropped collides.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,6 +10,7 @@
 #include "armada/execution/modal_execution.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
+#include "armada/tpg/modal_shortcut.hpp"
 
 namespace armada {
 namespace {
@@ -19,13 +21,22 @@ struct Planned {
   ModalTpg tpg;
 };
 
-Planned planned(const std::string& name) {
+// `shortcut_attempts` > 0: the graph after that many TPG shortcutting attempts.
+Planned planned(const std::string& name, std::uint64_t shortcut_attempts = 0) {
   Scene scene = load_scene(task_scene(name));
   Task task = load_task(name, scene);
   SimdChecker checker(scene);
   const AssemblyPlan plan =
       plan_assembly(checker, task, assign_steps(checker, task), AssemblyOptions{});
   ModalTpg tpg = build_modal_tpg(checker, task, plan);
+  if (shortcut_attempts > 0) {
+    TpgShortcutOptions options;
+    options.time_budget = 1e9;
+    options.max_attempts = shortcut_attempts;
+    options.max_velocity = plan.max_velocity;
+    const TpgShortcutStats stats = shortcut_modal_tpg(checker, tpg, options);
+    EXPECT_GT(stats.accepted, 0u);
+  }
   return {std::move(scene), std::move(task), std::move(tpg)};
 }
 
@@ -43,8 +54,8 @@ void expect_parts_at_targets(const Task& task, const ModalExecutionResult& r, st
   }
 }
 
-void run_seeds(const std::string& name, int seeds) {
-  const Planned p = planned(name);
+void run_seeds(const std::string& name, int seeds, std::uint64_t shortcut_attempts = 0) {
+  const Planned p = planned(name, shortcut_attempts);
   SimdChecker checker(p.scene);
   const DelayModel heavy = parse_delay_model("heavy");
   SimulationOptions options;
@@ -70,6 +81,11 @@ TEST(ModalExecution, CliffUnderHeavyDelays) {
 }
 TEST(ModalExecution, FishWithHandoversAndSkillsUnderHeavyDelays) {
   run_seeds("fish", 100);
+}
+
+TEST(ModalExecution, ShortcutCliffAndFishUnderHeavyDelays) {
+  run_seeds("cliff", 40, 3000);
+  run_seeds("fish", 40, 3000);
 }
 
 TEST(ModalExecution, WithoutItsEdgesTheSameGraphCollides) {

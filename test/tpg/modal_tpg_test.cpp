@@ -2,7 +2,8 @@
 // extended invariant (modal_tpg.hpp) on every pair of phases that can co-occur, arms carrying
 // what they carry, and on every phase against every static interval of a part it can co-occur
 // with; mode changes where the parts are; skills never entered or left half-way; and a makespan
-// below the synchronous plan's.
+// below the synchronous plan's. Each task's graph is tested as built and after TPG shortcutting
+// (modal_shortcut.hpp), which must keep all of it.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -14,6 +15,7 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
+#include "armada/tpg/modal_shortcut.hpp"
 #include "armada/tpg/modal_tpg.hpp"
 #include "support/reference_checker.hpp"
 #include "support/tpg_checks.hpp"
@@ -40,11 +42,28 @@ struct Built {
   AssemblyPlan plan;
   ModalBuildStats stats;
   ModalTpg tpg;
+  TpgShortcutStats shortcut;  // "+shortcut" graphs only
 };
 
-const Built& built(const std::string& name) {
+constexpr const char* kShortcutSuffix = "+shortcut";
+
+// "NAME" as built, "NAME+shortcut" after 8000 seeded TPG shortcutting attempts.
+const Built& built(const std::string& param) {
   static std::map<std::string, std::unique_ptr<Built>> cache;
-  auto& slot = cache[name];
+  auto& slot = cache[param];
+  const std::size_t suffix = param.find(kShortcutSuffix);
+  if (!slot && suffix != std::string::npos) {
+    const Built& plain = built(param.substr(0, suffix));
+    slot = std::make_unique<Built>(plain);
+    SimdChecker checker(slot->scene);
+    TpgShortcutOptions options;
+    options.time_budget = 1e9;
+    options.max_attempts = 8000;
+    options.max_velocity = slot->plan.max_velocity;
+    slot->shortcut = shortcut_modal_tpg(checker, slot->tpg, options);
+    slot->stats.makespan = tpg_makespan(slot->tpg.graph);
+  }
+  const std::string& name = param;
   if (!slot) {
     slot = std::make_unique<Built>();
     slot->scene = load_scene(task_scene(name));
@@ -132,6 +151,69 @@ TEST_P(ModalTasks, AcyclicAndFasterThanOneArmAtATime) {
   for (const auto& e : tpg_->graph.edges) EXPECT_NE(e.from_robot, e.to_robot);
 }
 
+TEST_P(ModalTasks, ShortcuttingShortensTheGraph) {
+  const Built& b = built(GetParam());
+  if (std::string(GetParam()).find(kShortcutSuffix) == std::string::npos) GTEST_SKIP();
+  const Built& plain = built(std::string(GetParam()).substr(0, std::string(GetParam()).find('+')));
+  EXPECT_GT(b.shortcut.accepted, 5u);
+  EXPECT_EQ(b.shortcut.makespan_before, plain.stats.makespan);
+  EXPECT_LT(b.shortcut.makespan_after, 0.98 * plain.stats.makespan);
+  EXPECT_LT(tpg_->graph.total_nodes(), plain.tpg.graph.total_nodes());
+  std::printf("makespan %.2f s -> %.2f s after %llu of %llu attempts\n",
+              b.shortcut.makespan_before, b.shortcut.makespan_after,
+              static_cast<unsigned long long>(b.shortcut.accepted),
+              static_cast<unsigned long long>(b.shortcut.attempts));
+}
+
+TEST_P(ModalTasks, StepNodesMatchTheModeChanges) {
+  // Every step's attach and detach nodes are its mode changes, the touches and step_of agree.
+  for (std::size_t p = 0; p < tpg_->steps.size(); ++p) {
+    const TpgStepNodes& s = tpg_->steps[p];
+    const int part = task_->steps[s.step].part;
+    int found = 0;
+    for (const auto& c : tpg_->changes)
+      if (c.robot == s.robot && c.object == part && (c.node == (c.attach ? s.attach : s.detach)))
+        ++found;
+    EXPECT_EQ(found, 2) << "step " << s.step;
+    bool approach = false;
+    for (const auto& t : tpg_->touches)
+      approach |= t.robot == s.robot && t.object == part && t.first == s.approach_first &&
+                  t.last == s.attach;
+    EXPECT_TRUE(approach) << "step " << s.step;
+    for (int n = s.gate; n < s.last; ++n)
+      ASSERT_EQ(tpg_->step_of[s.robot][n], static_cast<int>(p)) << "step " << s.step;
+    // Its four straight moves: down to the part, up, down (or the skill), up, node for node
+    // as built.
+    const auto line_ends = [](const ModalTpg& g, const TpgStepNodes& st) {
+      std::vector<int> ends;
+      for (const auto& l : g.lines)
+        if (l.robot == st.robot && l.first >= st.gate && l.last <= st.last)
+          ends.insert(ends.end(), {l.first, l.last});
+      return ends;
+    };
+    const std::vector<int> ends = line_ends(*tpg_, s);
+    ASSERT_EQ(ends.size(), 8u) << "step " << s.step;
+    EXPECT_EQ(ends[0], s.approach_first);
+    EXPECT_EQ(ends[1], s.attach);
+    EXPECT_EQ(ends[2], s.attach);
+    EXPECT_EQ(ends[4], s.descent_first);
+    EXPECT_EQ(ends[5], s.detach);
+    EXPECT_EQ(ends[6], s.detach);
+    const ModalTpg& plain =
+        built(std::string(GetParam()).substr(0, std::string(GetParam()).find('+'))).tpg;
+    const std::vector<int> planned = line_ends(plain, plain.steps[p]);
+    ASSERT_EQ(planned.size(), 8u);
+    for (int k = 0; k < 8; k += 2) {
+      ASSERT_EQ(ends[k + 1] - ends[k], planned[k + 1] - planned[k]) << "step " << s.step;
+      for (int n = 0; n <= ends[k + 1] - ends[k]; ++n)
+        ASSERT_EQ(tpg_->graph.nodes[s.robot][ends[k] + n],
+                  plain.graph.nodes[s.robot][planned[k] + n]);
+    }
+  }
+  for (int r = 0; r < 2; ++r)
+    EXPECT_EQ(tpg_->step_of[r].size(), tpg_->graph.nodes[r].size());
+}
+
 TEST_P(ModalTasks, SkillsRunAsOneUnit) {
   ASSERT_GE(tpg_->skills.size(), 2u);
   for (const auto& k : tpg_->skills) {
@@ -169,7 +251,7 @@ TEST_P(ModalTasks, DependenciesOnTheOtherArmAreOrdered) {
   }
   EXPECT_GT(across, 0);
   for (const auto& s : tpg_->steps) {
-    EXPECT_LT(s.gate, s.approach_first);
+    EXPECT_LE(s.gate, s.approach_first);  // equal once a shortcut leaves out the way home
     EXPECT_LT(s.approach_first, s.attach);
     EXPECT_LT(s.attach, s.descent_first);
     EXPECT_LT(s.descent_first, s.detach);
@@ -287,7 +369,14 @@ TEST_P(ModalTasks, ModeChangesWhereThePartsAre) {
         << task_->parts[p].name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, ModalTasks, ::testing::Values("cliff", "fish"));
+INSTANTIATE_TEST_SUITE_P(Shipped, ModalTasks,
+                         ::testing::Values("cliff", "fish", "cliff+shortcut", "fish+shortcut"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           std::string name = info.param;
+                           const std::size_t plus = name.find('+');
+                           if (plus != std::string::npos) name = name.substr(0, plus) + "_shortcut";
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace armada

@@ -78,6 +78,9 @@ void reduce_transitively(Tpg& graph);
 std::vector<std::vector<int>> earliest_ticks(const Tpg& graph);
 // Seconds until the last robot reaches its last node in the earliest schedule.
 double tpg_makespan(const Tpg& graph);
+// The same, or -1 when the edges close a cycle (one pass where tpg_acyclic and tpg_makespan
+// would take two).
+double tpg_makespan_if_acyclic(const Tpg& graph);
 
 // The structural rules: at least one node per robot, every configuration of its robot's size
 // (`dofs`), edges between different robots, in range, none into a node 0, no cycle. Throws

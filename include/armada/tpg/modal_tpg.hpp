@@ -71,6 +71,12 @@ struct TpgTouch {
   int object = 0;
 };
 
+// The straight moves a step asks for (down onto the part, the lift, down onto the target or the
+// skill, the retreat): TPG shortcutting keeps them as planned.
+struct TpgLine {
+  int robot = 0, first = 0, last = 0;  // phases first .. last - 1
+};
+
 // Where each plan step sits in its arm's nodes (plan order).
 struct TpgStepNodes {
   int step = 0, robot = 0;
@@ -89,6 +95,7 @@ struct ModalTpg {
   std::vector<TpgModeChange> changes;  // per robot in node order
   std::vector<TpgSkill> skills;
   std::vector<TpgTouch> touches;
+  std::vector<TpgLine> lines;
   std::vector<std::vector<int>> step_of;  // [robot][node]: the plan position of its phase, -1
                                           // while waiting at home
   std::vector<TpgStepNodes> steps;        // per plan position
