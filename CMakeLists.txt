@@ -25,7 +25,7 @@ find_package(fcl REQUIRED)
 
 add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
   RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg CollisionPair.msg LinkPoseGoal.msg
-  GraphModeChange.msg GraphSkill.msg ModalPlanGraph.msg)
+  GraphModeChange.msg GraphSkill.msg GraphSpan.msg ModalPlanGraph.msg)
 add_service_files(FILES CheckState.srv GetStateMarkers.srv GetScene.srv AddObstacle.srv
   MoveObstacle.srv RemoveObstacle.srv SetBase.srv AttachObject.srv DetachObject.srv
   AllowContacts.srv SetCollisionPair.srv SetDelays.srv ComputeIk.srv)

@@ -42,4 +42,31 @@ visualization_msgs::MarkerArray execution_markers(const armada::Scene& scene,
   return out;
 }
 
+armada::Pose part_pose(const armada::Scene& scene, const armada::ModalTpg& tpg,
+                       const armada::ModalSceneTracker& parts, int object,
+                       const std::vector<double>& measured) {
+  if (parts.state(object) != armada::PartState::kCarried) return parts.pose(object);
+  const armada::SceneRobot& robot = scene.robots()[parts.carrier(object)];
+  const armada::RobotModel& model = *robot.model;
+  return robot.base *
+         model.link_poses(measured.data() + robot.offset)[model.link_index(tpg.gripper_link)] *
+         parts.grasp(object);
+}
+
+void append_part_markers(visualization_msgs::MarkerArray& out, const armada::Scene& scene,
+                         const armada::ModalTpg& tpg, const armada::ModalSceneTracker& parts,
+                         const std::vector<double>& measured) {
+  int id = 0;
+  for (std::size_t o = 0; o < tpg.objects.size(); ++o) {
+    const int k = static_cast<int>(o);
+    const armada::PartState s = parts.state(k);
+    const std_msgs::ColorRGBA color =
+        s == armada::PartState::kAtSource  ? rgba(0.85f, 0.7f, 0.4f, 0.9f)
+        : s == armada::PartState::kCarried ? rgba(0.2f, 0.8f, 0.3f, 0.9f)
+                                           : rgba(0.25f, 0.45f, 0.95f, 0.9f);
+    add_shape(out, "execution_parts", id, tpg.objects[o].shape,
+              part_pose(scene, tpg, parts, k, measured), color);
+  }
+}
+
 }  // namespace armada_ros

@@ -2,7 +2,9 @@
 // arms' controllers (one follow_joint_trajectory action and joint_states topic per arm's
 // namespace) with the core's executor, and checks every composite measured state with the full
 // collision check (the safety monitor): a contact stops every arm and aborts the goal. Publishes
-// feedback per step and the latched ~execution_markers. A thin adapter over the core.
+// feedback per step and the latched ~execution_markers. A multi-modal graph (the goal's
+// modal_graph) runs with its parts: the monitor's scene follows them (core: ModalSceneTracker).
+// A thin adapter over the core.
 #include <actionlib/server/simple_action_server.h>
 #include <armada/ExecuteTpgAction.h>
 #include <armada/SetDelays.h>
@@ -15,12 +17,14 @@
 
 #include "armada/collision/simd_checker.hpp"
 #include "armada/execution/executor.hpp"
+#include "armada/execution/modal_scene.hpp"
 #include "armada/execution/safety_monitor.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "conversions.hpp"
 #include "execution_markers.hpp"
 #include "request_error.hpp"
 #include "ros_arm_controller.hpp"
+#include "scene_conversions.hpp"
 #include "tpg_conversions.hpp"
 
 namespace armada_ros {
@@ -101,8 +105,18 @@ class ExecutorNode {
     armada::ExecuteTpgResult result;
     for (const auto& r : scene_.robots()) result.robot_names.push_back(r.name);
     std::unique_ptr<armada::TpgExecutor> executor;
+    // A multi-modal graph: the monitor's scene follows its parts (restored after the goal).
+    const bool modal = !goal->modal_graph.graph.robot_names.empty();
+    armada::ModalTpg modal_graph;
+    std::unique_ptr<armada::ModalSceneTracker> parts;
+    const armada::Scene before = checker_.scene();
     try {
-      const armada::Tpg graph = from_msg(goal->graph, scene_, "execute");
+      if (modal && !goal->graph.robot_names.empty())
+        throw RequestError(Codes::INVALID_REQUEST, "execute", "graph, modal_graph",
+                           "give one graph, not both");
+      if (modal) modal_graph = from_msg(goal->modal_graph, scene_, "execute");
+      const armada::Tpg graph =
+          modal ? modal_graph.graph : from_msg(goal->graph, scene_, "execute");
       for (auto& c : controllers_) c->reset();
       check_start(graph);
       set_delays(*goal);
@@ -114,7 +128,10 @@ class ExecutorNode {
         options.robot_names.push_back(r.name);
       }
       executor = std::make_unique<armada::TpgExecutor>(graph, limits, options);
+      if (modal) parts = std::make_unique<armada::ModalSceneTracker>(checker_.scene(), modal_graph);
     } catch (...) {
+      parts.reset();
+      checker_.scene() = before;
       result.error_code.val = current_error(Codes::INVALID_REQUEST, result.message);
       ROS_WARN_STREAM("armada_executor: refused a goal: " << result.message);
       server_.setAborted(result, result.message);
@@ -144,6 +161,7 @@ class ExecutorNode {
         const std::vector<double> m = controllers_[r]->measured();
         std::copy(m.begin(), m.end(), q.begin() + scene_.robots()[r].offset);
       }
+      if (parts) parts->update(executor->progress(), arms_);
       if (!monitor.check(now, q.data())) {
         const armada::Contact& c = monitor.contacts().back().contact;
         executor->abort(arms_, armada::ExecutionStatus::kCollision,
@@ -158,7 +176,7 @@ class ExecutorNode {
       }
       publish_feedback(*executor, now);
       if ((now_time - last_markers).toSec() >= 1.0 / settings_.marker_rate) {
-        publish_markers(*executor, q);
+        publish_markers(*executor, q, modal_graph, parts.get());
         last_markers = now_time;
       }
       next += period;
@@ -175,7 +193,15 @@ class ExecutorNode {
                       std::string("internal error: ") + e.what());
       break;
     }
-    publish_markers(*executor, q);
+    publish_markers(*executor, q, modal_graph, parts.get());
+    if (parts)
+      for (std::size_t o = 0; o < modal_graph.objects.size(); ++o) {
+        const armada::TpgObject& ob = modal_graph.objects[o];
+        result.parts.push_back(to_msg(armada::Obstacle{
+            ob.name, ob.shape, part_pose(scene_, modal_graph, *parts, static_cast<int>(o), q)}));
+      }
+    parts.reset();
+    checker_.scene() = before;
     result.message = executor->message();
     result.executed_makespan = std::max(0.0, executor->finish_time());
     for (const auto& p : executor->progress()) result.wait_time.push_back(p.wait_time);
@@ -243,7 +269,9 @@ class ExecutorNode {
     server_.publishFeedback(f);
   }
 
-  void publish_markers(const armada::TpgExecutor& executor, const std::vector<double>& q) {
+  void publish_markers(const armada::TpgExecutor& executor, const std::vector<double>& q,
+                       const armada::ModalTpg& modal_graph,
+                       const armada::ModalSceneTracker* parts) {
     std::vector<double> targets(scene_.dof());
     std::vector<ArmStatus> status;
     for (int r = 0; r < scene_.robot_count(); ++r) {
@@ -254,7 +282,9 @@ class ExecutorNode {
                        : p.waiting && p.reached == p.target          ? ArmStatus::kWaiting
                                                                      : ArmStatus::kMoving);
     }
-    markers_.publish(execution_markers(scene_, q, targets, status));
+    visualization_msgs::MarkerArray m = execution_markers(scene_, q, targets, status);
+    if (parts) append_part_markers(m, scene_, modal_graph, *parts, q);
+    markers_.publish(m);
   }
 
   armada::Scene scene_;

@@ -8,6 +8,7 @@
 #include "armada/shortcut/shortcutter.hpp"
 #include "armada/task/assembly_plan.hpp"
 #include "armada/tpg/build.hpp"
+#include "armada/tpg/modal_shortcut.hpp"
 #include "armada/tpg/modal_tpg.hpp"
 #include "armada/tpg/tpg_shortcut.hpp"
 #include "conversions.hpp"
@@ -456,6 +457,8 @@ void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atom
     options.seed = goal.seed == 0 ? 1 : goal.seed;
     options.motion_time = budget("plan_task", goal.motion_time, 5.0, "motion_time");
     options.shortcut_time = budget("plan_task", goal.shortcut_time, 0.1, "shortcut_time");
+    const double tpg_shortcut_time =
+        budget("plan_task", goal.tpg_shortcut_time, 0, "tpg_shortcut_time");
     const auto started = std::chrono::steady_clock::now();
     const auto feedback = [&](const char* stage) {
       armada::PlanTaskFeedback f;
@@ -478,18 +481,29 @@ void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atom
     if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after planning");
     feedback("tpg");
     armada::ModalBuildStats stats;
-    const armada::ModalTpg tpg = armada::build_modal_tpg(checker_, task, plan, &stats);
+    armada::ModalTpg tpg = armada::build_modal_tpg(checker_, task, plan, &stats);
     result.tpg_time = stats.build_seconds;
+    result.synchronous_makespan = stats.synchronous_makespan;
+    result.built_makespan = result.makespan = stats.makespan;
+    if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after building the graph");
+    if (tpg_shortcut_time > 0) {
+      feedback("tpg_shortcut");
+      armada::TpgShortcutOptions o;
+      o.time_budget = tpg_shortcut_time;
+      o.seed = options.seed;
+      o.max_velocity = plan.max_velocity;
+      const armada::TpgShortcutStats s = armada::shortcut_modal_tpg(checker_, tpg, o, &stop);
+      result.tpg_shortcut_time = s.seconds;
+      result.makespan = s.makespan_after;
+    }
     result.graph = to_msg(tpg, scene);
     for (int r : plan.assignment) result.step_robots.push_back(scene.robots()[r].name);
-    result.synchronous_makespan = stats.synchronous_makespan;
-    result.makespan = stats.makespan;
-    char text[160];
+    char text[200];
     std::snprintf(text, sizeof text,
                   "%zu steps planned, graph of %zu edges; makespan %.1f s one arm at a time, "
-                  "%.1f s with the graph",
+                  "%.1f s with the graph%s",
                   plan.steps.size(), tpg.graph.edges.size(), result.synchronous_makespan,
-                  result.makespan);
+                  result.makespan, tpg_shortcut_time > 0 ? " (shortcut)" : "");
     finish(gh, result, Codes::SUCCESS, text);
   } catch (const RequestError&) {
     finish_with_current_exception(gh, result);

@@ -35,6 +35,8 @@ Marker base_marker(const std::string& ns, int id) {
   return m;
 }
 
+}  // namespace
+
 // A shape at a world pose; capsules are a cylinder and two spheres.
 void add_shape(visualization_msgs::MarkerArray& out, const std::string& ns, int& id,
                const armada::Shape& shape, const armada::Pose& pose,
@@ -71,8 +73,6 @@ void add_shape(visualization_msgs::MarkerArray& out, const std::string& ns, int&
     out.markers.push_back(cap);
   }
 }
-
-}  // namespace
 
 visualization_msgs::MarkerArray state_markers(const armada::Scene& scene,
                                               const std::vector<double>& q,

@@ -14,6 +14,11 @@ std_msgs::ColorRGBA rgba(float r, float g, float b, float a);
 // One colour per robot, so that arms are told apart at a glance.
 std_msgs::ColorRGBA robot_color(int robot);
 
+// Appends a shape at a world pose (capsules: a cylinder and two spheres), ids counting from `id`.
+void add_shape(visualization_msgs::MarkerArray& out, const std::string& ns, int& id,
+               const armada::Shape& shape, const armada::Pose& pose,
+               const std_msgs::ColorRGBA& color);
+
 // Obstacles (namespace "obstacles") and, at state q, robots and attached objects (ns_prefix +
 // "robots", ns_prefix + "attachments"); the first marker deletes every earlier one of those
 // namespaces when `replace_all`.

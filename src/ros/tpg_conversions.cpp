@@ -195,9 +195,61 @@ armada::ModalPlanGraph to_msg(const armada::ModalTpg& tpg, const armada::Scene& 
     m.name = k.name;
     msg.skills.push_back(m);
   }
+  const auto span = [&](int robot, int first, int last, int object) {
+    armada::GraphSpan m;
+    m.robot = robot;
+    m.first = first;
+    m.last = last;
+    if (object >= 0) m.object = tpg.objects[object].name;
+    return m;
+  };
+  for (const auto& t : tpg.touches) msg.touches.push_back(span(t.robot, t.first, t.last, t.object));
+  for (const auto& l : tpg.lines) msg.lines.push_back(span(l.robot, l.first, l.last, -1));
   msg.gripper_link = tpg.gripper_link;
   msg.gripper_links = tpg.gripper_links;
   return msg;
+}
+
+armada::ModalTpg from_msg(const armada::ModalPlanGraph& msg, const armada::Scene& scene,
+                          const std::string& source) {
+  using Codes = armada::ErrorCodes;
+  constexpr std::size_t kMaxItems = 100000;  // per list; refused before any work
+  armada::ModalTpg out;
+  out.graph = from_msg(msg.graph, scene, source);
+  if (msg.objects.size() > kMaxItems || msg.changes.size() > kMaxItems ||
+      msg.skills.size() > kMaxItems || msg.touches.size() > kMaxItems ||
+      msg.lines.size() > kMaxItems || msg.gripper_links.size() > 1000)
+    throw RequestError(Codes::INVALID_REQUEST, source, "graph",
+                       "more than 100000 objects, changes, skills, touches or lines");
+  for (std::size_t k = 0; k < msg.objects.size(); ++k) {
+    const armada::Obstacle o = to_obstacle(msg.objects[k], source);
+    out.objects.push_back({o.name, o.shape, o.pose});
+  }
+  const auto object_index = [&](const std::string& name, const std::string& field) {
+    for (std::size_t k = 0; k < out.objects.size(); ++k)
+      if (out.objects[k].name == name) return static_cast<int>(k);
+    throw RequestError(Codes::INVALID_REQUEST, source, field,
+                       "'" + name.substr(0, 60) + "' is none of graph.objects");
+  };
+  for (std::size_t k = 0; k < msg.changes.size(); ++k) {
+    const auto& c = msg.changes[k];
+    const std::string field = "graph.changes[" + std::to_string(k) + "]";
+    out.changes.push_back({c.robot, c.node, static_cast<bool>(c.attach),
+                           object_index(c.object, field + ".object"),
+                           to_pose(c.pose, source, field + ".pose")});
+  }
+  for (const auto& s : msg.skills) out.skills.push_back({s.robot, s.first, s.last, s.name});
+  for (std::size_t k = 0; k < msg.touches.size(); ++k) {
+    const auto& t = msg.touches[k];
+    const std::string field = "graph.touches[" + std::to_string(k) + "].object";
+    out.touches.push_back({t.robot, t.first, t.last, object_index(t.object, field)});
+  }
+  for (const auto& l : msg.lines) out.lines.push_back({l.robot, l.first, l.last});
+  out.gripper_link = msg.gripper_link;
+  out.gripper_links = msg.gripper_links;
+  armada::validate_modal_tpg(scene, out, source, "graph.");  // the core's Error: INVALID_REQUEST
+  out.step_of = armada::steps_of_nodes(out);
+  return out;
 }
 
 }  // namespace armada_ros

@@ -16,8 +16,14 @@ namespace armada_ros {
 // time in the earliest schedule), the edges flattened four numbers each.
 armada::TemporalPlanGraph to_msg(const armada::Tpg& graph, const armada::Scene& scene);
 
-// The graph as above, with its parts, mode changes and skills.
+// The graph as above, with its parts, mode changes, skills, touches and lines.
 armada::ModalPlanGraph to_msg(const armada::ModalTpg& tpg, const armada::Scene& scene);
+
+// The message back to a modal graph of `scene`: its graph as below; objects as obstacles the
+// scene takes; changes, touches naming the objects; then the core's rules (validate_modal_tpg).
+// Throws RequestError or armada::Error (both INVALID_REQUEST) naming the field.
+armada::ModalTpg from_msg(const armada::ModalPlanGraph& msg, const armada::Scene& scene,
+                          const std::string& source);
 
 // The message back to a graph of `scene`: robot_names in scene order, each robot's joints
 // "robot/joint" once (any order), finite positions within the joints' limits, edges four numbers

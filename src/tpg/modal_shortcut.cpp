@@ -171,7 +171,7 @@ bool ModalShortcutter::robots_clear(const TpgReach& reach, int i, int ni, int en
     if (k == i) continue;
     const RobotCache& c = cache_[k];
     const int nk = tpg_.graph.node_count(k), dk = static_cast<int>(tpg_.graph.nodes[k][0].size());
-    // lo: the last node of k whose arrival need not wait for the line's start, found by halving
+    // lo: the last node of k that must be reached before the line starts, found by halving
     // (whether (k, x) reaches (i, ni) only turns from true to false as x grows).
     int lo = 0, up = nk - 1;
     while (lo < up) {
@@ -306,12 +306,7 @@ void ModalShortcutter::accept(std::vector<TpgEdge> edges, std::vector<TpgSkill> 
     if (iv.start_robot == i) at(iv.start_node);
     if (iv.end_robot == i) at(iv.end_node);
   }
-  // A step's phases run from its gate to its last node (the line may join two steps).
-  tpg_.step_of[i].assign(tpg_.graph.node_count(i), -1);
-  for (std::size_t p = 0; p < tpg_.steps.size(); ++p)
-    if (tpg_.steps[p].robot == i)
-      for (int n = tpg_.steps[p].gate; n < tpg_.steps[p].last; ++n)
-        tpg_.step_of[i][n] = static_cast<int>(p);
+  tpg_.step_of = steps_of_nodes(tpg_);  // a line may join two steps
   refresh(i);
   ++stats_.accepted;
 }

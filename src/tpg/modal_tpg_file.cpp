@@ -189,14 +189,11 @@ ModalTpg modal_tpg_from_json(const Scene& scene, const std::string& text,
   if (found->type != Json::Type::kObject) throw Error(source, "modes", "has the wrong type");
   const Json& modes = *found;
   const ModesReader rd(source);
-  const int robots = out.graph.robot_count();
-  const auto node_max = [&](int r) { return out.graph.node_count(r) - 1; };
-
+  // Types here; ranges and consistency in validate_modal_tpg.
+  const auto whole = [&](const Json& v, const std::string& key, const std::string& where) {
+    return rd.index(v, key, where, -1, 1 << 30);
+  };
   out.gripper_link = rd.member(modes, "gripper_link", Json::Type::kString, "").string;
-  for (int r = 0; r < robots; ++r)
-    if (scene.robots()[r].model->link_index(out.gripper_link) < 0)
-      rd.fail("gripper_link", "'" + out.gripper_link.substr(0, 60) + "' is not a link of " +
-                                  scene.robots()[r].name);
   const Json& links = rd.array(modes, "gripper_links");
   for (std::size_t k = 0; k < links.array.size(); ++k) {
     if (links.array[k].type != Json::Type::kString)
@@ -208,36 +205,20 @@ ModalTpg modal_tpg_from_json(const Scene& scene, const std::string& text,
     const std::string where = at("objects", k);
     TpgObject ob;
     ob.name = rd.member(objects.array[k], "name", Json::Type::kString, where).string;
-    if (ob.name.empty() || ob.name.size() > 256)
-      rd.fail(where + ".name", "must hold 1 to 256 characters");
     ob.shape = rd.shape(objects.array[k], where);
     ob.source = rd.pose(objects.array[k], "source", where);
     out.objects.push_back(ob);
   }
-  const int last_object = static_cast<int>(out.objects.size()) - 1;
-
-  // Each robot takes and releases one part at a time, in node order; a part is in one hand
-  // at a time.
-  std::vector<int> holding(robots, -1), last_node(robots, -1), held_by(out.objects.size(), -1);
   const Json& changes = rd.array(modes, "changes");
   for (std::size_t k = 0; k < changes.array.size(); ++k) {
     const Json& v = changes.array[k];
     const std::string where = at("changes", k);
     TpgModeChange c;
-    c.robot = rd.index(v, "robot", where, 0, robots - 1);
-    c.node = rd.index(v, "node", where, 0, node_max(c.robot));
+    c.robot = whole(v, "robot", where);
+    c.node = whole(v, "node", where);
     c.attach = rd.member(v, "attach", Json::Type::kBool, where).boolean;
-    if (last_object < 0) rd.fail(where + ".object", "names an object, but there are none");
-    c.object = rd.index(v, "object", where, 0, last_object);
+    c.object = whole(v, "object", where);
     c.pose = rd.pose(v, "pose", where);
-    if (c.node < last_node[c.robot]) rd.fail(where + ".node", "goes back along its robot's nodes");
-    if (c.attach && (holding[c.robot] >= 0 || held_by[c.object] >= 0))
-      rd.fail(where, "attaches a part to a robot that holds one, or a part held already");
-    if (!c.attach && holding[c.robot] != c.object)
-      rd.fail(where, "detaches a part its robot does not hold");
-    holding[c.robot] = c.attach ? c.object : -1;
-    held_by[c.object] = c.attach ? c.robot : -1;
-    last_node[c.robot] = c.node;
     out.changes.push_back(c);
   }
   const Json& skills = rd.array(modes, "skills");
@@ -245,64 +226,43 @@ ModalTpg modal_tpg_from_json(const Scene& scene, const std::string& text,
     const Json& v = skills.array[k];
     const std::string where = at("skills", k);
     TpgSkill s;
-    s.robot = rd.index(v, "robot", where, 0, robots - 1);
-    s.first = rd.index(v, "first", where, 0, node_max(s.robot));
-    s.last = rd.index(v, "last", where, 0, node_max(s.robot));
-    if (s.last <= s.first) rd.fail(where + ".last", "must come after first");
-    s.name = rd.member(v, "name", Json::Type::kString, where).string.substr(0, 256);
+    s.robot = whole(v, "robot", where);
+    s.first = whole(v, "first", where);
+    s.last = whole(v, "last", where);
+    s.name = rd.member(v, "name", Json::Type::kString, where).string;
     out.skills.push_back(s);
   }
-  // No edge enters a skill's middle or leaves it before its end.
-  for (const auto& e : out.graph.edges)
-    for (const auto& s : out.skills) {
-      if ((e.to_robot == s.robot && e.to_node > s.first && e.to_node <= s.last) ||
-          (e.from_robot == s.robot && e.from_node >= s.first && e.from_node < s.last))
-        throw Error(source, "edges",
-                    "an edge enters or leaves the middle of " + scene.robots()[s.robot].name +
-                        "'s skill at nodes " + std::to_string(s.first) + ".." +
-                        std::to_string(s.last));
-    }
   const Json& touches = rd.array(modes, "touches");
   for (std::size_t k = 0; k < touches.array.size(); ++k) {
     const Json& v = touches.array[k];
     const std::string where = at("touches", k);
-    TpgTouch t;
-    t.robot = rd.index(v, "robot", where, 0, robots - 1);
-    t.first = rd.index(v, "first", where, 0, node_max(t.robot));
-    t.last = rd.index(v, "last", where, t.first, node_max(t.robot));
-    if (last_object < 0) rd.fail(where + ".object", "names an object, but there are none");
-    t.object = rd.index(v, "object", where, 0, last_object);
-    out.touches.push_back(t);
+    out.touches.push_back({whole(v, "robot", where), whole(v, "first", where),
+                           whole(v, "last", where), whole(v, "object", where)});
   }
   const Json& lines = rd.array(modes, "lines");
   for (std::size_t k = 0; k < lines.array.size(); ++k) {
     const Json& v = lines.array[k];
     const std::string where = at("lines", k);
-    TpgLine l;
-    l.robot = rd.index(v, "robot", where, 0, robots - 1);
-    l.first = rd.index(v, "first", where, 0, node_max(l.robot));
-    l.last = rd.index(v, "last", where, l.first, node_max(l.robot));
-    out.lines.push_back(l);
+    out.lines.push_back(
+        {whole(v, "robot", where), whole(v, "first", where), whole(v, "last", where)});
   }
   const Json& steps = rd.array(modes, "steps");
-  out.step_of.resize(robots);
-  for (int r = 0; r < robots; ++r) out.step_of[r].assign(out.graph.node_count(r), -1);
   for (std::size_t k = 0; k < steps.array.size(); ++k) {
     const Json& v = steps.array[k];
     const std::string where = at("steps", k);
     TpgStepNodes s;
-    s.step = rd.index(v, "step", where, 0, 1 << 20);
-    s.robot = rd.index(v, "robot", where, 0, robots - 1);
-    const int hi = node_max(s.robot);
-    s.gate = rd.index(v, "gate", where, 0, hi);
-    s.approach_first = rd.index(v, "approach_first", where, -1, hi);
-    s.attach = rd.index(v, "attach", where, -1, hi);
-    s.detach = rd.index(v, "detach", where, -1, hi);
-    s.descent_first = rd.index(v, "descent_first", where, -1, hi);
-    s.last = rd.index(v, "last", where, s.gate, hi);
-    for (int n = s.gate; n < s.last; ++n) out.step_of[s.robot][n] = static_cast<int>(k);
+    s.step = whole(v, "step", where);
+    s.robot = whole(v, "robot", where);
+    s.gate = whole(v, "gate", where);
+    s.approach_first = whole(v, "approach_first", where);
+    s.attach = whole(v, "attach", where);
+    s.detach = whole(v, "detach", where);
+    s.descent_first = whole(v, "descent_first", where);
+    s.last = whole(v, "last", where);
     out.steps.push_back(s);
   }
+  validate_modal_tpg(scene, out, source, "modes.");
+  out.step_of = steps_of_nodes(out);
   return out;
 }
 

@@ -4,9 +4,11 @@ with sim_time, faster than real time): armada_planner plans from the arms' curre
 (start_from_current) with build_tpg, armada_executor runs the graph on two armada_sim_controllers
 under seeded delays, and the chain goes on from where the arms stopped. Bad graphs are refused
 with their codes; a cancel, a controller fault and a contact each stop every arm; the arms show in
-TF through their robot_state_publishers. Tests run in name order: the last leaves the arms in
-contact."""
+TF through their robot_state_publishers. An assembly task planned by ~plan_task runs on the
+executor with its parts (attached and released at their nodes, shown in the markers) and leaves
+every part at its target. Tests run in name order: the last leaves the arms in contact."""
 import copy
+import os
 import threading
 import time
 import unittest
@@ -15,6 +17,7 @@ import actionlib
 import rospy
 import rostest
 import tf2_ros
+import yaml
 from actionlib_msgs.msg import GoalStatus
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -22,7 +25,8 @@ from visualization_msgs.msg import MarkerArray
 
 from armada.msg import (ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal,
                         FollowJointTrajectoryAction, FollowJointTrajectoryGoal,
-                        FollowJointTrajectoryResult, PlanAction, PlanGoal, TemporalPlanGraph)
+                        FollowJointTrajectoryResult, PlanAction, PlanGoal, PlanTaskAction,
+                        PlanTaskGoal, TemporalPlanGraph)
 from armada.srv import SetDelays
 from armada_test_support import Asserts, Run, load_poses
 
@@ -33,6 +37,7 @@ OK = GoalStatus.SUCCEEDED
 ABORTED = GoalStatus.ABORTED
 PREEMPTED = GoalStatus.PREEMPTED
 MIDDLE = [0, 0.4, 0, -2.2, 0, 1.5, 0]
+TASK = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'tasks', 'three_bricks.yaml')
 
 
 class ExecutionTest(Asserts, unittest.TestCase):
@@ -192,6 +197,47 @@ class ExecutionTest(Asserts, unittest.TestCase):
         finally:
             res = fail(delays='none', seed=1)
             self.assertTrue(res.success, res.message)
+
+    def test_4b_assembly_task_runs_with_its_parts(self):
+        # From the task's home: plan it on the planner node, run its multi-modal graph here.
+        self.assert_run(self.execute(self.plan_from_current('ready').tpg), OK, ErrorCodes.SUCCESS)
+        rospy.sleep(0.5)  # the last joint_states on their way (see assert_still)
+        self.assert_at(self.current(), self.poses['ready'], tol=1e-3)
+        task_client = actionlib.ActionClient(PLANNER + '/plan_task', PlanTaskAction)
+        self.assertTrue(task_client.wait_for_server(rospy.Duration(30.0)))
+        planned = Run(task_client, PlanTaskGoal(task=TASK, seed=1, tpg_shortcut_time=0.5))
+        planned.wait(120.0)
+        self.assert_run(planned, OK, ErrorCodes.SUCCESS)
+        graph = planned.result.graph
+        self.assertEqual([o.name for o in graph.objects], ['b0', 'b1', 'b2'])
+        self.assertEqual(len(graph.changes), 6)
+        self.assertEqual(len(graph.skills), 1)
+        self.assertGreater(len(graph.touches), 0)
+        self.assertLessEqual(planned.result.makespan, planned.result.built_makespan)
+        self.assertLess(planned.result.built_makespan, planned.result.synchronous_makespan)
+        self.assertIn('tpg_shortcut', [fb.stage for _, fb in planned.feedback])
+
+        run = Run(self.exec_client, ExecuteTpgGoal(modal_graph=graph, delay_seed=3,
+                                                   delays='mild')).wait(300.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS)
+        self.assertEqual(list(run.result.contacts), [])
+        with open(TASK) as f:
+            targets = {s['part']: s['target']['xyz'] for s in yaml.safe_load(f)['steps']}
+        self.assertEqual([p.name for p in run.result.parts], ['b0', 'b1', 'b2'])
+        for p in run.result.parts:
+            at = p.pose.position
+            err = sum((a - b) ** 2 for a, b in zip((at.x, at.y, at.z), targets[p.name])) ** 0.5
+            self.assertLess(err, 2e-3, '%s ended %.1f mm from its target' % (p.name, err * 1e3))
+        self.assertTrue(any(m.ns == 'execution_parts' for msg in self.markers for m in msg.markers))
+
+        # A change naming no part of the graph is refused before anything moves.
+        bad = copy.deepcopy(graph)
+        bad.changes[0].object = 'b9'
+        run = Run(self.exec_client, ExecuteTpgGoal(modal_graph=bad)).wait(30.0)
+        self.assert_run(run, ABORTED, ErrorCodes.INVALID_REQUEST, 'graph.changes[0].object', 'b9')
+        both = Run(self.exec_client, ExecuteTpgGoal(graph=graph.graph, modal_graph=graph))
+        both.wait(30.0)
+        self.assert_run(both, ABORTED, ErrorCodes.INVALID_REQUEST, 'not both')
 
     def test_5_arms_show_in_tf(self):
         buf = tf2_ros.Buffer()

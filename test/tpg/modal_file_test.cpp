@@ -118,7 +118,7 @@ TEST(ModalTpgFile, RefusesBrokenModesNamingTheField) {
   EXPECT_TRUE(refused(replace_once(good, "\"attach\": true", "\"attach\": false"),
                       {"modes.changes[0]", "does not hold"}));
   EXPECT_TRUE(refused(replace_once(good, "\"node\": ", "\"node\": 999999, \"old\": "),
-                      {"modes.changes[0].node", "whole number"}));
+                      {"modes.changes[0].node", "is not a node of"}));
   EXPECT_TRUE(
       refused(replace_once(good, "\"source\": [", "\"source\": [0, 0, 0, 0, 0, 0, 2], \"old\": ["),
               {"modes.objects[0].source", "unit norm"}));

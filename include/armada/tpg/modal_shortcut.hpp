@@ -18,9 +18,10 @@
 // (the other arm waits only for the line to begin: more of its phases co-occur with the line,
 // and are checked). Then off the skills' middles, as the construction moves them (only ever
 // earlier on the waiting side or later on the waited-for side: stronger). Every path between
-// nodes that remain survives (tpg_internal.hpp, splice), so no pair the invariant covers can newly co-occur
-// except with the line, which was checked: the extended invariant holds after every accepted
-// shortcut. Mode changes, skills, touches, lines and steps are renumbered with the nodes.
+// nodes that remain survives (tpg_internal.hpp, splice), so no pair the invariant covers can
+// newly co-occur except with the line, which was checked: the extended invariant holds after
+// every accepted shortcut. Mode changes, skills, touches, lines and steps are renumbered with
+// the nodes.
 #include <atomic>
 
 #include "armada/collision/checker.hpp"

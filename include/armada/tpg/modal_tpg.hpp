@@ -113,6 +113,18 @@ struct ModalBuildStats {
 ModalTpg build_modal_tpg(CollisionChecker& checker, const Task& task, const AssemblyPlan& plan,
                          ModalBuildStats* stats = nullptr);
 
+// The rules a multi-modal TPG from outside (a file, a message) must keep, beyond validate_tpg's
+// for its graph (which it must have passed): the gripper link is a link of every robot; parts
+// have names a scene takes, valid shapes and poses; each robot's mode changes come in node
+// order, taking and releasing one part at a time, and a part is in one hand at a time; skills,
+// touches, lines and steps lie within their robot's nodes (first < last); no edge enters a
+// skill's nodes first+1..last or leaves its nodes first..last-1. Throws armada::Error naming
+// `source` and the field as prefix + field ("modes.changes[2].node").
+void validate_modal_tpg(const Scene& scene, const ModalTpg& tpg, const std::string& source,
+                        const std::string& prefix);
+// step_of from the steps: [robot][node] the plan position whose gate .. last - 1 holds it.
+std::vector<std::vector<int>> steps_of_nodes(const ModalTpg& tpg);
+
 // The static intervals of every object: (object, pose, starting node or -1 for the start,
 // ending node or -1 for never), for checks and displays.
 struct TpgObjectInterval {
