@@ -128,7 +128,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(rostest check_state plan_action scene_services robustness tpg_action)
     add_rostest(test/ros/${rostest}.test DEPENDENCIES armada_planner)
   endforeach()
-  foreach(rostest execution demo_pipeline)
+  foreach(rostest execution demo_pipeline demo_task)
     add_rostest(test/ros/${rostest}.test
       DEPENDENCIES armada_planner armada_executor armada_sim_controller armada_sim_clock)
   endforeach()

@@ -6,6 +6,10 @@
        executes it under the delay model `delays`, printing the figures. execute:=false: the
        planner alone, and the client plans between two named poses and animates the trajectory
        on /demo_client/trajectory_markers. The launch ends when the client does (required).
+       task:=NAME|PATH (with execute): the client plans that assembly task instead (~plan_task,
+       with tpg_shortcut_time s of TPG shortcutting; the arms start at start_pose, the task's
+       home) and executes its multi-modal graph with its parts. sim_time:=true with speedup:=X
+       runs on ROS simulated time X times faster than real time.
        rviz:=true also opens RViz with config/rviz/armada.rviz (closing it ends the launch).
        Give roslaunch this file's full path (see README). -->
   <arg name="scene" default="panda_four"/>
@@ -25,6 +29,10 @@
   <arg name="robots" default="panda0,panda1,panda2,panda3"/>
   <arg name="delays" default="mild"/>
   <arg name="delay_seed" default="1"/>
+  <arg name="task" default=""/>
+  <arg name="tpg_shortcut_time" default="1.0"/>
+  <arg name="sim_time" default="false"/>
+  <arg name="speedup" default="1"/>
 
   <include unless="$(arg execute)" file="$(dirname)/planner.launch">
     <arg name="scene" value="$(arg scene)"/>
@@ -34,6 +42,8 @@
     <arg name="scene" value="$(arg scene)"/>
     <arg name="robots" value="$(arg robots)"/>
     <arg name="initial_pose" value="$(arg start_pose)"/>
+    <arg name="sim_time" value="$(arg sim_time)"/>
+    <arg name="speedup" value="$(arg speedup)"/>
   </include>
 
   <node name="demo_client" pkg="armada" type="demo_client.py" output="screen" required="true">
@@ -50,6 +60,8 @@
     <param name="execute" type="bool" value="$(arg execute)"/>
     <param name="delays" type="str" value="$(arg delays)"/>
     <param name="delay_seed" type="int" value="$(arg delay_seed)"/>
+    <param name="task" type="str" value="$(arg task)"/>
+    <param name="tpg_shortcut_time" type="double" value="$(arg tpg_shortcut_time)"/>
     <!-- With RViz, start the animation once RViz has subscribed (at most 20 s). -->
     <param if="$(arg rviz)" name="wait_for_subscriber" type="double" value="20"/>
   </node>

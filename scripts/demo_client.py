@@ -22,6 +22,23 @@ start at ~start_pose) with the temporal plan graph, sends the graph to the execu
     waits: panda0 0.00 s, panda1 0.31 s
     collisions: 0
 
+With ~task (an assembly task: a name under config/tasks/ or a path) it plans the task on the
+planner's scene instead (~plan_task, with ~tpg_shortcut_time s of TPG shortcutting; the arms
+stand at the task's home), executes its multi-modal graph with its parts on the executor, and
+prints:
+
+    scene: panda_two
+    task: cliff (11 steps: panda0 6, panda1 5)
+    planning time: 0.89 s (assignment 0.003 s, motions 0.64 s, tpg 0.23 s)
+    tpg shortcut time: 1.00 s
+    makespan one arm at a time: 265.80 s
+    tpg makespan: 209.20 s (built 236.20 s)
+    delays: mild (seed 1)
+    executed makespan: 231.55 s
+    waits: panda0 20.13 s, panda1 42.87 s
+    collisions: 0
+    parts where planned: 11 of 11 (worst 0.05 mm)
+
 or, when a goal fails, `error: CODE_NAME (value): message` and a non-zero exit. Without
 ~execute it animates the trajectory in real time: for each point, the robots' spheres at that state
 (~get_state_markers, namespace "trajectory") as a visualization_msgs/MarkerArray on the latched
@@ -45,6 +62,8 @@ Parameters (private):
   ~execute              plan from the current state, build the TPG and execute it (false)
   ~executor_ns          the executor node's namespace (/armada_executor)
   ~delays, ~delay_seed  the simulated controllers' delay model and seed (mild, 1)
+  ~task                 an assembly task to plan and execute instead of one motion ("")
+  ~tpg_shortcut_time    seconds of TPG shortcutting of the task's graph (1.0)
 """
 
 import sys
@@ -57,7 +76,8 @@ from actionlib_msgs.msg import GoalStatus
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import MarkerArray
 
-from armada.msg import ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal, PlanAction, PlanGoal
+from armada.msg import (ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal, PlanAction, PlanGoal,
+                        PlanTaskAction, PlanTaskGoal)
 from armada.srv import GetScene, GetStateMarkers
 
 CODE_NAMES = {v: k for k, v in vars(ErrorCodes).items() if k.isupper() and isinstance(v, int)}
@@ -104,6 +124,8 @@ class Demo:
         self.executor_ns = str(param("executor_ns", "/armada_executor")).rstrip("/")
         self.delays = str(param("delays", "mild"))
         self.delay_seed = int(param("delay_seed", 1))
+        self.task = str(param("task", ""))
+        self.tpg_shortcut_time = float(param("tpg_shortcut_time", 1.0))
         self.planned = False  # set once a trajectory is in hand
 
     def wait_for_planner(self):
@@ -233,6 +255,8 @@ class Demo:
         self.wait_for_planner()
         scene = self.get_scene()
         out("scene: %s" % scene.name)
+        if self.task:
+            return self.run_task()
         start, goal, result = self.choose_and_plan(scene.pose_names)
         out("start -> goal: %s -> %s" % (start, goal))
         out("planning time: %s" % secs(result.planning_time))
@@ -257,17 +281,78 @@ class Demo:
                 return
             rospy.sleep(0.2)
 
-    def run_execution(self, graph):
-        out("tpg makespan: %.2f s (%d edges)" % (graph.makespan, len(graph.edges) // 4))
+    def run_task(self):
+        client = actionlib.SimpleActionClient(self.ns + "/plan_task", PlanTaskAction)
+        if not client.wait_for_server(rospy.Duration(self.wait_timeout)):
+            raise DemoError("planner not available: action %s/plan_task did not appear within %g s"
+                            % (self.ns, self.wait_timeout))
+        client.send_goal(PlanTaskGoal(task=self.task, seed=self.seed,
+                                      tpg_shortcut_time=self.tpg_shortcut_time))
+        limit = 3600.0  # the node bounds each motion; a long task takes minutes
+        if not client.wait_for_result(rospy.Duration(limit)):
+            if rospy.is_shutdown():
+                raise rospy.ROSInterruptException("shut down while planning")
+            client.cancel_goal()
+            raise DemoError("no result from %s/plan_task within %g s (goal cancelled)"
+                            % (self.ns, limit))
+        r = client.get_result()
+        if r is None:
+            raise DemoError("%s/plan_task ended %s without a result"
+                            % (self.ns, STATE_NAMES.get(client.get_state())))
+        if r.error_code.val != ErrorCodes.SUCCESS:
+            raise DemoError("plan_task: %s: %s" % (code_name(r.error_code.val), r.message))
+        arms = {}
+        for name in r.step_robots:
+            arms[name] = arms.get(name, 0) + 1
+        out("task: %s (%d steps: %s)" % (self.task, len(r.step_robots),
+                                         ", ".join("%s %d" % a for a in sorted(arms.items()))))
+        out("planning time: %.2f s (assignment %.3f s, motions %.2f s, tpg %.2f s)"
+            % (r.assignment_time + r.planning_time + r.tpg_time, r.assignment_time,
+               r.planning_time, r.tpg_time))
+        out("tpg shortcut time: %.2f s" % r.tpg_shortcut_time)
+        out("makespan one arm at a time: %.2f s" % r.synchronous_makespan)
+        out("tpg makespan: %.2f s (built %.2f s)" % (r.makespan, r.built_makespan))
+        self.planned = True
+        # Where the plan leaves each part: its last release.
+        planned = {}
+        for c in r.graph.changes:
+            if not c.attach:
+                planned[c.object] = c.pose.position
+        executed = self.run_execution(None, modal_graph=r.graph)
+        worst, placed = 0.0, 0
+        for part in executed.parts:
+            want = planned.get(part.name)
+            if want is None:
+                continue
+            at = part.pose.position
+            err = ((at.x - want.x) ** 2 + (at.y - want.y) ** 2 + (at.z - want.z) ** 2) ** 0.5
+            worst = max(worst, err)
+            placed += err <= 2e-3
+        out("parts where planned: %d of %d (worst %.2f mm)" % (placed, len(planned), worst * 1e3))
+        if placed != len(planned):
+            raise DemoError("%d part(s) more than 2 mm from where the plan leaves them"
+                            % (len(planned) - placed))
+        if self.loops <= 0:  # with RViz: keep the scene up until the launch is stopped
+            rospy.spin()
+
+    def run_execution(self, graph, modal_graph=None):
+        """Runs a graph (or a multi-modal one) on the executor; returns the result."""
+        if graph is not None:
+            out("tpg makespan: %.2f s (%d edges)" % (graph.makespan, len(graph.edges) // 4))
         client = actionlib.SimpleActionClient(self.executor_ns + "/execute", ExecuteTpgAction)
         if not client.wait_for_server(rospy.Duration(self.wait_timeout)):
             raise DemoError("executor not available: action %s/execute did not appear within %g s"
                             % (self.executor_ns, self.wait_timeout))
         self.wait_for_viewer(self.executor_ns + "/execution_markers")
         out("delays: %s (seed %d)" % (self.delays, self.delay_seed))
-        client.send_goal(ExecuteTpgGoal(graph=graph, delays=self.delays,
-                                        delay_seed=self.delay_seed))
-        limit = 30.0 + 10.0 * graph.makespan
+        goal = ExecuteTpgGoal(delays=self.delays, delay_seed=self.delay_seed)
+        if modal_graph is not None:
+            goal.modal_graph = modal_graph
+        else:
+            goal.graph = graph
+        client.send_goal(goal)
+        makespan = (modal_graph.graph if modal_graph is not None else graph).makespan
+        limit = 30.0 + 10.0 * makespan
         if not client.wait_for_result(rospy.Duration(limit)):
             if rospy.is_shutdown():
                 raise rospy.ROSInterruptException("shut down while executing")
@@ -285,8 +370,9 @@ class Demo:
         out("collisions: %d" % len(r.contacts))
         if r.error_code.val != ErrorCodes.SUCCESS:
             raise DemoError("execute: %s: %s" % (code_name(r.error_code.val), r.message))
-        if self.loops <= 0:  # with RViz: keep the scene up until the launch is stopped
+        if modal_graph is None and self.loops <= 0:  # with RViz: keep the scene up until stopped
             rospy.spin()
+        return r
 
 
 def main():

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest of the demo's pipeline: scripts/demo_client.py's own code (plan from the arms' current
-state, DTS, TPG, execute under delays), run in-process against planner, executor and simulated
-controllers, and the lines it prints."""
+state, DTS, TPG, execute under delays; or with ~task, an assembly task planned by ~plan_task and
+executed with its parts), run in-process against planner, executor and simulated controllers,
+and the lines it prints."""
 import os
 import sys
 import unittest
@@ -22,6 +23,18 @@ class DemoPipelineTest(unittest.TestCase):
         demo.run()
         text = '\n'.join(lines)
         keys = [line.split(':')[0] for line in lines]
+        if demo.task:
+            self.assertEqual(keys, ['scene', 'task', 'planning time', 'tpg shortcut time',
+                                    'makespan one arm at a time', 'tpg makespan', 'delays',
+                                    'executed makespan', 'waits', 'collisions',
+                                    'parts where planned'], text)
+            self.assertTrue(lines[1].startswith('task: ') and '(3 steps: ' in lines[1], text)
+            self.assertIn('collisions: 0', lines)
+            self.assertTrue(lines[-1].startswith('parts where planned: 3 of 3 '), text)
+            one_arm = float(lines[keys.index('makespan one arm at a time')].split()[-2])
+            tpg = float(lines[keys.index('tpg makespan')].split()[2])
+            self.assertLess(tpg, one_arm, text)
+            return
         self.assertEqual(keys, ['scene', 'start -> goal', 'planning time',
                                 'makespan before shortcutting', 'makespan after shortcutting',
                                 'shortcut time', 'tpg makespan', 'delays', 'executed makespan',
