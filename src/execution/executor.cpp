@@ -45,6 +45,22 @@ TpgExecutor::TpgExecutor(Tpg graph, std::vector<JointLimits> limits, ExecutorOpt
     throw Error("execute", "reach_threshold", "must lie in (0, 0.001]");
   if (!(options_.sample_period > 0) || !(options_.sample_period <= 10))
     throw Error("execute", "sample_period", "must lie in (0, 10] s");
+  const double settle = options_.settle_threshold;
+  if (!(settle > 0) || !(settle <= thr))
+    throw Error("execute", "settle_threshold", "must lie in (0, reach_threshold]");
+  if (options_.stops.size() > static_cast<std::size_t>(graph_.robot_count()))
+    throw Error("execute", "stops", "more lists than robots");
+  stop_.resize(graph_.robot_count());
+  for (int r = 0; r < graph_.robot_count(); ++r) {
+    stop_[r].assign(graph_.node_count(r), 0);
+    if (static_cast<std::size_t>(r) >= options_.stops.size()) continue;
+    for (int node : options_.stops[r]) {
+      if (node < 0 || node >= graph_.node_count(r))
+        throw Error("execute", "stops", "node " + std::to_string(node) + " of robot " +
+                                            std::to_string(r) + " does not exist");
+      stop_[r][node] = 1;
+    }
+  }
   sources_.resize(graph_.robot_count());
   for (int r = 0; r < graph_.robot_count(); ++r) sources_[r].resize(graph_.node_count(r));
   for (const TpgEdge& e : graph_.edges) sources_[e.to_robot][e.to_node].push_back(e);
@@ -80,6 +96,7 @@ bool TpgExecutor::node_free(int robot, int node, TpgEdge* blocker) const {
 
 void TpgExecutor::advance(int robot, const std::vector<double>& q, double now) {
   RobotProgress& p = progress_[robot];
+  const int before = p.reached;
   const auto& nodes = graph_.nodes[robot];
   const int dof = limits_[robot].dof();
   const double thr2 = options_.reach_threshold * options_.reach_threshold;
@@ -123,6 +140,11 @@ void TpgExecutor::advance(int robot, const std::vector<double>& q, double now) {
          squared_distance(q.data(), nodes[k].data(), dof) <= thr2;
          ++k)
       p.reached = k;
+    // A stop (runs end at one) counts only once the arm stands there.
+    const double settle2 = options_.settle_threshold * options_.settle_threshold;
+    if (p.reached > before && stop_[robot][p.reached] &&
+        squared_distance(q.data(), nodes[p.reached].data(), dof) > settle2)
+      p.reached -= 1;
     if (at.segment < p.reached) at = {p.reached, 0.0};
   }
   for (int k = p.reached; k > 0 && p.reached_at[k] < 0; --k) p.reached_at[k] = now;
@@ -174,7 +196,8 @@ ExecutionStatus TpgExecutor::step(double now, double elapsed,
     if (p.reached == last) continue;
     int end = p.reached;
     TpgEdge blocker;
-    while (end < last && node_free(r, end + 1, &blocker)) ++end;
+    while (end < last && node_free(r, end + 1, &blocker) && !(end > p.reached && stop_[r][end]))
+      ++end;
     if (end == p.reached) {
       p.waiting = true;
       p.blocker = blocker;

@@ -15,7 +15,9 @@ ModalExecutionResult simulate_modal_execution(CollisionChecker& checker, const M
                              const std::vector<ArmController*>& arms) {
       parts.update(executor.progress(), arms);
     };
-    out.run = simulate_tpg_execution(checker, tpg.graph, delays, seed, options, on_tick);
+    SimulationOptions stopping = options;  // the arm rests where a gripper acts
+    stopping.executor.stops = mode_change_stops(tpg);
+    out.run = simulate_tpg_execution(checker, tpg.graph, delays, seed, stopping, on_tick);
     for (std::size_t o = 0; o < tpg.objects.size(); ++o)
       out.final_poses.push_back(parts.pose(static_cast<int>(o)));
     out.attaches = parts.attaches();

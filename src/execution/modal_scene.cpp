@@ -2,6 +2,12 @@
 
 namespace armada {
 
+std::vector<std::vector<int>> mode_change_stops(const ModalTpg& tpg) {
+  std::vector<std::vector<int>> out(tpg.graph.robot_count());
+  for (const auto& c : tpg.changes) out[c.robot].push_back(c.node);
+  return out;
+}
+
 ModalSceneTracker::ModalSceneTracker(Scene& scene, const ModalTpg& tpg)
     : scene_(scene),
       tpg_(tpg),

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "armada/collision/simd_checker.hpp"
@@ -157,6 +158,47 @@ TEST(TpgExecutor, ARefusedSegmentIsAControlFailure) {
       << loop.executor.message();
 }
 
+// One arm on a straight line of 21 nodes: with a stop half-way, its run ends there and the node
+// counts as reached only with the arm standing on it; without, the arm passes it at speed.
+double distance_when_reached(bool stop) {
+  Crossing c;
+  Tpg line;
+  line.dt = 0.1;
+  line.nodes.resize(2);
+  for (int k = 0; k <= 20; ++k) {
+    std::vector<double> q = kAway;
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] += (kMiddle[j] - kAway[j]) * k / 20.0;
+    line.nodes[0].push_back(q);
+  }
+  line.nodes[1] = {kAway};
+  ExecutorOptions o = named();
+  if (stop) o.stops = {{10}};
+  TpgExecutor executor(line, c.limits(), o);
+  std::vector<std::unique_ptr<SimulatedController>> arms;
+  arms.push_back(std::make_unique<SimulatedController>(kAway, DelayModel(), 1, 0, 0.01));
+  arms.push_back(std::make_unique<SimulatedController>(kAway, DelayModel(), 1, 1, 0.01));
+  const std::vector<ArmController*> raw = {arms[0].get(), arms[1].get()};
+  double t = 0;
+  for (int k = 0; k < 2000 && executor.progress()[0].reached < 10; ++k) {
+    EXPECT_EQ(executor.step(t, 0.01, raw), ExecutionStatus::kRunning);
+    if (stop && executor.progress()[0].reached < 10) {
+      EXPECT_LE(executor.progress()[0].target, 10);  // the run ends at the stop
+    }
+    for (auto& a : arms) a->tick();
+    t += 0.01;
+  }
+  EXPECT_GE(executor.progress()[0].reached, 10);
+  const std::vector<double> q = arms[0]->measured();
+  double d = 0;
+  for (std::size_t j = 0; j < q.size(); ++j) d += std::pow(q[j] - line.nodes[0][10][j], 2);
+  return std::sqrt(d);
+}
+
+TEST(TpgExecutor, AStopIsReachedOnlyStandingOnIt) {
+  EXPECT_LE(distance_when_reached(true), 1e-5);
+  EXPECT_GT(distance_when_reached(false), 1e-4);  // premise: passed on the way, not stood on
+}
+
 TEST(TpgExecutor, RefusesBadGraphsWithAMessage) {
   Crossing c;
   Tpg cycle = c.graph;
@@ -171,6 +213,10 @@ TEST(TpgExecutor, RefusesBadGraphsWithAMessage) {
   far.reach_threshold = 5;
   EXPECT_TRUE(throws_error_mentioning([&] { TpgExecutor(c.graph, c.limits(), far); },
                                       {"reach_threshold"}));
+  ExecutorOptions nowhere;
+  nowhere.stops = {{99}};
+  EXPECT_TRUE(throws_error_mentioning([&] { TpgExecutor(c.graph, c.limits(), nowhere); },
+                                      {"stops", "99"}));
   // A graph of another scene (three robots) for the simulation.
   Tpg three = c.graph;
   three.nodes.push_back(three.nodes[0]);

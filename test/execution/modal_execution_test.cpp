@@ -1,9 +1,10 @@
-// Multi-modal TPGs executed on simulated controllers under heavy delays: 100 seeds per task
+// Multi-modal TPGs executed on simulated controllers under heavy delays: 100 seeds per shipped task
 // with zero contacts (arms, held parts, parts at rest, by the full check every tick), every arm
 // done, every part at its target; the same after TPG shortcutting; the same graph replayed with
 // its edges dropped collides.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "armada/collision/simd_checker.hpp"
@@ -81,6 +82,16 @@ TEST(ModalExecution, CliffUnderHeavyDelays) {
 }
 TEST(ModalExecution, FishWithHandoversAndSkillsUnderHeavyDelays) {
   run_seeds("fish", 100);
+}
+
+TEST(ModalExecution, VesselUnderHeavyDelays) {
+  run_seeds("vessel", 100);
+}
+TEST(ModalExecution, ChairUnderHeavyDelays) {
+  // 258 parts, about 6200 s of execution per seed (3.5 s of computing): 25 seeds, or 100 with
+  // ARMADA_FULL_TESTS=1.
+  const char* full = std::getenv("ARMADA_FULL_TESTS");
+  run_seeds("chair", full && std::string(full) == "1" ? 100 : 25);
 }
 
 TEST(ModalExecution, ShortcutCliffAndFishUnderHeavyDelays) {

@@ -23,6 +23,12 @@ struct ExecutorOptions {
   double reach_threshold = 1e-3;
   double sample_period = 0.05;  // of the segments sent (s)
   std::vector<std::string> robot_names;  // for messages (default "robot R")
+  // Per robot (empty: none), nodes where the arm comes to rest before it goes on: a run ends
+  // there, and the node counts as reached only once the arm stands within settle_threshold of
+  // it. A multi-modal TPG's attach and release nodes (the gripper closes or opens there, so a
+  // part is released where the plan leaves it, not up to reach_threshold off).
+  std::vector<std::vector<int>> stops;
+  double settle_threshold = 1e-5;  // Euclidean, rad; in (0, reach_threshold]
 };
 
 enum class ExecutionStatus {
@@ -76,6 +82,7 @@ class TpgExecutor {
   std::vector<JointLimits> limits_;
   ExecutorOptions options_;
   std::vector<std::vector<std::vector<TpgEdge>>> sources_;  // [robot][node]: edges into it
+  std::vector<std::vector<char>> stop_;                      // [robot][node]: options.stops
   std::vector<RobotProgress> progress_;
   // Where each arm is along its nodes: on the segment from node `segment`, `fraction` of it.
   // Only moves forward.

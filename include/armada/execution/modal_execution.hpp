@@ -2,7 +2,8 @@
 // Simulated execution of a multi-modal TPG (tpg/modal_tpg.hpp): the executor runs the arms
 // through their nodes as for any TPG, and the scene follows the parts: an arm takes hold of a
 // part when it reaches the attach node, lets go of it where it actually is when it reaches the
-// detach node, and may touch a part in the phases the graph allows. The safety monitor checks
+// detach node (the arm comes to rest at both: ExecutorOptions::stops), and may touch a part in
+// the phases the graph allows. The safety monitor checks
 // every tick in that mode: arms, held parts, parts standing at their sources or where they were
 // released.
 #include <vector>

@@ -17,6 +17,10 @@ namespace armada {
 
 enum class PartState { kAtSource, kCarried, kPlaced };
 
+// Per robot, the nodes of its mode changes: where the executor lets the arm come to rest
+// (ExecutorOptions::stops) before the gripper takes or releases a part.
+std::vector<std::vector<int>> mode_change_stops(const ModalTpg& tpg);
+
 class ModalSceneTracker {
  public:
   // Adds every part at its source to `scene`, which must hold none of them (and outlive the
