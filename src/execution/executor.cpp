@@ -61,6 +61,22 @@ TpgExecutor::TpgExecutor(Tpg graph, std::vector<JointLimits> limits, ExecutorOpt
       stop_[r][node] = 1;
     }
   }
+  skill_at_.resize(graph_.robot_count());
+  for (int r = 0; r < graph_.robot_count(); ++r) skill_at_[r].assign(graph_.node_count(r), -1);
+  for (std::size_t s = 0; s < options_.skills.size(); ++s) {
+    const ExecutorOptions::Skill& k = options_.skills[s];
+    if (k.robot < 0 || k.robot >= graph_.robot_count() || k.first < 0 || k.last <= k.first ||
+        k.last >= graph_.node_count(k.robot))
+      throw Error("execute", "skills", "skill '" + k.name.substr(0, 60) + "' is not a stretch "
+                                       "of its robot's nodes");
+    for (const TpgEdge& e : graph_.edges)
+      if ((e.to_robot == k.robot && e.to_node > k.first && e.to_node <= k.last) ||
+          (e.from_robot == k.robot && e.from_node >= k.first && e.from_node < k.last))
+        throw Error("execute", "skills", "an edge enters or leaves skill '" +
+                                             k.name.substr(0, 60) + "' in the middle");
+    stop_[k.robot][k.first] = 1;  // a skill starts from rest
+    skill_at_[k.robot][k.first] = static_cast<int>(s);
+  }
   sources_.resize(graph_.robot_count());
   for (int r = 0; r < graph_.robot_count(); ++r) sources_[r].resize(graph_.node_count(r));
   for (const TpgEdge& e : graph_.edges) sources_[e.to_robot][e.to_node].push_back(e);
@@ -196,7 +212,10 @@ ExecutionStatus TpgExecutor::step(double now, double elapsed,
     if (p.reached == last) continue;
     int end = p.reached;
     TpgEdge blocker;
-    while (end < last && node_free(r, end + 1, &blocker) && !(end > p.reached && stop_[r][end]))
+    const int at_skill = skill_at_[r][p.reached];
+    const ExecutorOptions::Skill* skill = at_skill >= 0 ? &options_.skills[at_skill] : nullptr;
+    while (end < last && node_free(r, end + 1, &blocker) && !(end > p.reached && stop_[r][end]) &&
+           !(skill && end == skill->last))
       ++end;
     if (end == p.reached) {
       p.waiting = true;
@@ -211,8 +230,9 @@ ExecutionStatus TpgExecutor::step(double now, double elapsed,
     std::vector<double> points;
     for (int c = p.reached; c <= end; ++c)
       points.insert(points.end(), graph_.nodes[r][c].begin(), graph_.nodes[r][c].end());
-    const TimedSegment segment = time_polyline(points.data(), end - p.reached + 1, limits_[r],
-                                               graph_.dt, options_.sample_period);
+    TimedSegment segment = time_polyline(points.data(), end - p.reached + 1, limits_[r],
+                                         graph_.dt, options_.sample_period);
+    if (skill && end == skill->last) segment.skill = skill->name;
     std::string error;
     if (!arms[r]->send(segment, error)) {
       abort(arms, ExecutionStatus::kControlFailed,

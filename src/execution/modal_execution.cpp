@@ -17,6 +17,7 @@ ModalExecutionResult simulate_modal_execution(CollisionChecker& checker, const M
     };
     SimulationOptions stopping = options;  // the arm rests where a gripper acts
     stopping.executor.stops = mode_change_stops(tpg);
+    stopping.executor.skills = executor_skills(tpg);
     out.run = simulate_tpg_execution(checker, tpg.graph, delays, seed, stopping, on_tick);
     for (std::size_t o = 0; o < tpg.objects.size(); ++o)
       out.final_poses.push_back(parts.pose(static_cast<int>(o)));

@@ -8,6 +8,12 @@ std::vector<std::vector<int>> mode_change_stops(const ModalTpg& tpg) {
   return out;
 }
 
+std::vector<ExecutorOptions::Skill> executor_skills(const ModalTpg& tpg) {
+  std::vector<ExecutorOptions::Skill> out;
+  for (const auto& k : tpg.skills) out.push_back({k.robot, k.first, k.last, k.name});
+  return out;
+}
+
 ModalSceneTracker::ModalSceneTracker(Scene& scene, const ModalTpg& tpg)
     : scene_(scene),
       tpg_(tpg),

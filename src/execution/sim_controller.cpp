@@ -47,12 +47,14 @@ DelayModel parse_delay_model(const std::string& spec) {
     m.latency_max = 0.1;
     m.pause_rate = 0.1, m.pause_min = 0.05, m.pause_max = 0.2;
     m.speed_min = 0.9;
+    m.skill_max = 1.5;
     return m;
   }
   if (spec == "heavy") {
     m.latency_max = 0.5;
     m.pause_rate = 0.4, m.pause_min = 0.1, m.pause_max = 0.6;
     m.speed_min = 0.6;
+    m.skill_max = 3;
     return m;
   }
   if (spec.size() > 1000) throw Error(kSource, "spec", "longer than 1000 characters");
@@ -75,9 +77,11 @@ DelayModel parse_delay_model(const std::string& spec) {
       m.lag = number(key, value);
     } else if (key == "fail_after") {
       m.fail_after = number(key, value);
+    } else if (key == "skill") {
+      range(key, value, m.skill_min, m.skill_max);
     } else {
       throw Error(kSource, key,
-                  "unknown key (latency, pause_rate, pause, speed, lag, fail_after)");
+                  "unknown key (latency, pause_rate, pause, speed, lag, fail_after, skill)");
     }
   }
   auto within = [](const char* key, double v, double lo, double hi) {
@@ -93,6 +97,8 @@ DelayModel parse_delay_model(const std::string& spec) {
   within("speed", m.speed_min, 0.01, 1);
   within("speed", m.speed_max, 0.01, 1);
   within("lag", m.lag, 0, 1);
+  within("skill", m.skill_min, 1, 100);
+  within("skill", m.skill_max, 1, 100);
   if (m.fail_after >= 0) within("fail_after", m.fail_after, 0, kLongestDelay);
   return m;
 }
@@ -102,6 +108,7 @@ std::string describe_delay_model(const DelayModel& m) {
   out << "latency " << m.latency_min << ":" << m.latency_max << " s, pauses " << m.pause_rate
       << "/s of " << m.pause_min << ":" << m.pause_max << " s, speed " << m.speed_min << ":"
       << m.speed_max << ", lag " << m.lag << " s";
+  if (m.skill_max > 1) out << ", skills x" << m.skill_min << ":" << m.skill_max;
   if (m.fail_after >= 0) out << ", fails after " << m.fail_after << " s";
   return out.str();
 }
@@ -145,6 +152,7 @@ bool SimulatedController::send(const TimedSegment& segment, std::string& error) 
     }
   segment_ = segment;
   clock_ = 0;
+  skill_factor_ = segment.skill.empty() ? 1 : draw(delays_.skill_min, delays_.skill_max);
   if (!started_) latency_left_ = draw(delays_.latency_min, delays_.latency_max);
   started_ = true;
   state_ = ControllerState::kMoving;
@@ -170,7 +178,7 @@ void SimulatedController::tick() {
       pause_left_ = draw(delays_.pause_min, delays_.pause_max) - tick_;
       ++delayed_ticks_;
     } else {
-      clock_ += tick_ * speed_;
+      clock_ += tick_ * speed_ / skill_factor_;
       moving_time_ += tick_;
       segment_.sample(clock_, commanded_.data());
       if (delays_.fail_after >= 0 && moving_time_ >= delays_.fail_after) {

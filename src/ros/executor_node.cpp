@@ -127,7 +127,10 @@ class ExecutorNode {
         limits.push_back(armada::robot_joint_limits(*r.model));
         options.robot_names.push_back(r.name);
       }
-      if (modal) options.stops = armada::mode_change_stops(modal_graph);
+      if (modal) {
+        options.stops = armada::mode_change_stops(modal_graph);
+        options.skills = armada::executor_skills(modal_graph);
+      }
       executor = std::make_unique<armada::TpgExecutor>(graph, limits, options);
       if (modal) parts = std::make_unique<armada::ModalSceneTracker>(checker_.scene(), modal_graph);
     } catch (...) {

@@ -199,6 +199,38 @@ TEST(TpgExecutor, AStopIsReachedOnlyStandingOnIt) {
   EXPECT_GT(distance_when_reached(false), 1e-4);  // premise: passed on the way, not stood on
 }
 
+TEST(TpgExecutor, ASkillIsOneSegmentTheControllerPaces) {
+  // Nodes 5..12 of the line are a skill; controllers that take three times a skill's time.
+  Crossing c;
+  Tpg line;
+  line.dt = 0.1;
+  line.nodes.resize(2);
+  for (int k = 0; k <= 20; ++k) {
+    std::vector<double> q = kAway;
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] += (kMiddle[j] - kAway[j]) * k / 20.0;
+    line.nodes[0].push_back(q);
+  }
+  line.nodes[1] = {kAway};
+  const DelayModel slow_skills = parse_delay_model("skill=3:3,lag=0");
+  const auto skill_seconds = [&](bool skill) {
+    SimulationOptions o;
+    if (skill) o.executor.skills = {{0, 5, 12, "press"}};
+    const ExecutionResult r = simulate_tpg_execution(c.checker, line, slow_skills, 1, o);
+    EXPECT_EQ(r.status, ExecutionStatus::kSucceeded) << r.message;
+    return r.reached_at[0][12] - r.reached_at[0][5];
+  };
+  const double plain = skill_seconds(false), paced = skill_seconds(true);
+  EXPECT_GT(paced, 2.5 * plain) << plain << " s as part of the run, " << paced << " as a skill";
+  // A skill's middle is the controller's: no edge may wait on it.
+  Tpg waits = line;
+  waits.nodes[1] = {kAway, kAway};
+  waits.edges = {{0, 8, 1, 1}};
+  ExecutorOptions o;
+  o.skills = {{0, 5, 12, "press"}};
+  EXPECT_TRUE(throws_error_mentioning([&] { TpgExecutor(waits, c.limits(), o); },
+                                      {"skills", "press", "middle"}));
+}
+
 TEST(TpgExecutor, RefusesBadGraphsWithAMessage) {
   Crossing c;
   Tpg cycle = c.graph;

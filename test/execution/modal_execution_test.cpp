@@ -4,6 +4,7 @@
 // its edges dropped collides.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -58,11 +59,16 @@ void expect_parts_at_targets(const Task& task, const ModalExecutionResult& r, st
 void run_seeds(const std::string& name, int seeds, std::uint64_t shortcut_attempts = 0) {
   const Planned p = planned(name, shortcut_attempts);
   SimdChecker checker(p.scene);
-  const DelayModel heavy = parse_delay_model("heavy");
+  const DelayModel heavy = parse_delay_model("heavy");  // skills take 1 to 3 times their time
   SimulationOptions options;
   options.log = false;
+  std::vector<double> skill_seconds;  // the first skill's executed duration per seed
   for (int seed = 1; seed <= seeds; ++seed) {
     const ModalExecutionResult r = simulate_modal_execution(checker, p.tpg, heavy, seed, options);
+    if (!p.tpg.skills.empty()) {
+      const TpgSkill& k = p.tpg.skills[0];
+      skill_seconds.push_back(r.run.reached_at[k.robot][k.last] - r.run.reached_at[k.robot][k.first]);
+    }
     ASSERT_EQ(r.run.status, ExecutionStatus::kSucceeded)
         << name << " seed " << seed << ": " << r.run.message;
     ASSERT_EQ(r.run.contact_ticks, 0u)
@@ -72,6 +78,10 @@ void run_seeds(const std::string& name, int seeds, std::uint64_t shortcut_attemp
     EXPECT_EQ(r.attaches, static_cast<int>(p.task.steps.size()));
     EXPECT_EQ(r.detaches, r.attaches);
     expect_parts_at_targets(p.task, r, seed);
+  }
+  if (skill_seconds.size() >= 10) {  // a skill's duration is the controller's, not the plan's
+    const auto [shortest, longest] = std::minmax_element(skill_seconds.begin(), skill_seconds.end());
+    EXPECT_GT(*longest, 1.5 * *shortest) << name;
   }
   // The scene is back as it was.
   EXPECT_EQ(checker.scene().obstacles().size(), p.scene.obstacles().size());

@@ -3,6 +3,8 @@
 // the delay specs parse or fail with the key named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "armada/execution/sim_controller.hpp"
 #include "support/temp_files.hpp"
 
@@ -89,6 +91,29 @@ TEST(SimulatedController, PausesLatencyAndSpeedSlowItDown) {
   EXPECT_NEAR(static_cast<double>(slow_ticks), 2.0 * plain_ticks, 3);
 }
 
+TEST(SimulatedController, RunsASkillForItsOwnRandomDuration) {
+  DelayModel m;
+  m.skill_min = 1.5, m.skill_max = 3;
+  std::string error;
+  SimulatedController plain({0, 0}, m, 1, 0, 0.01);
+  ASSERT_TRUE(plain.send(line_segment(), error));  // not a skill: the reference timing
+  const std::size_t plain_ticks = run(plain).size();
+  std::vector<std::size_t> skill_ticks;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SimulatedController c({0, 0}, m, seed, 0, 0.01);
+    TimedSegment press = line_segment();
+    press.skill = "press";
+    ASSERT_TRUE(c.send(press, error));
+    const auto states = run(c);
+    skill_ticks.push_back(states.size());
+    EXPECT_EQ(states.back(), (std::vector<double>{1, -1}));  // the same path, to its end
+  }
+  const auto [shortest, longest] = std::minmax_element(skill_ticks.begin(), skill_ticks.end());
+  EXPECT_GE(static_cast<double>(*shortest), 1.5 * plain_ticks - 3);
+  EXPECT_LE(static_cast<double>(*longest), 3.0 * plain_ticks + 3);
+  EXPECT_GT(*longest, *shortest + 10);  // unknown to the plan: it varies
+}
+
 TEST(SimulatedController, RefusesASegmentAwayFromTheArmOrOfOtherJoints) {
   SimulatedController c({0.5, 0}, DelayModel(), 1, 0, 0.01);
   std::string error;
@@ -142,6 +167,10 @@ TEST(DelayModel, PresetsAndSpecs) {
   EXPECT_EQ(m.pause_max, 0.3);
   EXPECT_EQ(m.speed_max, 0.8);
   EXPECT_EQ(m.lag, 0);
+  EXPECT_EQ(parse_delay_model("skill=1:2").skill_max, 2);
+  EXPECT_GT(heavy.skill_max, mild.skill_max);
+  EXPECT_EQ(none.skill_max, 1);
+  EXPECT_TRUE(throws_error_mentioning([] { parse_delay_model("skill=0.5"); }, {"skill"}));
   EXPECT_TRUE(throws_error_mentioning([] { parse_delay_model("sluggish"); }, {"delays", "mild"}));
   EXPECT_TRUE(throws_error_mentioning([] { parse_delay_model("drift=1"); }, {"drift", "unknown"}));
   EXPECT_TRUE(throws_error_mentioning([] { parse_delay_model("speed=1.5"); }, {"speed"}));

@@ -29,6 +29,13 @@ struct ExecutorOptions {
   // part is released where the plan leaves it, not up to reach_threshold off).
   std::vector<std::vector<int>> stops;
   double settle_threshold = 1e-5;  // Euclidean, rad; in (0, reach_threshold]
+  // Skills: robot's nodes first..last sent as one segment marked with the name (the controller
+  // runs it at its own pace); the arm rests at `first` before it (a stop).
+  struct Skill {
+    int robot = 0, first = 0, last = 0;
+    std::string name;
+  };
+  std::vector<Skill> skills;
 };
 
 enum class ExecutionStatus {
@@ -83,6 +90,7 @@ class TpgExecutor {
   ExecutorOptions options_;
   std::vector<std::vector<std::vector<TpgEdge>>> sources_;  // [robot][node]: edges into it
   std::vector<std::vector<char>> stop_;                      // [robot][node]: options.stops
+  std::vector<std::vector<int>> skill_at_;  // [robot][node]: the skill starting there, or -1
   std::vector<RobotProgress> progress_;
   // Where each arm is along its nodes: on the segment from node `segment`, `fraction` of it.
   // Only moves forward.

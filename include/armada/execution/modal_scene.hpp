@@ -20,6 +20,8 @@ enum class PartState { kAtSource, kCarried, kPlaced };
 // Per robot, the nodes of its mode changes: where the executor lets the arm come to rest
 // (ExecutorOptions::stops) before the gripper takes or releases a part.
 std::vector<std::vector<int>> mode_change_stops(const ModalTpg& tpg);
+// Its skills, for ExecutorOptions::skills (each sent as one segment the controller paces).
+std::vector<ExecutorOptions::Skill> executor_skills(const ModalTpg& tpg);
 
 class ModalSceneTracker {
  public:

@@ -21,10 +21,13 @@ struct DelayModel {
   // the arm stays on the commanded path; a low-pass filter would cut the corners a TPG certified.
   double lag = 0.02;
   double fail_after = -1;  // fault injection: fails after this many s of motion (< 0: never)
+  // A skill (a segment marked TimedSegment::skill) takes this factor (>= 1) times its
+  // reference duration, drawn per skill: its duration is unknown to the plan.
+  double skill_min = 1, skill_max = 1;
 };
 
 // "none", "mild", "heavy", or a spec of comma-separated key=value (ranges as MIN:MAX):
-// latency, pause_rate, pause, speed, lag, fail_after; e.g. "latency=0:0.2,pause_rate=0.5,
+// latency, pause_rate, pause, speed, lag, fail_after, skill; e.g. "latency=0:0.2,pause_rate=0.5,
 // pause=0.1:0.4,speed=0.7:1". Keys not given keep the "none" values. Throws armada::Error
 // (source "delays") naming the key.
 DelayModel parse_delay_model(const std::string& spec);
@@ -59,6 +62,7 @@ class SimulatedController : public ArmController {
   std::mt19937_64 random_;
   double tick_;
   double speed_ = 1;
+  double skill_factor_ = 1;  // of the segment being run
   std::vector<double> commanded_;
   std::deque<std::vector<double>> history_;  // commanded states, the oldest is measured
   TimedSegment segment_;

@@ -10,6 +10,7 @@
 // proportion, so the arm stays on the line. A run lasts as long as the plan gave it (its
 // samples times the planned dt) whenever the limits allow that, and no less.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "armada/scene/scene.hpp"
@@ -29,6 +30,10 @@ struct TimedSegment {
   int dof = 0;
   std::vector<double> times;
   std::vector<double> positions, velocities, accelerations;  // times.size() * dof, row-major
+  // Non-empty: the segment is a skill (its name), which a controller runs as one unit at its
+  // own pace (a simulated one for a random duration: DelayModel::skill_min..max); the times
+  // are its reference.
+  std::string skill;
 
   std::size_t size() const { return times.size(); }
   double duration() const { return times.empty() ? 0 : times.back(); }
