@@ -67,7 +67,8 @@ void run_seeds(const std::string& name, int seeds, std::uint64_t shortcut_attemp
     const ModalExecutionResult r = simulate_modal_execution(checker, p.tpg, heavy, seed, options);
     if (!p.tpg.skills.empty()) {
       const TpgSkill& k = p.tpg.skills[0];
-      skill_seconds.push_back(r.run.reached_at[k.robot][k.last] - r.run.reached_at[k.robot][k.first]);
+      const auto& at = r.run.reached_at[k.robot];
+      skill_seconds.push_back(at[k.last] - at[k.first]);
     }
     ASSERT_EQ(r.run.status, ExecutionStatus::kSucceeded)
         << name << " seed " << seed << ": " << r.run.message;
@@ -80,7 +81,8 @@ void run_seeds(const std::string& name, int seeds, std::uint64_t shortcut_attemp
     expect_parts_at_targets(p.task, r, seed);
   }
   if (skill_seconds.size() >= 10) {  // a skill's duration is the controller's, not the plan's
-    const auto [shortest, longest] = std::minmax_element(skill_seconds.begin(), skill_seconds.end());
+    const auto [shortest, longest] =
+        std::minmax_element(skill_seconds.begin(), skill_seconds.end());
     EXPECT_GT(*longest, 1.5 * *shortest) << name;
   }
   // The scene is back as it was.
