@@ -16,12 +16,13 @@
 #include "armada/tpg/modal_tpg_file.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
+#include "tpg_common.hpp"
 
 namespace {
 
 const char* kUsage =
     "usage: armada assemble --task NAME|FILE [--backend simd|fcl] [--seed N] [--motion-time S]\n"
-    "                       [--shortcut S] [--tpg-shortcut S] [--out DIR]\n"
+    "                       [--shortcut S] [--tpg-shortcut S] [--threads N] [--out DIR]\n"
     "                       [--execute [--delays M] [--exec-seed N]]\n"
     "  Assigns every step of the task to an arm (config/tasks/NAME.yaml), then plans each step\n"
     "  in dependency order with that arm alone (the others at home), in its mode: pick (attach),\n"
@@ -30,7 +31,8 @@ const char* kUsage =
     "  the makespans: one arm at a time, the TPG's, and after shortcutting.\n"
     "  --motion-time: RRT-Connect seconds per free motion (default 5); --shortcut: DTS seconds\n"
     "  per free motion (default 0.1); --tpg-shortcut: seconds of TPG shortcutting (default 1,\n"
-    "  0: none; seed --seed). --out DIR writes tpg.json (the multi-modal TPG: armada-tpg-1 with\n"
+    "  0: none; seed --seed); --threads: TPG construction threads (default 1 for simd, all\n"
+    "  cores for fcl). --out DIR writes tpg.json (the multi-modal TPG: armada-tpg-1 with\n"
     "  its modes, for armada execute), synchronous.csv (the one-arm-at-a-time trajectory) and\n"
     "  steps.csv (step, part, robot, activity, first and last row in that trajectory).\n"
     "  --execute: then runs the multi-modal TPG on simulated controllers under --delays\n"
@@ -44,7 +46,7 @@ const char* kUsage =
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "assemble",
                          {"--task", "--backend", "--seed", "--motion-time", "--shortcut",
-                          "--tpg-shortcut", "--out", "--delays", "--exec-seed"},
+                          "--tpg-shortcut", "--threads", "--out", "--delays", "--exec-seed"},
                          {"--execute"});
   if (args.help()) {
     std::cout << kUsage;
@@ -63,7 +65,11 @@ int main(int argc, char** argv) {
     const std::string out_dir = args.get("--out", "");
     if (!out_dir.empty() && !std::filesystem::is_directory(out_dir))
       args.fail("--out: '" + out_dir + "' is not a directory");
-    auto checker = armada::cli::make_checker(args, args.get("--backend", "simd"), std::move(scene));
+    const std::string backend = args.get("--backend", "simd");
+    const int threads = armada::cli::tpg_threads(args, backend);
+    // One checker per TPG construction thread; the first does everything else.
+    const auto checkers = armada::cli::make_checkers(args, backend, scene, threads);
+    armada::CollisionChecker* checker = checkers.front().get();
 
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<int> assignment = armada::assign_steps(*checker, task);
@@ -71,7 +77,9 @@ int main(int argc, char** argv) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const armada::AssemblyPlan plan = armada::plan_assembly(*checker, task, assignment, options);
     armada::ModalBuildStats tpg_stats;
-    armada::ModalTpg tpg = armada::build_modal_tpg(*checker, task, plan, &tpg_stats);
+    std::vector<armada::CollisionChecker*> builders;
+    for (const auto& c : checkers) builders.push_back(c.get());
+    armada::ModalTpg tpg = armada::build_modal_tpg(builders, task, plan, &tpg_stats);
     armada::TpgShortcutOptions shortcut_options;
     shortcut_options.time_budget = tpg_shortcut_time;
     shortcut_options.seed = options.seed;
@@ -91,7 +99,8 @@ int main(int argc, char** argv) {
                 << s.robots()[sp.robot].name << ", " << sp.duration << " s\n";
     std::cout << std::setprecision(3) << "task_assignment_s: " << assignment_time << "\n"
               << "motion_planning_s: " << plan.planning_time << "\n"
-              << "tpg_construction_s: " << tpg_stats.build_seconds << "\n"
+              << "tpg_construction_s: " << tpg_stats.build_seconds << " (" << threads
+              << (threads == 1 ? " thread" : " threads") << ")\n"
               << "total_s: " << assignment_time + plan.planning_time + tpg_stats.build_seconds
               << "\n"
               << "tpg_shortcut_s: " << shortcut.seconds << " (" << shortcut.accepted << " of "

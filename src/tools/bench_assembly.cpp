@@ -14,15 +14,18 @@
 #include "armada/tpg/modal_tpg.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
+#include "tpg_common.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: armada bench assembly [--task A,B,..] [--seed N] [--tpg-shortcut S] [--csv FILE]\n"
+    "usage: armada bench assembly [--task A,B,..] [--seed N] [--tpg-shortcut S] [--threads N]\n"
+    "                             [--csv FILE]\n"
     "  For each task (default cliff, fish, vessel, chair: config/tasks/), the whole pipeline\n"
     "  with our checker and with FCL, the same algorithm and seeds on both, certified motion\n"
     "  checks: task assignment, motion planning (every step in its mode, RRT-Connect 5 s and DTS\n"
-    "  0.1 s per free motion), multi-modal TPG construction (one thread), TPG shortcutting\n"
+    "  0.1 s per free motion), multi-modal TPG construction (--threads per side, default all\n"
+    "  cores for both), TPG shortcutting\n"
     "  (--tpg-shortcut seconds, default 1, the same on both); both checkers warmed up on the\n"
     "  scene first. Prints seconds per stage for both and FCL / ours (total: up to the TPG;\n"
     "  end to end: with the shortcutting), and the makespans; --csv writes one row per task\n"
@@ -43,10 +46,13 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 
 Row run(const armada::cli::Args& args, const std::string& task_name, const std::string& backend,
-        std::uint64_t seed, double shortcut_budget) {
+        std::uint64_t seed, double shortcut_budget, int threads) {
   armada::Scene scene = armada::load_scene(armada::task_scene(task_name));
   const armada::Task task = armada::load_task(task_name, scene);
-  auto checker = armada::cli::make_checker(args, backend, std::move(scene));
+  const auto checkers = armada::cli::make_checkers(args, backend, scene, threads);
+  armada::CollisionChecker* checker = checkers.front().get();
+  std::vector<armada::CollisionChecker*> builders;
+  for (const auto& c : checkers) builders.push_back(c.get());
   // Both checkers warmed up on the scene before the clock starts (ours builds its caches on
   // first use, FCL's at construction).
   checker->valid(task.home.data());
@@ -65,7 +71,7 @@ Row run(const armada::cli::Args& args, const std::string& task_name, const std::
   row.planning = seconds_since(t);
   armada::ModalBuildStats stats;
   t = std::chrono::steady_clock::now();
-  armada::ModalTpg tpg = armada::build_modal_tpg(*checker, task, plan, &stats);
+  armada::ModalTpg tpg = armada::build_modal_tpg(builders, task, plan, &stats);
   row.tpg = seconds_since(t);
   row.total = row.assignment + row.planning + row.tpg;
   row.synchronous = plan.synchronous.makespan();
@@ -92,7 +98,7 @@ Row run(const armada::cli::Args& args, const std::string& task_name, const std::
 
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "bench assembly",
-                         {"--task", "--seed", "--tpg-shortcut", "--csv"}, {});
+                         {"--task", "--seed", "--tpg-shortcut", "--threads", "--csv"}, {});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -102,15 +108,19 @@ int main(int argc, char** argv) {
     const auto tasks = armada::cli::split(args.get("--task", "cliff,fish,vessel,chair"), ',');
     const auto seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
     const double shortcut_budget = armada::cli::seconds(args, "--tpg-shortcut", "1", true);
+    const long threads = args.integer("--threads", armada::cli::all_cores());
+    if (threads > 256) args.fail("--threads must be at most 256");
     std::cout << "armada bench assembly: ours (SIMD) and FCL, the same algorithm and seeds; "
-                 "certified motion checks; one thread\n";
+                 "certified motion checks; TPG construction on "
+              << threads << (threads == 1 ? " thread" : " threads")
+              << " each, everything else on one\n";
     std::cout << std::left << std::setw(8) << "task" << std::right << std::setw(6) << "parts"
               << std::setw(18) << "stage" << std::setw(11) << "ours s" << std::setw(11) << "FCL s"
               << std::setw(10) << "FCL/ours"
               << "\n";
     for (const auto& name : tasks) {
-      const Row ours = run(args, name, "simd", seed, shortcut_budget);
-      const Row fcl = run(args, name, "fcl", seed, shortcut_budget);
+      const Row ours = run(args, name, "simd", seed, shortcut_budget, static_cast<int>(threads));
+      const Row fcl = run(args, name, "fcl", seed, shortcut_budget, static_cast<int>(threads));
       rows.push_back(ours);
       rows.push_back(fcl);
       const std::pair<const char*, double Row::*> stages[] = {{"task assignment", &Row::assignment},

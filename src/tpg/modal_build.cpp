@@ -1,7 +1,9 @@
 // The multi-modal TPG of an assembly plan (see modal_tpg.hpp for the graph and its invariant).
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <limits>
+#include <thread>
 
 #include "armada/common/error.hpp"
 #include "armada/tpg/modal_tpg.hpp"
@@ -21,25 +23,43 @@ struct Run {
   Pose grasp = Pose::Identity();  // of the held part
 };
 
+// One thread's share of the search: its checker (its scene as the mode needs it), and the edges
+// and counts it finds. `frontier` prunes with the edges this worker found: each holds for every
+// later step of the same robot, whichever worker searches it.
+struct Worker {
+  CollisionChecker* checker = nullptr;
+  Scene saved;                  // the checker's scene as given, to restore
+  std::vector<int> attached;    // per robot: what the checker's scene holds now
+  std::vector<Pose> attached_grasp;
+  std::vector<std::vector<int>> frontier;  // [i][j]: latest i node known to precede j's step
+  std::vector<TpgEdge> edges;
+  std::uint64_t checks = 0, colliding = 0;
+  std::size_t robot_edges = 0, task_edges = 0;
+};
+
 class ModalBuilder {
  public:
-  ModalBuilder(CollisionChecker& checker, const Task& task, const AssemblyPlan& plan)
-      : checker_(checker), task_(task), plan_(plan), scene_(checker.scene()) {}
+  ModalBuilder(const std::vector<CollisionChecker*>& checkers, const Task& task,
+               const AssemblyPlan& plan)
+      : checkers_(checkers), task_(task), plan_(plan), scene_(checkers.front()->scene()) {}
 
   ModalTpg build(ModalBuildStats& stats);
 
  private:
   void lay_out_nodes();
   void bound_phases();
-  // The checker's scene with exactly these runs' parts attached (run.held).
-  void set_mode(const Run* a, const Run* b);
-  void robot_edges_into(int l);
-  bool stretches_meet(const Run& ri, int i_lo, int i_hi, const Run& rj, int j_lo, int j_hi);
-  void refine_i(const Run& ri, int i_lo, int i_hi, const std::vector<int>& runs_j, int& m_min);
-  void refine_j(const Run& ri, int n, const Run& rj, int j_lo, int j_hi, int& found);
-  void add_edge(int fr, int fn, int tr, int tn, std::size_t& counter);
+  // Steps first, first + stride, ... in order.
+  void search_steps(Worker& w, int first, int stride);
+  // The worker's scene with exactly these runs' parts attached (run.held).
+  void set_mode(Worker& w, const Run* a, const Run* b);
+  void robot_edges_into(Worker& w, int l);
+  bool stretches_meet(Worker& w, const Run& ri, int i_lo, int i_hi, const Run& rj, int j_lo,
+                      int j_hi);
+  void refine_i(Worker& w, const Run& ri, int i_lo, int i_hi, const std::vector<int>& runs_j,
+                int& m_min);
+  void refine_j(Worker& w, const Run& ri, int n, const Run& rj, int j_lo, int j_hi, int& found);
 
-  CollisionChecker& checker_;
+  const std::vector<CollisionChecker*>& checkers_;
   const Task& task_;
   const AssemblyPlan& plan_;
   const Scene scene_;  // as given, to restore
@@ -53,12 +73,7 @@ class ModalBuilder {
   std::vector<std::vector<int>> held_;           // [robot][phase]
   std::vector<std::vector<Pose>> grasp_;         // [robot][phase], of the held part
   std::vector<TpgStepNodes>& step_nodes_ = out_.steps;
-  std::vector<int> position_of_step_;       // task step -> plan position
-  std::vector<std::vector<int>> frontier_;  // [i][j]: latest i node known to precede j's step
-  std::vector<TpgEdge> edges_;
-  // What the checker's scene holds now.
-  std::vector<int> attached_;  // per robot
-  std::vector<Pose> attached_grasp_;
+  std::vector<int> position_of_step_;  // task step -> plan position
 };
 
 void ModalBuilder::lay_out_nodes() {
@@ -156,60 +171,55 @@ void ModalBuilder::bound_phases() {
                                           out_.graph.nodes[r], held_[r], grasp_[r], bulge));
 }
 
-void ModalBuilder::set_mode(const Run* a, const Run* b) {
-  Scene& scene = checker_.scene();
+void ModalBuilder::set_mode(Worker& w, const Run* a, const Run* b) {
+  Scene& scene = w.checker->scene();
   std::vector<int> want(scene.robot_count(), -1);
   std::vector<Pose> grasp(scene.robot_count(), Pose::Identity());
   for (const Run* run : {a, b})
     if (run) want[run->robot] = run->held, grasp[run->robot] = run->grasp;
   for (int r = 0; r < scene.robot_count(); ++r) {
-    if (attached_[r] == want[r] &&
-        (want[r] < 0 || attached_grasp_[r].matrix() == grasp[r].matrix()))
+    if (w.attached[r] == want[r] &&
+        (want[r] < 0 || w.attached_grasp[r].matrix() == grasp[r].matrix()))
       continue;
-    if (attached_[r] >= 0) scene.detach(task_.parts[attached_[r]].name);
+    if (w.attached[r] >= 0) scene.detach(task_.parts[w.attached[r]].name);
     if (want[r] >= 0)
       scene.attach({task_.parts[want[r]].name, r, task_.gripper_link, task_.parts[want[r]].shape,
                     grasp[r], task_.gripper_links});
-    attached_[r] = want[r];
-    attached_grasp_[r] = grasp[r];
+    w.attached[r] = want[r];
+    w.attached_grasp[r] = grasp[r];
   }
 }
 
-void ModalBuilder::add_edge(int fr, int fn, int tr, int tn, std::size_t& counter) {
-  edges_.push_back({fr, fn, tr, tn});
-  ++counter;
-}
-
-bool ModalBuilder::stretches_meet(const Run& ri, int i_lo, int i_hi, const Run& rj, int j_lo,
-                                  int j_hi) {
+bool ModalBuilder::stretches_meet(Worker& w, const Run& ri, int i_lo, int i_hi, const Run& rj,
+                                  int j_lo, int j_hi) {
   if (i_lo >= i_hi || j_lo >= j_hi) return false;
   const int i = ri.robot, j = rj.robot;
   Box bi, bj;
   for (int n = i_lo; n < i_hi; ++n) bi.add(phase_box_[i][n]);
   for (int m = j_lo; m < j_hi; ++m) bj.add(phase_box_[j][m]);
   if (!bi.meets(bj)) return false;
-  set_mode(&ri, &rj);
+  set_mode(w, &ri, &rj);
   const int di = scene_.robots()[i].model->dof(), dj = scene_.robots()[j].model->dof();
-  ++stats_.checks;
+  ++w.checks;
   const bool hit =
-      checker_.stretches_collide(i, flat_[i].data() + static_cast<std::size_t>(i_lo) * di,
+      w.checker->stretches_collide(i, flat_[i].data() + static_cast<std::size_t>(i_lo) * di,
                                  static_cast<std::size_t>(i_hi - i_lo + 1), j,
                                  flat_[j].data() + static_cast<std::size_t>(j_lo) * dj,
                                  static_cast<std::size_t>(j_hi - j_lo + 1));
-  stats_.colliding += hit;
+  w.colliding += hit;
   return hit;
 }
 
 // Phases [i_lo, i_hi) of ri against the phases of step l's runs below m_min. Later phases of i
 // first: an edge (i, n + 1) -> (j, m) orders every earlier phase of i before every phase of j
 // from m on, so m_min (the earliest target so far) bounds what the earlier phases still check.
-void ModalBuilder::refine_i(const Run& ri, int i_lo, int i_hi, const std::vector<int>& runs_j,
-                            int& m_min) {
+void ModalBuilder::refine_i(Worker& w, const Run& ri, int i_lo, int i_hi,
+                            const std::vector<int>& runs_j, int& m_min) {
   bool any = false;
   for (int k : runs_j) {
     const Run& rj = runs_[k];
     if (rj.first >= m_min) break;
-    if (stretches_meet(ri, i_lo, i_hi, rj, rj.first, std::min(rj.last, m_min))) {
+    if (stretches_meet(w, ri, i_lo, i_hi, rj, rj.first, std::min(rj.last, m_min))) {
       any = true;
       break;
     }
@@ -217,8 +227,8 @@ void ModalBuilder::refine_i(const Run& ri, int i_lo, int i_hi, const std::vector
   if (!any) return;
   if (i_hi - i_lo > 1) {
     const int mid = (i_lo + i_hi) / 2;
-    refine_i(ri, mid, i_hi, runs_j, m_min);
-    refine_i(ri, i_lo, mid, runs_j, m_min);
+    refine_i(w, ri, mid, i_hi, runs_j, m_min);
+    refine_i(w, ri, i_lo, mid, runs_j, m_min);
     return;
   }
   // One phase of i: its earliest colliding phase of j; the later ones follow from that edge.
@@ -226,9 +236,10 @@ void ModalBuilder::refine_i(const Run& ri, int i_lo, int i_hi, const std::vector
     const Run& rj = runs_[k];
     if (rj.first >= m_min) break;
     int found = -1;
-    refine_j(ri, i_lo, rj, rj.first, std::min(rj.last, m_min), found);
+    refine_j(w, ri, i_lo, rj, rj.first, std::min(rj.last, m_min), found);
     if (found >= 0) {
-      add_edge(ri.robot, i_lo + 1, rj.robot, found, stats_.robot_edges);
+      w.edges.push_back({ri.robot, i_lo + 1, rj.robot, found});
+      ++w.robot_edges;
       m_min = found;
       return;
     }
@@ -236,30 +247,57 @@ void ModalBuilder::refine_i(const Run& ri, int i_lo, int i_hi, const std::vector
 }
 
 // The earliest phase of [j_lo, j_hi) of rj that phase n of ri collides with, into `found`.
-void ModalBuilder::refine_j(const Run& ri, int n, const Run& rj, int j_lo, int j_hi, int& found) {
-  if (found >= 0 || !stretches_meet(ri, n, n + 1, rj, j_lo, j_hi)) return;
+void ModalBuilder::refine_j(Worker& w, const Run& ri, int n, const Run& rj, int j_lo, int j_hi,
+                            int& found) {
+  if (found >= 0 || !stretches_meet(w, ri, n, n + 1, rj, j_lo, j_hi)) return;
   if (j_hi - j_lo == 1) {
     found = j_lo;
     return;
   }
   const int mid = (j_lo + j_hi) / 2;
-  refine_j(ri, n, rj, j_lo, mid, found);
-  if (found < 0) refine_j(ri, n, rj, mid, j_hi, found);
+  refine_j(w, ri, n, rj, j_lo, mid, found);
+  if (found < 0) refine_j(w, ri, n, rj, mid, j_hi, found);
 }
 
-void ModalBuilder::robot_edges_into(int l) {
+void ModalBuilder::robot_edges_into(Worker& w, int l) {
   const int j = plan_.steps[l].robot;
   for (int i = 0; i < scene_.robot_count(); ++i) {
     if (i == j) continue;
-    const int known = frontier_[i][j];
+    const int known = w.frontier[i][j];
     int m_min = std::numeric_limits<int>::max();
     const auto& mine = runs_of_robot_[i];
     for (auto it = mine.rbegin(); it != mine.rend(); ++it) {
       const Run& ri = runs_[*it];
       if (ri.position >= l) continue;
       if (ri.last <= known) break;  // phases n with n + 1 <= known are ordered already
-      refine_i(ri, std::max(ri.first, known), ri.last, runs_of_step_[l], m_min);
+      refine_i(w, ri, std::max(ri.first, known), ri.last, runs_of_step_[l], m_min);
     }
+  }
+}
+
+void ModalBuilder::search_steps(Worker& w, int first, int stride) {
+  for (int l = first; l < static_cast<int>(plan_.steps.size()); l += stride) {
+    const std::size_t first_edge = w.edges.size();
+    const int j = plan_.steps[l].robot;
+    robot_edges_into(w, l);
+    // Task dependencies on other arms' steps.
+    for (const auto& [a, b] : task_.dependencies) {
+      if (b != plan_.steps[l].step) continue;
+      const int pa = position_of_step_[a];
+      const int ra = plan_.steps[pa].robot;
+      if (ra == j) continue;
+      const bool same_part = task_.steps[a].part == task_.steps[b].part;
+      const int target = same_part ? step_nodes_[l].approach_first : step_nodes_[l].descent_first;
+      if (target < 0 || step_nodes_[pa].detach < 0)
+        throw Error(
+            "modal tpg", "steps",
+            "internal error: step " + std::to_string(b) + " has no approach or release node");
+      w.edges.push_back({ra, step_nodes_[pa].detach, j, target});
+      ++w.task_edges;
+    }
+    for (std::size_t e = first_edge; e < w.edges.size(); ++e)
+      w.frontier[w.edges[e].from_robot][j] =
+          std::max(w.frontier[w.edges[e].from_robot][j], w.edges[e].from_node);
   }
 }
 
@@ -274,52 +312,65 @@ ModalTpg ModalBuilder::build(ModalBuildStats& stats) {
   position_of_step_.assign(task_.steps.size(), -1);
   for (std::size_t p = 0; p < plan_.steps.size(); ++p)
     position_of_step_[plan_.steps[p].step] = static_cast<int>(p);
-  frontier_.assign(robots, std::vector<int>(robots, 0));
-  attached_.assign(robots, -1);
-  attached_grasp_.assign(robots, Pose::Identity());
-
   // Only robots and the parts they hold are checked here (parts at rest need no checks of
-  // their own: see modal_tpg.hpp).
-  Scene& scene = checker_.scene();
-  while (!scene.attachments().empty()) scene.detach(scene.attachments().back().name);
-  while (!scene.obstacles().empty()) scene.remove_obstacle(scene.obstacles().back().name);
+  // their own: see modal_tpg.hpp): each worker's scene without obstacles and attachments.
+  std::vector<Worker> workers(checkers_.size());
+  for (std::size_t k = 0; k < workers.size(); ++k) {
+    Worker& w = workers[k];
+    w.checker = checkers_[k];
+    w.saved = w.checker->scene();
+    w.attached.assign(robots, -1);
+    w.attached_grasp.assign(robots, Pose::Identity());
+    w.frontier.assign(robots, std::vector<int>(robots, 0));
+    Scene& scene = w.checker->scene();
+    while (!scene.attachments().empty()) scene.detach(scene.attachments().back().name);
+    while (!scene.obstacles().empty()) scene.remove_obstacle(scene.obstacles().back().name);
+  }
+  const auto restore = [&] {
+    for (Worker& w : workers) w.checker->scene() = w.saved;
+  };
   try {
-    for (int l = 0; l < static_cast<int>(plan_.steps.size()); ++l) {
-      const std::size_t first_edge = edges_.size();
-      const int j = plan_.steps[l].robot;
-      robot_edges_into(l);
-      // Task dependencies on other arms' steps.
-      for (const auto& [a, b] : task_.dependencies) {
-        if (b != plan_.steps[l].step) continue;
-        const int pa = position_of_step_[a];
-        const int ra = plan_.steps[pa].robot;
-        if (ra == j) continue;
-        const bool same_part = task_.steps[a].part == task_.steps[b].part;
-        const int target = same_part ? step_nodes_[l].approach_first : step_nodes_[l].descent_first;
-        if (target < 0 || step_nodes_[pa].detach < 0)
-          throw Error(
-              "modal tpg", "steps",
-              "internal error: step " + std::to_string(b) + " has no approach or release node");
-        add_edge(ra, step_nodes_[pa].detach, j, target, stats_.task_edges);
-      }
-      for (std::size_t e = first_edge; e < edges_.size(); ++e)
-        frontier_[edges_[e].from_robot][j] =
-            std::max(frontier_[edges_[e].from_robot][j], edges_[e].from_node);
+    const int stride = static_cast<int>(workers.size());
+    if (stride == 1) {
+      search_steps(workers[0], 0, 1);
+    } else {
+      // Steps dealt out in turn, so that each worker's frontier follows the plan closely.
+      std::vector<std::exception_ptr> failed(workers.size());
+      std::vector<std::thread> threads;
+      for (int k = 0; k < stride; ++k)
+        threads.emplace_back([&, k] {
+          try {
+            search_steps(workers[k], k, stride);
+          } catch (...) {
+            failed[k] = std::current_exception();
+          }
+        });
+      for (auto& t : threads) t.join();
+      for (auto& f : failed)
+        if (f) std::rethrow_exception(f);
     }
   } catch (...) {
-    checker_.scene() = scene_;
+    restore();
     throw;
   }
-  checker_.scene() = scene_;
+  restore();
+  std::vector<TpgEdge> edges;
+  for (const Worker& w : workers) {
+    edges.insert(edges.end(), w.edges.begin(), w.edges.end());
+    stats_.checks += w.checks;
+    stats_.colliding += w.colliding;
+    stats_.robot_edges += w.robot_edges;
+    stats_.task_edges += w.task_edges;
+  }
 
   // Skills run as one unit: nothing waits on their middle, and they wait only at their start.
-  for (auto& e : edges_)
+  for (auto& e : edges)
     for (const auto& k : out_.skills) {
       if (e.to_robot == k.robot && e.to_node > k.first && e.to_node <= k.last) e.to_node = k.first;
       if (e.from_robot == k.robot && e.from_node >= k.first && e.from_node < k.last)
         e.from_node = k.last;
     }
-  out_.graph.edges = edges_;
+  out_.graph.edges = std::move(edges);
   if (!tpg_acyclic(out_.graph))
     throw Error("modal tpg", "edges", "internal error: the edges close a cycle");
   reduce_transitively(out_.graph);
@@ -334,11 +385,18 @@ ModalTpg ModalBuilder::build(ModalBuildStats& stats) {
 
 }  // namespace
 
+ModalTpg build_modal_tpg(const std::vector<CollisionChecker*>& checkers, const Task& task,
+                         const AssemblyPlan& plan, ModalBuildStats* stats) {
+  if (checkers.empty() || std::find(checkers.begin(), checkers.end(), nullptr) != checkers.end())
+    throw Error("modal tpg", "checkers", "needs at least one checker (one per thread)");
+  ModalBuildStats local;
+  ModalBuilder builder(checkers, task, plan);
+  return builder.build(stats ? *stats : local);
+}
+
 ModalTpg build_modal_tpg(CollisionChecker& checker, const Task& task, const AssemblyPlan& plan,
                          ModalBuildStats* stats) {
-  ModalBuildStats local;
-  ModalBuilder builder(checker, task, plan);
-  return builder.build(stats ? *stats : local);
+  return build_modal_tpg(std::vector<CollisionChecker*>{&checker}, task, plan, stats);
 }
 
 std::vector<TpgObjectInterval> object_intervals(const ModalTpg& tpg) {

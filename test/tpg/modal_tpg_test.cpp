@@ -47,10 +47,19 @@ struct Built {
 
 constexpr const char* kShortcutSuffix = "+shortcut";
 
-// "NAME" as built, "NAME+shortcut" after 8000 seeded TPG shortcutting attempts.
+// "NAME" as built, "NAME+shortcut" after 8000 seeded TPG shortcutting attempts, "NAME+threads"
+// built on two threads.
 const Built& built(const std::string& param) {
   static std::map<std::string, std::unique_ptr<Built>> cache;
   auto& slot = cache[param];
+  const std::size_t threads = param.find("+threads");
+  if (!slot && threads != std::string::npos) {
+    const Built& plain = built(param.substr(0, threads));
+    slot = std::make_unique<Built>(plain);
+    SimdChecker a(slot->scene), b(slot->scene);
+    slot->tpg = build_modal_tpg({&a, &b}, slot->task, slot->plan, &slot->stats);
+    EXPECT_EQ(a.scene().obstacles().size(), slot->scene.obstacles().size());  // restored
+  }
   const std::size_t suffix = param.find(kShortcutSuffix);
   if (!slot && suffix != std::string::npos) {
     const Built& plain = built(param.substr(0, suffix));
@@ -389,11 +398,12 @@ TEST_P(ModalTasks, ModeChangesWhereThePartsAre) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ModalTasks,
                          ::testing::Values("cliff", "fish", "vessel", "chair", "cliff+shortcut",
-                                           "fish+shortcut", "vessel+shortcut"),
+                                           "fish+shortcut", "vessel+shortcut", "fish+threads"),
                          [](const ::testing::TestParamInfo<const char*>& info) {
                            std::string name = info.param;
                            const std::size_t plus = name.find('+');
-                           if (plus != std::string::npos) name = name.substr(0, plus) + "_shortcut";
+                           if (plus != std::string::npos)
+                             name = name.substr(0, plus) + "_" + name.substr(plus + 1);
                            return name;
                          });
 

@@ -112,6 +112,12 @@ struct ModalBuildStats {
 // `checker` holds the task's scene (its obstacles are set aside while building and restored).
 ModalTpg build_modal_tpg(CollisionChecker& checker, const Task& task, const AssemblyPlan& plan,
                          ModalBuildStats* stats = nullptr);
+// The same on one thread per checker (each holding the task's scene): the plan's steps dealt
+// out in turn. Every edge found holds whoever finds it; a worker prunes only with its own, so
+// more pairs are checked than on one thread, and the transitive reduction removes what more
+// it finds.
+ModalTpg build_modal_tpg(const std::vector<CollisionChecker*>& checkers, const Task& task,
+                         const AssemblyPlan& plan, ModalBuildStats* stats = nullptr);
 
 // The rules a multi-modal TPG from outside (a file, a message) must keep, beyond validate_tpg's
 // for its graph (which it must have passed): the gripper link is a link of every robot; parts
