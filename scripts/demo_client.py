@@ -105,6 +105,21 @@ def param(name, default):
     return rospy.get_param("~" + name, default)
 
 
+def result_within(client, limit, action, doing):
+    """Waits up to `limit` s for the goal sent on `client` (the action's name `action`); its
+    result, or a DemoError (the goal cancelled on a time-out)."""
+    if not client.wait_for_result(rospy.Duration(limit)):
+        if rospy.is_shutdown():
+            raise rospy.ROSInterruptException("shut down while " + doing)
+        client.cancel_goal()
+        raise DemoError("no result from %s within %g s (goal cancelled)" % (action, limit))
+    r = client.get_result()
+    if r is None:
+        raise DemoError("%s ended %s without a result"
+                        % (action, STATE_NAMES.get(client.get_state())))
+    return r
+
+
 class Demo:
     def __init__(self):
         ns = str(param("planner_ns", "/armada_planner")).rstrip("/")
@@ -288,17 +303,8 @@ class Demo:
                             % (self.ns, self.wait_timeout))
         client.send_goal(PlanTaskGoal(task=self.task, seed=self.seed,
                                       tpg_shortcut_time=self.tpg_shortcut_time))
-        limit = 3600.0  # the node bounds each motion; a long task takes minutes
-        if not client.wait_for_result(rospy.Duration(limit)):
-            if rospy.is_shutdown():
-                raise rospy.ROSInterruptException("shut down while planning")
-            client.cancel_goal()
-            raise DemoError("no result from %s/plan_task within %g s (goal cancelled)"
-                            % (self.ns, limit))
-        r = client.get_result()
-        if r is None:
-            raise DemoError("%s/plan_task ended %s without a result"
-                            % (self.ns, STATE_NAMES.get(client.get_state())))
+        # The node bounds each motion; a long task takes minutes.
+        r = result_within(client, 3600.0, self.ns + "/plan_task", "planning")
         if r.error_code.val != ErrorCodes.SUCCESS:
             raise DemoError("plan_task: %s: %s" % (code_name(r.error_code.val), r.message))
         arms = {}
@@ -352,17 +358,8 @@ class Demo:
             goal.graph = graph
         client.send_goal(goal)
         makespan = (modal_graph.graph if modal_graph is not None else graph).makespan
-        limit = 30.0 + 10.0 * makespan
-        if not client.wait_for_result(rospy.Duration(limit)):
-            if rospy.is_shutdown():
-                raise rospy.ROSInterruptException("shut down while executing")
-            client.cancel_goal()
-            raise DemoError("no result from %s/execute within %g s (goal cancelled)"
-                            % (self.executor_ns, limit))
-        r = client.get_result()
-        if r is None:
-            raise DemoError("%s/execute ended %s without a result"
-                            % (self.executor_ns, STATE_NAMES.get(client.get_state())))
+        r = result_within(client, 30.0 + 10.0 * makespan, self.executor_ns + "/execute",
+                          "executing")
         if r.error_code.val == ErrorCodes.SUCCESS:
             out("executed makespan: %.2f s" % r.executed_makespan)
             out("waits: " + ", ".join("%s %.2f s" % (n, w)

@@ -158,10 +158,8 @@ TEST(TpgExecutor, ARefusedSegmentIsAControlFailure) {
       << loop.executor.message();
 }
 
-// One arm on a straight line of 21 nodes: with a stop half-way, its run ends there and the node
-// counts as reached only with the arm standing on it; without, the arm passes it at speed.
-double distance_when_reached(bool stop) {
-  Crossing c;
+// panda0 from away to the middle in 20 equal steps; panda1 stands away.
+Tpg straight_line() {
   Tpg line;
   line.dt = 0.1;
   line.nodes.resize(2);
@@ -171,6 +169,14 @@ double distance_when_reached(bool stop) {
     line.nodes[0].push_back(q);
   }
   line.nodes[1] = {kAway};
+  return line;
+}
+
+// One arm on a straight line of 21 nodes: with a stop half-way, its run ends there and the node
+// counts as reached only with the arm standing on it; without, the arm passes it at speed.
+double distance_when_reached(bool stop) {
+  Crossing c;
+  const Tpg line = straight_line();
   ExecutorOptions o = named();
   if (stop) o.stops = {{10}};
   TpgExecutor executor(line, c.limits(), o);
@@ -202,15 +208,7 @@ TEST(TpgExecutor, AStopIsReachedOnlyStandingOnIt) {
 TEST(TpgExecutor, ASkillIsOneSegmentTheControllerPaces) {
   // Nodes 5..12 of the line are a skill; controllers that take three times a skill's time.
   Crossing c;
-  Tpg line;
-  line.dt = 0.1;
-  line.nodes.resize(2);
-  for (int k = 0; k <= 20; ++k) {
-    std::vector<double> q = kAway;
-    for (std::size_t j = 0; j < q.size(); ++j) q[j] += (kMiddle[j] - kAway[j]) * k / 20.0;
-    line.nodes[0].push_back(q);
-  }
-  line.nodes[1] = {kAway};
+  const Tpg line = straight_line();
   const DelayModel slow_skills = parse_delay_model("skill=3:3,lag=0");
   const auto skill_seconds = [&](bool skill) {
     SimulationOptions o;
