@@ -132,7 +132,8 @@ class ExecutorNode {
         options.skills = armada::executor_skills(modal_graph);
       }
       executor = std::make_unique<armada::TpgExecutor>(graph, limits, options);
-      if (modal) parts = std::make_unique<armada::ModalSceneTracker>(checker_.scene(), modal_graph);
+      if (modal)
+        parts = std::make_unique<armada::ModalSceneTracker>(checker_.scene(), modal_graph);
     } catch (...) {
       parts.reset();
       checker_.scene() = before;
