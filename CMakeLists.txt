@@ -132,4 +132,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/${rostest}.test
       DEPENDENCIES armada_planner armada_executor armada_sim_controller armada_sim_clock)
   endforeach()
+  # The benchmarks' figures (test/scripts): plain Python, run by ctest.
+  add_test(NAME armada_scripts_bench_plot
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/bench_plot_test.py)
 endif()

@@ -1,5 +1,9 @@
 #!/usr/bin/python3
-"""Box plot of planning times per scene, planner and backend from `armada bench planning` CSV."""
+"""Box plot of planning times per group, planner and backend from `armada bench planning` CSV.
+
+A panel per group (the CSV's `group` column: a problem list's group, or its scene files'
+folder; older files: the scene). A run over more groups than fit side by side (a list of
+hundreds of one-problem scenes without groups) is drawn as one panel of all its runs."""
 import csv
 import sys
 from collections import OrderedDict
@@ -9,23 +13,33 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+MAX_PANELS = 12
+PANEL_INCHES = 4
+
 
 def main(csv_path, png_path):
     groups = OrderedDict()
     with open(csv_path, newline="") as f:
         for row in csv.DictReader(f):
             planner = row["planner"] + ("/d" if row.get("mode") == "discrete" else "")
-            key = (row["scene"], planner, row["backend"])
+            key = (row.get("group") or row["scene"], planner, row["backend"])
             groups.setdefault(key, []).append(float(row["planning_time_s"]))
     if not groups:
         sys.exit("plot_planning: no runs in " + csv_path)
-    scenes = list(OrderedDict.fromkeys(k[0] for k in groups))
-    fig, axes = plt.subplots(1, len(scenes), figsize=(4 * len(scenes), 4), squeeze=False)
-    for ax, scene in zip(axes[0], scenes):
-        keys = [k for k in groups if k[0] == scene]
+    panels = list(OrderedDict.fromkeys(k[0] for k in groups))
+    if len(panels) > MAX_PANELS:
+        merged = OrderedDict()
+        for (_, planner, backend), times in groups.items():
+            merged.setdefault(("all %d groups" % len(panels), planner, backend), []).extend(times)
+        groups = merged
+        panels = list(OrderedDict.fromkeys(k[0] for k in groups))
+    fig, axes = plt.subplots(1, len(panels), figsize=(PANEL_INCHES * len(panels), 4),
+                             squeeze=False)
+    for ax, panel in zip(axes[0], panels):
+        keys = [k for k in groups if k[0] == panel]
         ax.boxplot([groups[k] for k in keys], labels=[k[1] + "\n" + k[2] for k in keys])
         ax.set_yscale("log")
-        ax.set_title(scene)
+        ax.set_title(panel)
         ax.set_ylabel("planning time (s)")
         ax.grid(True, axis="y", alpha=0.3)
     fig.tight_layout()

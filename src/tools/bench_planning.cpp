@@ -26,7 +26,8 @@ const char* kUsage =
     "  scene (11 for panda_two_rod); default scenes panda_two_rod, panda_four, panda_four_bins;\n"
     "  by default each planner (rrt, cbs) runs on each backend (simd, fcl) with a budget of\n"
     "  60 s. --limit K: the first K instances of each scene. --problems FILE: a YAML list\n"
-    "  of {name, env, start, goal} (pose names or one joint list per robot). --quick: 3\n"
+    "  of {name, env, start, goal[, group]} (pose names or one joint list per robot; group:\n"
+    "  the plot's panel, default the folder of env's file or the scene). --quick: 3\n"
     "  instances per scene with a 5 s budget. --mode certified,discrete: motion checks along\n"
     "  the whole line (certified, default; --sweep-step M) and/or the paper's discrete states\n"
     "  (--resolution R), in one run; discrete rows are labelled planner/d.\n";
@@ -37,10 +38,12 @@ using armada::cli::Problem;
 struct SceneProblems {
   std::string env;
   std::vector<Problem> problems;
+  std::vector<std::string> groups;  // per problem: the panel of the plot (empty: the scene's)
 };
 
 struct Run {
   std::string scene, planner, backend, instance, status;
+  std::string group;  // the plot's panel
   std::string mode;  // "certified" or "discrete"
   double time = 0, makespan = 0;
   long ct_expansions = -1;  // cbs only
@@ -81,10 +84,21 @@ std::vector<SceneProblems> problems_from_file(const std::string& path) {
     Problem p{root[i]["name"].as<std::string>(),
               problem_configuration(root[i]["start"], scene, field + ".start"),
               problem_configuration(root[i]["goal"], scene, field + ".goal")};
+    // A list of many one-problem scenes plots by folder (shelves/, cages/, ...), not by scene.
+    std::string group = root[i]["group"] ? root[i]["group"].as<std::string>() : std::string();
+    const std::size_t slash = env.find_last_of('/');
+    if (group.empty() && slash != std::string::npos && slash > 0) {
+      const std::size_t before = env.find_last_of('/', slash - 1);
+      group = env.substr(before == std::string::npos ? 0 : before + 1,
+                         slash - (before == std::string::npos ? 0 : before + 1));
+    }
+    if (group.size() > 64 || group.find(',') != std::string::npos)
+      throw armada::Error(field, "group", "at most 64 characters, no comma");
     auto it =
         std::find_if(out.begin(), out.end(), [&](const SceneProblems& s) { return s.env == env; });
-    if (it == out.end()) it = out.insert(out.end(), SceneProblems{env, {}});
+    if (it == out.end()) it = out.insert(out.end(), SceneProblems{env, {}, {}});
     it->problems.push_back(std::move(p));
+    it->groups.push_back(group);
   }
   return out;
 }
@@ -130,7 +144,7 @@ int main(int argc, char** argv) {
     } else {
       for (const auto& env :
            armada::cli::split(args.get("--env", "panda_two_rod,panda_four,panda_four_bins"), ','))
-        sets.push_back({env, {}});
+        sets.push_back({env, {}, {}});
     }
     for (auto& set : sets) {
       const armada::Scene scene = armada::load_scene(set.env);
@@ -152,6 +166,9 @@ int main(int argc, char** argv) {
       simd.set_discrete(false);
       if (set.problems.empty()) set.problems = paper_instances(scene, simd);
       if (static_cast<long>(set.problems.size()) > limit) set.problems.resize(limit);
+      set.groups.resize(set.problems.size());
+      for (auto& g : set.groups)
+        if (g.empty()) g = scene.name();
       std::cerr << "bench planning: " << scene.name() << ", " << set.problems.size()
                 << " instances\n";
       for (const auto& mode : modes)
@@ -170,7 +187,8 @@ int main(int argc, char** argv) {
             request.seed = i + 1;  // the same seed for both backends
             const armada::PlanOutcome r = planner->plan(checker, request);
             runs.push_back({scene.name(), planner_name, backend, p.name,
-                            armada::plan_status_name(r.status), mode, r.planning_time,
+                            armada::plan_status_name(r.status), set.groups[i], mode,
+                            r.planning_time,
                             r.trajectory.makespan(),
                             planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1});
           }
@@ -220,12 +238,13 @@ int main(int argc, char** argv) {
   if (args.has("--csv")) {
     std::ofstream csv(args.get("--csv"));
     if (!csv) args.fail(args.get("--csv") + ": cannot write");
-    csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions,mode\n";
+    csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions,mode,"
+           "group\n";
     for (const auto& r : runs)
       csv << r.scene << "," << r.planner << "," << r.backend << "," << r.instance << "," << r.status
           << "," << r.time << "," << r.makespan << ","
           << (r.ct_expansions >= 0 ? std::to_string(r.ct_expansions) : std::string()) << ","
-          << r.mode << "\n";
+          << r.mode << "," << r.group << "\n";
   }
   return 0;
 }
