@@ -24,6 +24,11 @@ ModalSceneTracker::ModalSceneTracker(Scene& scene, const ModalTpg& tpg)
       carrier_(tpg.objects.size(), -1),
       grasp_(tpg.objects.size(), Pose::Identity()) {
   for (const auto& c : tpg.changes) changes_[c.robot].push_back(&c);
+  touch_in_phase_.resize(tpg.graph.robot_count());
+  for (int r = 0; r < tpg.graph.robot_count(); ++r)
+    touch_in_phase_[r].assign(tpg.graph.node_count(r), -1);
+  for (const auto& t : tpg.touches)
+    for (int n = t.first; n < t.last; ++n) touch_in_phase_[t.robot][n] = t.object;
   for (const auto& o : tpg.objects) {
     scene_.add_obstacle({o.name, o.shape, o.source});
     pose_.push_back(o.source);
@@ -62,9 +67,7 @@ void ModalSceneTracker::update(const std::vector<RobotProgress>& progress,
       }
     }
     // The part this arm may touch in its current phase.
-    int touch = -1;
-    for (const auto& t : tpg_.touches)
-      if (t.robot == r && reached >= t.first && reached < t.last) touch = t.object;
+    const int touch = touch_in_phase_[r][reached];
     if (touch != touching_[r]) {
       if (touching_[r] >= 0 && scene_.obstacle_index(tpg_.objects[touching_[r]].name) >= 0)
         scene_.set_robot_obstacle_enabled(r, tpg_.objects[touching_[r]].name, true);

@@ -55,13 +55,13 @@ int main(int argc, char** argv) {
   try {
     scene = load_scene(args.require("--env"));
     const std::string path = args.require("--tpg");
-    const std::string text = cli::read_text(args, path);
-    const bool modal = tpg_json_has_modes(text, path);
+    const Json doc = parse_json(cli::read_text(args, path), path);
+    const bool modal = tpg_json_has_modes(doc);
     if (modal && args.has("--naive"))
       args.fail("--naive replays a TPG of one mode; " + path + " holds a multi-modal one");
     ModalTpg modal_graph;
-    if (modal) modal_graph = modal_tpg_from_json(scene, text, path);
-    const Tpg graph = modal ? modal_graph.graph : tpg_from_json(scene, text, path);
+    if (modal) modal_graph = modal_tpg_from_json(scene, doc, path);
+    const Tpg graph = modal ? modal_graph.graph : tpg_from_json(scene, doc, path);
     const DelayModel delays = parse_delay_model(args.get("--delays", "mild"));
     SimulationOptions o;
     if (args.has("--tick")) o.tick = cli::number_in(args, "--tick", 1e-4, 1);

@@ -30,11 +30,16 @@ PhaseModes phase_modes(const ModalTpg& tpg, int robot) {
   PhaseModes out;
   out.held.assign(n, -1);
   out.grasp.assign(n, Pose::Identity());
-  for (const auto& c : tpg.changes) {  // per robot in node order
-    if (c.robot != robot) continue;
-    for (std::size_t k = static_cast<std::size_t>(c.node); k < n; ++k) {
-      out.held[k] = c.attach ? c.object : -1;
-      out.grasp[k] = c.attach ? c.pose : Pose::Identity();
+  // Changes come per robot in node order: each holds from its node to the robot's next one.
+  std::vector<const TpgModeChange*> mine;
+  for (const auto& c : tpg.changes)
+    if (c.robot == robot) mine.push_back(&c);
+  for (std::size_t m = 0; m < mine.size(); ++m) {
+    if (!mine[m]->attach) continue;  // released: -1 and the identity, as filled
+    const std::size_t until = m + 1 < mine.size() ? mine[m + 1]->node : n;
+    for (std::size_t k = mine[m]->node; k < until; ++k) {
+      out.held[k] = mine[m]->object;
+      out.grasp[k] = mine[m]->pose;
     }
   }
   return out;

@@ -174,16 +174,18 @@ std::string modal_tpg_json(const Scene& scene, const std::string& label, const M
   return base + o.str();
 }
 
-bool tpg_json_has_modes(const std::string& text, const std::string& source) {
-  const Json doc = parse_json(text, source);
+bool tpg_json_has_modes(const Json& doc) {
   return doc.type == Json::Type::kObject && doc.find("modes");
 }
 
 ModalTpg modal_tpg_from_json(const Scene& scene, const std::string& text,
                              const std::string& source) {
+  return modal_tpg_from_json(scene, parse_json(text, source), source);
+}
+
+ModalTpg modal_tpg_from_json(const Scene& scene, const Json& doc, const std::string& source) {
   ModalTpg out;
-  out.graph = tpg_from_json(scene, text, source);
-  const Json doc = parse_json(text, source);
+  out.graph = tpg_from_json(scene, doc, source);
   const Json* found = doc.find("modes");
   if (!found) throw Error(source, "modes", "is missing (a TPG of one mode: use it as such)");
   if (found->type != Json::Type::kObject) throw Error(source, "modes", "has the wrong type");

@@ -68,7 +68,10 @@ std::string tpg_json(const Scene& scene, const std::string& scene_label,
 
 Tpg tpg_from_json(const Scene& scene, const std::string& text,
                                 const std::string& source) {
-  const Json doc = parse_json(text, source);
+  return tpg_from_json(scene, parse_json(text, source), source);
+}
+
+Tpg tpg_from_json(const Scene& scene, const Json& doc, const std::string& source) {
   if (doc.type != Json::Type::kObject) throw Error(source, "", "is not a JSON object");
   const Json& format = member(doc, "format", Json::Type::kString, source, "");
   if (format.string != kFormat)

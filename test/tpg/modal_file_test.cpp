@@ -49,7 +49,7 @@ TEST(ModalTpgFile, RoundTrips) {
   const ModalTpg& g = p.tpg;
   ASSERT_FALSE(g.skills.empty());
   const std::string text = modal_tpg_json(p.scene, "cliff", g, {{"build_s", 0.5}});
-  EXPECT_TRUE(tpg_json_has_modes(text, "m.json"));
+  EXPECT_TRUE(tpg_json_has_modes(parse_json(text, "m.json")));
   const ModalTpg back = modal_tpg_from_json(p.scene, text, "m.json");
   EXPECT_EQ(back.graph.nodes, g.graph.nodes);
   EXPECT_EQ(back.graph.edges, g.graph.edges);
@@ -100,7 +100,7 @@ TEST(ModalTpgFile, RoundTrips) {
   // A reader of the plain format reads the graph and passes over the modes.
   const Tpg plain = tpg_from_json(p.scene, text, "m.json");
   EXPECT_EQ(plain.nodes, g.graph.nodes);
-  EXPECT_FALSE(tpg_json_has_modes(tpg_json(p.scene, "cliff", g.graph), "p.json"));
+  EXPECT_FALSE(tpg_json_has_modes(parse_json(tpg_json(p.scene, "cliff", g.graph), "p.json")));
 }
 
 TEST(ModalTpgFile, RefusesBrokenModesNamingTheField) {

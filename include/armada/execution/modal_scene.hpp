@@ -47,6 +47,7 @@ class ModalSceneTracker {
   std::vector<std::vector<const TpgModeChange*>> changes_;  // per robot, in node order
   std::vector<std::size_t> next_;                           // per robot: its next change
   std::vector<int> touching_;                               // per robot: -1 or the part
+  std::vector<std::vector<int>> touch_in_phase_;            // [robot][phase]: -1 or the part
   std::vector<PartState> state_;
   std::vector<int> carrier_;
   std::vector<Pose> pose_, grasp_;

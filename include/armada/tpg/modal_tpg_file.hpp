@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "armada/common/json.hpp"
 #include "armada/scene/scene.hpp"
 #include "armada/tpg/modal_tpg.hpp"
 
@@ -25,8 +26,8 @@ namespace armada {
 std::string modal_tpg_json(const Scene& scene, const std::string& label, const ModalTpg& tpg,
                            const std::vector<std::pair<std::string, double>>& stats = {});
 
-// Whether a TPG file's text holds the "modes" member (a multi-modal graph).
-bool tpg_json_has_modes(const std::string& text, const std::string& source);
+// Whether a parsed TPG file holds the "modes" member (a multi-modal graph).
+bool tpg_json_has_modes(const Json& doc);
 
 // Reads the file back for `scene` (as tpg_from_json) and its modes: indices in range, every
 // robot's changes in node order taking and releasing one part at a time, skills and touches
@@ -34,5 +35,6 @@ bool tpg_json_has_modes(const std::string& text, const std::string& source);
 // the field.
 ModalTpg modal_tpg_from_json(const Scene& scene, const std::string& text,
                              const std::string& source);
+ModalTpg modal_tpg_from_json(const Scene& scene, const Json& doc, const std::string& source);
 
 }  // namespace armada

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "armada/common/json.hpp"
 #include "armada/scene/scene.hpp"
 #include "armada/tpg/graph.hpp"
 
@@ -24,5 +25,7 @@ std::string tpg_json(const Scene& scene, const std::string& scene_label,
 // graph must pass validate_tpg. Throws armada::Error naming `source` and the field.
 Tpg tpg_from_json(const Scene& scene, const std::string& text,
                                 const std::string& source);
+// The same from the parsed document (a reader that also reads other members parses once).
+Tpg tpg_from_json(const Scene& scene, const Json& doc, const std::string& source);
 
 }  // namespace armada
