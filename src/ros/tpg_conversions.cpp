@@ -1,6 +1,7 @@
 #include "tpg_conversions.hpp"
 
 #include <cmath>
+#include <unordered_map>
 
 #include "conversions.hpp"
 #include "request_error.hpp"
@@ -216,6 +217,9 @@ armada::ModalTpg from_msg(const armada::ModalPlanGraph& msg, const armada::Scene
   constexpr std::size_t kMaxItems = 100000;  // per list; refused before any work
   armada::ModalTpg out;
   out.graph = from_msg(msg.graph, scene, source);
+  if (msg.objects.size() > armada::kMaxModalObjects)
+    throw RequestError(Codes::INVALID_REQUEST, source, "graph.objects",
+                       "more than " + std::to_string(armada::kMaxModalObjects) + " parts");
   if (msg.objects.size() > kMaxItems || msg.changes.size() > kMaxItems ||
       msg.skills.size() > kMaxItems || msg.touches.size() > kMaxItems ||
       msg.lines.size() > kMaxItems || msg.gripper_links.size() > 1000)
@@ -225,11 +229,15 @@ armada::ModalTpg from_msg(const armada::ModalPlanGraph& msg, const armada::Scene
     const armada::Obstacle o = to_obstacle(msg.objects[k], source);
     out.objects.push_back({o.name, o.shape, o.pose});
   }
+  std::unordered_map<std::string, int> index_of;  // a part's first entry (names checked below)
+  for (std::size_t k = 0; k < out.objects.size(); ++k)
+    index_of.emplace(out.objects[k].name, static_cast<int>(k));
   const auto object_index = [&](const std::string& name, const std::string& field) {
-    for (std::size_t k = 0; k < out.objects.size(); ++k)
-      if (out.objects[k].name == name) return static_cast<int>(k);
-    throw RequestError(Codes::INVALID_REQUEST, source, field,
-                       "'" + name.substr(0, 60) + "' is none of graph.objects");
+    const auto it = index_of.find(name);
+    if (it == index_of.end())
+      throw RequestError(Codes::INVALID_REQUEST, source, field,
+                         "'" + name.substr(0, 60) + "' is none of graph.objects");
+    return it->second;
   };
   for (std::size_t k = 0; k < msg.changes.size(); ++k) {
     const auto& c = msg.changes[k];

@@ -1,4 +1,5 @@
 // The rules a multi-modal TPG from outside must keep (modal_tpg.hpp, validate_modal_tpg).
+#include <algorithm>
 #include <string>
 
 #include "armada/common/error.hpp"
@@ -39,7 +40,10 @@ void validate_modal_tpg(const Scene& scene, const ModalTpg& tpg, const std::stri
     if (scene.robots()[r].model->link_index(tpg.gripper_link) < 0)
       fail("gripper_link",
            "'" + tpg.gripper_link.substr(0, 60) + "' is not a link of " + name_of(r));
-  // Names, shapes and poses as the scene will take them when the parts stand in it.
+  // Names, shapes and poses as the scene will take them when the parts stand in it (each name
+  // checked against those before it: bounded, so that the check stays cheap).
+  if (tpg.objects.size() > kMaxModalObjects)
+    fail("objects", "more than " + std::to_string(kMaxModalObjects) + " parts");
   Scene probe = scene;
   for (std::size_t k = 0; k < tpg.objects.size(); ++k) {
     try {
@@ -64,24 +68,33 @@ void validate_modal_tpg(const Scene& scene, const ModalTpg& tpg, const std::stri
     held_by[c.object] = c.attach ? c.robot : -1;
     last_node[c.robot] = c.node;
   }
+  // Each list's spans come per robot in node order without overlapping (as the construction
+  // writes them), so that a reader's work per node stays bounded by the nodes.
+  std::vector<int> span_end;  // per robot: where its previous span of this list ended
   const auto span = [&](const std::string& where, int r, int first, int last) {
     robot_in_range(r, where);
     node_in_range(r, first, where + ".first");
     node_in_range(r, last, where + ".last");
     if (last <= first) fail(where + ".last", "must come after first");
+    if (first < span_end[r]) fail(where + ".first", "overlaps the robot's span before it");
+    span_end[r] = last;
   };
+  span_end.assign(robots, 0);
   for (std::size_t k = 0; k < tpg.skills.size(); ++k) {
     const TpgSkill& s = tpg.skills[k];
     span(item("skills", k), s.robot, s.first, s.last);
     if (s.name.size() > 256) fail(item("skills", k) + ".name", "longer than 256 characters");
   }
+  span_end.assign(robots, 0);
   for (std::size_t k = 0; k < tpg.touches.size(); ++k) {
     const TpgTouch& t = tpg.touches[k];
     span(item("touches", k), t.robot, t.first, t.last);
     object_in_range(t.object, item("touches", k) + ".object");
   }
+  span_end.assign(robots, 0);
   for (std::size_t k = 0; k < tpg.lines.size(); ++k)
     span(item("lines", k), tpg.lines[k].robot, tpg.lines[k].first, tpg.lines[k].last);
+  span_end.assign(robots, 0);
   for (std::size_t k = 0; k < tpg.steps.size(); ++k) {
     const TpgStepNodes& s = tpg.steps[k];
     const std::string where = item("steps", k);
@@ -92,15 +105,28 @@ void validate_modal_tpg(const Scene& scene, const ModalTpg& tpg, const std::stri
           std::pair{s.detach, "detach"}, std::pair{s.descent_first, "descent_first"}})
       if (node != -1) node_in_range(s.robot, node, where + "." + key);
   }
-  // Skills run as one unit.
-  for (const auto& e : tpg.graph.edges)
-    for (const auto& s : tpg.skills)
-      if ((e.to_robot == s.robot && e.to_node > s.first && e.to_node <= s.last) ||
-          (e.from_robot == s.robot && e.from_node >= s.first && e.from_node < s.last))
-        throw Error(source, "edges",
-                    "an edge enters or leaves the middle of " + name_of(s.robot) +
-                        "'s skill at nodes " + std::to_string(s.first) + ".." +
-                        std::to_string(s.last));
+  // Skills run as one unit: per node, the skill (disjoint, above) an edge may not enter there
+  // (first + 1 .. last) or leave from there (first .. last - 1).
+  std::vector<std::vector<int>> no_entry(robots), no_exit(robots);
+  for (int r = 0; r < robots; ++r) {
+    no_entry[r].assign(tpg.graph.node_count(r), -1);
+    no_exit[r].assign(tpg.graph.node_count(r), -1);
+  }
+  for (std::size_t k = 0; k < tpg.skills.size(); ++k) {
+    const TpgSkill& s = tpg.skills[k];
+    for (int n = s.first; n <= s.last; ++n) {
+      if (n > s.first) no_entry[s.robot][n] = static_cast<int>(k);
+      if (n < s.last) no_exit[s.robot][n] = static_cast<int>(k);
+    }
+  }
+  for (const auto& e : tpg.graph.edges) {
+    const int k = std::max(no_entry[e.to_robot][e.to_node], no_exit[e.from_robot][e.from_node]);
+    if (k < 0) continue;
+    const TpgSkill& s = tpg.skills[k];
+    throw Error(source, "edges",
+                "an edge enters or leaves the middle of " + name_of(s.robot) + "'s skill at nodes " +
+                    std::to_string(s.first) + ".." + std::to_string(s.last));
+  }
 }
 
 std::vector<std::vector<int>> steps_of_nodes(const ModalTpg& tpg) {

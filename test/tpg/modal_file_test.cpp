@@ -132,6 +132,16 @@ TEST(ModalTpgFile, RefusesBrokenModesNamingTheField) {
   EXPECT_TRUE(throws_error_mentioning(
       [&] { modal_tpg_from_json(p.scene, modal_tpg_json(p.scene, "cliff", broken), "m.json"); },
       {"edges", "middle", "skill"}));
+  // Spans of one robot that overlap (a reader's work per node must stay bounded).
+  ModalTpg overlapping = p.tpg;
+  ASSERT_GE(overlapping.touches.size(), 2u);
+  ASSERT_EQ(overlapping.touches[1].robot, overlapping.touches[0].robot);
+  overlapping.touches[1].first = overlapping.touches[0].first;
+  EXPECT_TRUE(throws_error_mentioning(
+      [&] {
+        modal_tpg_from_json(p.scene, modal_tpg_json(p.scene, "cliff", overlapping), "m.json");
+      },
+      {"modes.touches[1].first", "overlaps"}));
 }
 
 }  // namespace

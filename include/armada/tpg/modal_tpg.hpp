@@ -120,12 +120,14 @@ ModalTpg build_modal_tpg(const std::vector<CollisionChecker*>& checkers, const T
                          const AssemblyPlan& plan, ModalBuildStats* stats = nullptr);
 
 // The rules a multi-modal TPG from outside (a file, a message) must keep, beyond validate_tpg's
-// for its graph (which it must have passed): the gripper link is a link of every robot; parts
-// have names a scene takes, valid shapes and poses; each robot's mode changes come in node
-// order, taking and releasing one part at a time, and a part is in one hand at a time; skills,
-// touches, lines and steps lie within their robot's nodes (first < last); no edge enters a
-// skill's nodes first+1..last or leaves its nodes first..last-1. Throws armada::Error naming
+// for its graph (which it must have passed): the gripper link is a link of every robot; at most
+// kMaxModalObjects parts, with names a scene takes, valid shapes and poses; each robot's mode
+// changes come in node order, taking and releasing one part at a time, and a part is in one
+// hand at a time; skills, touches, lines and steps lie within their robot's nodes (first <
+// last), each list's per robot in node order without overlap; no edge enters a skill's nodes
+// first+1..last or leaves its nodes first..last-1. Throws armada::Error naming
 // `source` and the field as prefix + field ("modes.changes[2].node").
+constexpr std::size_t kMaxModalObjects = 10000;
 void validate_modal_tpg(const Scene& scene, const ModalTpg& tpg, const std::string& source,
                         const std::string& prefix);
 // step_of from the steps: [robot][node] the plan position whose gate .. last - 1 holds it.
