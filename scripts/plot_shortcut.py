@@ -17,7 +17,8 @@ def main(csv_path, png_path):
     curves = OrderedDict()
     with open(csv_path, newline="") as f:
         for row in csv.DictReader(f):
-            key = (row["scene"], row["planner"], row["backend"])
+            planner = row["planner"] + ("/d" if row.get("mode") == "discrete" else "")
+            key = (row["scene"], planner, row["backend"])
             initial = float(row["initial_makespan_s"])
             removed = (initial - float(row["makespan_s"])) / initial if initial > 0 else 0.0
             curves.setdefault(key, defaultdict(list))[float(row["time_s"])].append(removed)

@@ -96,11 +96,13 @@ void grow_shape(fcl::CollisionGeometryd& g, const Shape& s, double m) {
   g.computeLocalAABB();
 }
 
+// One robot's bodies, grown by `padding` (Scene::padding) besides any inflation margins.
 struct RobotBodies {
   std::vector<Part> links;  // one per model link, pointed to by the sphere objects
   std::vector<SphereBody> spheres;
   std::vector<AttachedBody> attached;
   Manager manager;  // spheres and attachments
+  double padding = 0;
 };
 
 // The scene's filters flattened into tables, so the broadphase callback never searches lists.
@@ -206,7 +208,17 @@ struct FclChecker::Impl {
   explicit Impl(const Scene& s) : scene(s) {}
 
   const Scene& scene;
-  std::vector<std::unique_ptr<RobotBodies>> robots;
+  // Bodies with the scene's padding, for obstacles and other robots; with padding, a second
+  // set without it for self tests (MoveIt's unpadded self-collision), placed alongside.
+  std::vector<std::unique_ptr<RobotBodies>> robots, unpadded;
+  double padding = 0;  // what the bodies were built with
+  RobotBodies& own(int robot) { return unpadded.empty() ? *robots[robot] : *unpadded[robot]; }
+  // Both sets, for the steps that treat them alike.
+  template <class F>
+  void each_set(F f) {
+    for (auto* set : {&robots, &unpadded})
+      for (size_t r = 0; r < set->size(); ++r) f(static_cast<int>(r), *(*set)[r]);
+  }
   std::vector<const RobotModel*> models;  // the layout the robot bodies were built for
   std::vector<int> slot_offset;           // first filter slot of each robot
   std::vector<Part> obstacle_parts;
@@ -229,7 +241,10 @@ struct FclChecker::Impl {
 
   void sync();
   void build_robots();
+  std::unique_ptr<RobotBodies> robot_bodies(int r, int slots, double pad) const;
   void build_attachments();
+  void add_attachments(int robot, RobotBodies& rb);
+  void place_bodies(RobotBodies& rb, const std::vector<Pose>& frames);
   void build_obstacles();
   void build_filters();
   bool layout_changed() const;
@@ -276,7 +291,7 @@ struct FclChecker::Impl {
 };
 
 bool FclChecker::Impl::layout_changed() const {
-  if (!built || robots.size() != scene.robots().size()) return true;
+  if (!built || robots.size() != scene.robots().size() || padding != scene.padding()) return true;
   for (size_t r = 0; r < robots.size(); ++r)
     if (models[r] != scene.robots()[r].model.get()) return true;
   return false;
@@ -303,54 +318,70 @@ void FclChecker::Impl::sync() {
 
 void FclChecker::Impl::build_robots() {
   robots.clear();
+  unpadded.clear();
   models.clear();
   slot_offset.clear();
+  padding = scene.padding();
   int slots = 0;
   for (int r = 0; r < scene.robot_count(); ++r) {
     const SceneRobot& sr = scene.robots()[r];
     const RobotModel& model = *sr.model;
-    auto rb = std::make_unique<RobotBodies>();
-    rb->links.resize(model.links.size());
-    for (size_t l = 0; l < model.links.size(); ++l) {
-      Part& part = rb->links[l];
-      part.kind = Part::kLink;
-      part.robot = r;
-      part.index = static_cast<int>(l);
-      part.slot = slots + static_cast<int>(l);
-      part.name = sr.name + "/" + model.links[l].name;
-      for (const Sphere& s : model.links[l].spheres) {
-        SphereBody body;
-        body.shape = std::make_shared<fcl::Sphered>(s.radius);
-        body.radius = s.radius;
-        body.link = static_cast<int>(l);
-        body.object = std::make_unique<Object>(body.shape);
-        body.object->setUserData(&part);
-        body.frame = model.links[l].frame;
-        body.centre = s.center;
-        rb->spheres.push_back(std::move(body));
-      }
-    }
+    robots.push_back(robot_bodies(r, slots, padding));
+    if (padding > 0) unpadded.push_back(robot_bodies(r, slots, 0));
     models.push_back(sr.model.get());
     slot_offset.push_back(slots);
     slots += static_cast<int>(model.links.size());
-    robots.push_back(std::move(rb));
   }
   filters.slots = slots;
   state.assign(scene.dof(), 0.0);
 }
 
-void FclChecker::Impl::build_attachments() {
-  for (auto& rb : robots) {
-    rb->manager.clear();  // it holds raw pointers to the objects about to go
-    rb->attached.clear();
+std::unique_ptr<RobotBodies> FclChecker::Impl::robot_bodies(int r, int slots, double pad) const {
+  const SceneRobot& sr = scene.robots()[r];
+  const RobotModel& model = *sr.model;
+  auto rb = std::make_unique<RobotBodies>();
+  rb->padding = pad;
+  rb->links.resize(model.links.size());
+  for (size_t l = 0; l < model.links.size(); ++l) {
+    Part& part = rb->links[l];
+    part.kind = Part::kLink;
+    part.robot = r;
+    part.index = static_cast<int>(l);
+    part.slot = slots + static_cast<int>(l);
+    part.name = sr.name + "/" + model.links[l].name;
+    for (const Sphere& s : model.links[l].spheres) {
+      SphereBody body;
+      body.shape = std::make_shared<fcl::Sphered>(s.radius + pad);
+      body.radius = s.radius;
+      body.link = static_cast<int>(l);
+      body.object = std::make_unique<Object>(body.shape);
+      body.object->setUserData(&part);
+      body.frame = model.links[l].frame;
+      body.centre = s.center;
+      rb->spheres.push_back(std::move(body));
+    }
   }
+  return rb;
+}
+
+void FclChecker::Impl::build_attachments() {
+  each_set([](int, RobotBodies& rb) {
+    rb.manager.clear();  // it holds raw pointers to the objects about to go
+    rb.attached.clear();
+  });
+  each_set([&](int r, RobotBodies& rb) { add_attachments(r, rb); });
+}
+
+void FclChecker::Impl::add_attachments(int robot, RobotBodies& rb) {
   const auto& attachments = scene.attachments();
   for (size_t i = 0; i < attachments.size(); ++i) {
     const Attachment& a = attachments[i];
+    if (a.robot != robot) continue;
     const RobotModel& model = *scene.robots()[a.robot].model;
     const int link = model.link_index(a.link);
     AttachedBody body;
     body.geometry = fcl_geometry(a.shape);
+    if (rb.padding > 0) grow_shape(*body.geometry, a.shape, rb.padding);
     body.shape = a.shape;
     body.object = std::make_unique<Object>(body.geometry);
     body.frame = model.links[link].frame;
@@ -359,13 +390,11 @@ void FclChecker::Impl::build_attachments() {
     body.part.robot = a.robot;
     body.part.index = static_cast<int>(i);
     body.part.name = "attachment:" + a.name;
-    robots[a.robot]->attached.push_back(std::move(body));
+    rb.attached.push_back(std::move(body));
   }
-  // User data last: the vectors above may have moved the parts while growing.
-  for (auto& rb : robots) {
-    for (auto& body : rb->attached) body.object->setUserData(&body.part);
-    rebuild_manager(*rb);
-  }
+  // User data last: the vector above may have moved the parts while growing.
+  for (auto& body : rb.attached) body.object->setUserData(&body.part);
+  rebuild_manager(rb);
 }
 
 void FclChecker::Impl::build_obstacles() {
@@ -421,21 +450,21 @@ void FclChecker::Impl::build_filters() {
 
 void FclChecker::Impl::apply_margins() {
   // Only what changed, as the SIMD kernels do.
-  for (size_t r = 0; r < robots.size(); ++r) {
-    for (SphereBody& s : robots[r]->spheres) {
+  each_set([&](int r, RobotBodies& rb) {
+    for (SphereBody& s : rb.spheres) {
       const double m = inflated ? margins.link[r][s.link] : 0.0;
       if (m == s.applied) continue;
       s.applied = m;
-      s.shape->radius = s.radius + m;
+      s.shape->radius = s.radius + rb.padding + m;
       s.shape->computeLocalAABB();
     }
-    for (AttachedBody& a : robots[r]->attached) {
+    for (AttachedBody& a : rb.attached) {
       const double m = inflated ? margins.attachment[a.part.index] : 0.0;
       if (m == a.applied) continue;
       a.applied = m;
-      grow_shape(*a.geometry, a.shape, m);
+      grow_shape(*a.geometry, a.shape, rb.padding + m);
     }
-  }
+  });
 }
 
 void FclChecker::Impl::place(int robot, const double* q) {
@@ -450,7 +479,11 @@ std::vector<Pose> FclChecker::Impl::frames_of(int robot, const double* q) const 
 }
 
 void FclChecker::Impl::place_frames(int robot, const std::vector<Pose>& frames) {
-  RobotBodies& rb = *robots[robot];
+  place_bodies(*robots[robot], frames);
+  if (!unpadded.empty()) place_bodies(*unpadded[robot], frames);
+}
+
+void FclChecker::Impl::place_bodies(RobotBodies& rb, const std::vector<Pose>& frames) {
   for (SphereBody& s : rb.spheres) {
     s.object->setTranslation(frames[s.frame] * s.centre);
     s.object->computeAABB();
@@ -463,9 +496,8 @@ void FclChecker::Impl::place_frames(int robot, const std::vector<Pose>& frames) 
 }
 
 void FclChecker::Impl::check_robot(int robot, Probe& p) {
-  Manager& m = robots[robot]->manager;
-  m.collide(&p, on_collision);
-  if (!p.done()) m.collide(&env, &p, on_collision);
+  own(robot).manager.collide(&p, on_collision);
+  if (!p.done()) robots[robot]->manager.collide(&env, &p, on_collision);
 }
 
 void FclChecker::Impl::check_pair(int a, int b, Probe& p) {
@@ -637,7 +669,7 @@ double FclChecker::clearance(const double* q) {
   const int n = scene().robot_count();
   for (int r = 0; r < n; ++r) {
     im.place(r, q + scene().robots()[r].offset);
-    im.robots[r]->manager.distance(&p, on_distance);
+    im.own(r).manager.distance(&p, on_distance);
     im.robots[r]->manager.distance(&im.env, &p, on_distance);
   }
   for (int a = 0; a < n; ++a)

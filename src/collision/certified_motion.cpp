@@ -29,7 +29,7 @@ void CollisionChecker::set_sweep_step(double s) {
 const SweepRates& CollisionChecker::rates() {
   const SceneVersions& v = scene_.versions();
   if (!rates_ready_ || v.lineage != rates_seen_.lineage ||
-      v.attachments != rates_seen_.attachments) {
+      v.attachments != rates_seen_.attachments || v.filters != rates_seen_.filters) {
     rates_ = sweep_rates(scene_);
     rates_seen_ = v;
     rates_ready_ = true;

@@ -66,14 +66,18 @@ class Kernel final : public collision::SimdKernel {
   // While inflated, each robot's radii and shapes with the margins are the ones the kernels
   // read, and its exact ones wait in `spare`; turning inflation off or on swaps them (no copy),
   // and new margins rewrite only the parts whose margin changed (`applied`).
+  // With the scene's padding, the tables in `robots` carry it (every test against obstacles and
+  // other robots reads them); self tests swap in `self_tables`, the same without the padding
+  // (`self_spare`: their other inflation state).
   struct Tables {
     std::vector<Vf> sphere_r, bound_r;
     std::vector<collision::ExactShape> exact;
   };
   BodyMargins margins;
   bool inflated = false;
-  std::vector<Tables> spare;
-  std::vector<std::vector<collision::ExactShape>> exact_base;
+  float padding = 0;
+  std::vector<Tables> spare, self_tables, self_spare;
+  std::vector<std::vector<collision::ExactShape>> exact_base;  // unpadded, uninflated
   std::vector<std::vector<float>> applied;  // [robot][part]: the margin the inflated radii carry
   // Checked part pairs of robots a < b, at [a * N + b].
   std::vector<collision::PartnerBits> part_pairs;
@@ -157,8 +161,11 @@ class Kernel final : public collision::SimdKernel {
     frames.assign(count, std::vector<Frame>(max_dof + 1));
     frames_done.assign(count, 0);
     q.resize(scene.dof());
-    single_ok = std::all_of(robots.begin(), robots.end(),
-                            [](const CompiledRobot& r) { return r.parts.size() <= 64; });
+    // The single kernels read the compiled radii alone: no padding.
+    padding = static_cast<float>(scene.padding());
+    single_ok = padding == 0 && std::all_of(robots.begin(), robots.end(), [](const CompiledRobot& r) {
+      return r.parts.size() <= 64;
+    });
     layouts.assign(count, {});
     single_base.assign(count, {});
     single_world.assign(count, {});
@@ -171,26 +178,41 @@ class Kernel final : public collision::SimdKernel {
     exact_base.clear();
     applied.clear();
     spare.clear();
+    self_tables.clear();
+    self_spare.clear();
     for (const CompiledRobot& cr : robots) {
-      exact_base.push_back(cr.exact);
+      exact_base.push_back(cr.exact_unpadded);
       applied.emplace_back(cr.parts.size(), 0.0f);
       spare.push_back({cr.sphere_r, cr.bound_r, cr.exact});
+      if (padding > 0) {
+        Tables t;
+        for (const float r : cr.sr) t.sphere_r.emplace_back(r);
+        for (const collision::Part& p : cr.parts) t.bound_r.emplace_back(p.bound[3]);
+        t.exact = cr.exact_unpadded;
+        self_tables.push_back(t);
+        self_spare.push_back(std::move(t));
+      }
     }
     swapped = false;
     compiled = true;
   }
 
   bool swapped = false;  // the inflated tables are the ones in `robots`
+  static void swap_in(CompiledRobot& cr, Tables& t) {
+    cr.sphere_r.swap(t.sphere_r);
+    cr.bound_r.swap(t.bound_r);
+    cr.exact.swap(t.exact);
+  }
   void swap_tables() {
     for (int r = 0; r < n(); ++r) {
-      robots[r].sphere_r.swap(spare[r].sphere_r);
-      robots[r].bound_r.swap(spare[r].bound_r);
-      robots[r].exact.swap(spare[r].exact);
+      swap_in(robots[r], spare[r]);
+      if (padding > 0) std::swap(self_tables[r], self_spare[r]);
     }
     swapped = !swapped;
   }
 
-  // The inflated tables (in place): compiled radius and shape plus the part's margin.
+  // The inflated tables (in place): compiled radius and shape plus the part's margin (and the
+  // padding, but not in the self tables).
   void apply_margins() {
     for (int r = 0; r < n(); ++r) {
       CompiledRobot& cr = robots[r];
@@ -200,28 +222,21 @@ class Kernel final : public collision::SimdKernel {
                                                           : margins.attachment[part.attachment]);
         if (m == applied[r][p]) continue;
         applied[r][p] = m;
-        for (int s = part.first; s < part.first + part.count; ++s) cr.sphere_r[s] = Vf(cr.sr[s] + m);
-        cr.bound_r[p] = Vf(part.bound[3] + m);
-        if (part.exact >= 0) {
-          // Grown boxes and cylinders contain the shape's m-neighbourhood, as FCL's twin does.
-          collision::ExactShape e = exact_base[r][part.exact];
-          switch (e.type) {
-            case ShapeType::kBox:
-              for (float& h : e.half) h += m;
-              break;
-            case ShapeType::kCylinder:
-              e.half[2] += m;
-              e.r += m;
-              break;
-            case ShapeType::kSphere:
-            case ShapeType::kCapsule:
-              e.r += m;
-              break;
-          }
-          cr.exact[part.exact] = e;
-        }
+        write_part(r, p, m + padding, cr.sphere_r, cr.bound_r, cr.exact);
+        if (padding > 0)
+          write_part(r, p, m, self_tables[r].sphere_r, self_tables[r].bound_r,
+                     self_tables[r].exact);
       }
     }
+  }
+  // Part p of robot r's tables: its compiled radii and shape grown by `grow`.
+  void write_part(int r, size_t p, float grow, std::vector<Vf>& sphere_r, std::vector<Vf>& bound_r,
+                  std::vector<collision::ExactShape>& exact) const {
+    const CompiledRobot& cr = robots[r];
+    const collision::Part& part = cr.parts[p];
+    for (int s = part.first; s < part.first + part.count; ++s) sphere_r[s] = Vf(cr.sr[s] + grow);
+    bound_r[p] = Vf(part.bound[3] + grow);
+    if (part.exact >= 0) exact[part.exact] = collision::grown(exact_base[r][part.exact], grow);
   }
 
   // Lanes take configurations 0..count-1; spare lanes repeat the last one.
@@ -284,7 +299,15 @@ class Kernel final : public collision::SimdKernel {
     for (size_t p = 0; p < robots[r].parts.size(); ++p) need_world(r, static_cast<int>(p), w);
   }
 
+  // A robot's own parts meet unpadded (Scene::padding).
   bool self_collides(int r, const Report* rep) {
+    if (padding == 0) return self_parts_collide(r, rep);
+    swap_in(robots[r], self_tables[r]);
+    const bool hit = self_parts_collide(r, rep);
+    swap_in(robots[r], self_tables[r]);
+    return hit;
+  }
+  bool self_parts_collide(int r, const Report* rep) {
     const CompiledRobot& cr = robots[r];
     bool found = false;
     for (const auto& [a, b] : cr.self_pairs) {

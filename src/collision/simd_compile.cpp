@@ -91,7 +91,7 @@ void add_static_hits(const CompiledRobot& cr, const Obstacle& o, int id, Obstacl
       continue;
     }
     for (int s = part.first; s < part.first + part.count; ++s) {
-      const SphereBatch sphere{Vf(cr.sx[s]), Vf(cr.sy[s]), Vf(cr.sz[s]), Vf(cr.sr[s])};
+      const SphereBatch sphere{Vf(cr.sx[s]), Vf(cr.sy[s]), Vf(cr.sz[s]), Vf(cr.sr[s] + cr.padding)};
       if (any(test(sphere, o))) {
         cache.static_hits.emplace_back(static_cast<int>(p), id);
         break;
@@ -173,8 +173,12 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
 
   for (size_t p = 0; p < cr.parts.size(); ++p)
     if (cr.parts[p].frame != 0) cr.moving_parts.push_back(static_cast<int>(p));
-  for (const Part& p : cr.parts) cr.bound_r.emplace_back(p.bound[3]);
-  for (const float r : cr.sr) cr.sphere_r.emplace_back(r);
+  // Padding grows every body against obstacles and other robots (self tests swap it out).
+  cr.padding = static_cast<float>(scene.padding());
+  for (const Part& p : cr.parts) cr.bound_r.emplace_back(p.bound[3] + cr.padding);
+  for (const float r : cr.sr) cr.sphere_r.emplace_back(r + cr.padding);
+  cr.exact_unpadded = cr.exact;
+  for (ExactShape& e : cr.exact) e = grown(e, cr.padding);
 
   // Reach: a frame origin is at most the summed joint offsets (plus prismatic travel) away
   // from the base; a part reaches its frame origin's distance plus its bound.
@@ -192,7 +196,7 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
     reach = std::max(reach, origin_bound[p.frame] + c + p.bound[3]);
   }
   // Certified motion checks inflate the moving parts by up to half a sweep step.
-  cr.reach = static_cast<float>(reach + 0.5 * CollisionChecker::kMaxSweepStep + 1e-3);
+  cr.reach = static_cast<float>(reach + cr.padding + 0.5 * CollisionChecker::kMaxSweepStep + 1e-3);
   return cr;
 }
 

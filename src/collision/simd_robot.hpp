@@ -39,6 +39,25 @@ struct ExactShape {
   float r = 0;
 };
 
+// The shape grown by m on every side. Grown boxes and cylinders contain the shape's
+// m-neighbourhood (corners and rims square rather than rounded), as FCL's twin grows them.
+inline ExactShape grown(ExactShape e, float m) {
+  switch (e.type) {
+    case ShapeType::kBox:
+      for (float& h : e.half) h += m;
+      break;
+    case ShapeType::kCylinder:
+      e.half[2] += m;
+      e.r += m;
+      break;
+    case ShapeType::kSphere:
+    case ShapeType::kCapsule:
+      e.r += m;
+      break;
+  }
+  return e;
+}
+
 // The per-lane pose of an exact shape: centre and its three axes.
 struct ShapePose {
   Vf c[3];
@@ -99,11 +118,14 @@ struct CompiledRobot {
   std::vector<FkStepF> steps;
   std::vector<float> sx, sy, sz, sr;  // sphere centres in their part's frame, radii
   std::vector<Part> parts;
-  std::vector<ExactShape> exact;
+  // Attachments' shapes; the kernels read `exact`, grown by the scene's padding (as are
+  // sphere_r and bound_r; sr and the parts' bounds are the model's own).
+  std::vector<ExactShape> exact, exact_unpadded;
+  float padding = 0;
   std::vector<std::pair<int, int>> self_pairs;  // part indices
   std::vector<int> moving_parts;                // parts not fixed to the base (frame > 0)
   std::vector<Vf> bound_r;   // part bound radii, broadcast: the kernels' most frequent test
-  std::vector<Vf> sphere_r;  // sr broadcast
+  std::vector<Vf> sphere_r;  // sr (plus padding) broadcast
   float reach = 0;           // bound on |sphere point| in the base frame
   float base[12];            // base pose, row-major 3x4
   ObstacleCache obstacles;

@@ -53,26 +53,29 @@ double sweep_rate(const RobotModel& model, int joint, int frame, const Eigen::Ve
   return 0;  // the joint is not on the body's chain
 }
 
-std::vector<double> link_sweep_rates(const RobotModel& model) {
+std::vector<double> link_sweep_rates(const RobotModel& model, double padding) {
   const int dof = model.dof();
   std::vector<double> rates(model.links.size() * dof, 0.0);
   for (size_t l = 0; l < model.links.size(); ++l)
     for (const Sphere& s : model.links[l].spheres)
       for (int j = 0; j < dof; ++j) {
         double& r = rates[l * dof + j];
-        r = std::max(r, sweep_rate(model, j, model.links[l].frame, s.center, s.radius));
+        r = std::max(r, sweep_rate(model, j, model.links[l].frame, s.center, s.radius + padding));
       }
   return rates;
 }
 
 SweepRates sweep_rates(const Scene& scene) {
   SweepRates out;
-  for (const SceneRobot& r : scene.robots()) out.link.push_back(link_sweep_rates(*r.model));
+  // Padded bodies (Scene::padding) reach that much further from every axis.
+  const double padding = scene.padding();
+  for (const SceneRobot& r : scene.robots())
+    out.link.push_back(link_sweep_rates(*r.model, padding));
   for (const Attachment& a : scene.attachments()) {
     const RobotModel& model = *scene.robots()[a.robot].model;
     const LinkInfo& link = model.links[model.link_index(a.link)];
     const Eigen::Vector3d centre = (link.frame_to_link * a.pose).translation();
-    const double extent = shape_extent(a.shape);
+    const double extent = shape_extent(a.shape) + padding;
     std::vector<double> rates(model.dof(), 0.0);
     for (int j = 0; j < model.dof(); ++j) rates[j] = sweep_rate(model, j, link.frame, centre, extent);
     out.attachment.push_back(std::move(rates));

@@ -266,6 +266,10 @@ int main(int argc, char** argv) {
   std::unique_ptr<armada_ros::PlannerNode> node;
   try {
     armada::Scene scene = armada::load_scene(scene_arg);
+    // ~padding overrides the scene file's padding (Scene::set_padding refuses a bad value).
+    double padding = 0;
+    if (private_nh.getParam("padding", padding)) scene.set_padding(padding);
+    padding = scene.padding();
     const std::string summary =
         armada_ros::scene_summary(scene, armada::resolve_scene_path(scene_arg));
     std::vector<armada::NamedPose> poses;
@@ -281,7 +285,8 @@ int main(int argc, char** argv) {
     node = std::make_unique<armada_ros::PlannerNode>(private_nh, std::move(scene), std::move(poses),
                                                      settings);
     ROS_INFO_STREAM(summary << "; collision kernels " << node->kernels() << "; motion checks "
-                            << (settings.discrete ? "discrete" : "certified") << "; serving "
+                            << (settings.discrete ? "discrete" : "certified") << "; padding "
+                            << padding << " m; serving "
                             << private_nh.resolveName("plan") << ", "
                             << private_nh.resolveName("shortcut") << ", "
                             << private_nh.resolveName("build_tpg") << " and the scene services");

@@ -243,6 +243,7 @@ bool SceneServices::get_scene(armada::GetScene::Request&, armada::GetScene::Resp
     res.collision_pairs.push_back(pair);
   }
   res.pose_names = pose_names_;
+  res.padding = s.padding();
   return true;
 }
 

@@ -254,6 +254,17 @@ void Scene::set_robot_obstacle_enabled(int robot, const std::string& obstacle, b
   bump(versions_.filters);
 }
 
+void Scene::set_padding(double metres) {
+  if (!std::isfinite(metres) || metres < 0 || metres > kMaxPadding) {
+    char text[96];
+    std::snprintf(text, sizeof text, "needs metres in [0, %g], got %g", kMaxPadding, metres);
+    throw Error(kSource, "padding", text);
+  }
+  if (metres == padding_) return;
+  padding_ = metres;
+  bump(versions_.filters);  // every checker recompiles its robot geometry
+}
+
 bool Scene::robot_pair_enabled(int a, int b) const {
   return a != b && !robot_pair_disabled_[a * robot_count() + b];
 }

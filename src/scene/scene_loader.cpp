@@ -99,8 +99,11 @@ Scene load_scene(const std::string& name_or_path) {
       attachments.push_back(std::move(a));
     }
   }
+  const double padding = root["padding"] ? rd.number(root["padding"], "padding") : 0.0;
   try {
-    return Scene(name, std::move(robots), std::move(obstacles), std::move(attachments));
+    Scene scene(name, std::move(robots), std::move(obstacles), std::move(attachments));
+    scene.set_padding(padding);
+    return scene;
   } catch (const Error& e) {
     throw Error(path, e.field(), e.detail());
   }

@@ -30,8 +30,8 @@ inline std::unique_ptr<Planner> make_planner(const Args& args, const std::string
   args.fail("unknown planner '" + name + "' (available: rrt, cbs)");
 }
 
-// The motion-check options every tool that checks motions takes.
-inline const std::set<std::string> kMotionOptions = {"--resolution", "--sweep-step"};
+// The motion-check options every tool that checks motions takes (and the scene's padding).
+inline const std::set<std::string> kMotionOptions = {"--resolution", "--sweep-step", "--padding"};
 inline const std::set<std::string> kMotionFlags = {"--discrete"};
 inline std::set<std::string> with_motion_options(std::set<std::string> s) {
   s.insert(kMotionOptions.begin(), kMotionOptions.end());
@@ -54,8 +54,25 @@ inline double number_in(const Args& args, const std::string& key, double lo, dou
 }
 inline constexpr double kMaxResolution = 10;  // rad
 
-// --discrete [--resolution R] (the paper's states R rad apart) or certified [--sweep-step M].
+// --padding M: the scene's padding (Scene::padding), in [0, Scene::kMaxPadding] metres; without
+// it, what the scene file says.
+inline void configure_padding(const Args& args, Scene& scene) {
+  if (!args.has("--padding")) return;
+  const std::string text = args.get("--padding");
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0 || v > Scene::kMaxPadding) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[0, %g]", Scene::kMaxPadding);
+    args.fail("--padding needs metres in " + std::string(range) + ", got '" + text + "'");
+  }
+  scene.set_padding(v);
+}
+
+// --discrete [--resolution R] (the paper's states R rad apart) or certified [--sweep-step M];
+// and --padding.
 inline void configure_motion(const Args& args, CollisionChecker& checker) {
+  configure_padding(args, checker.scene());
   checker.set_discrete(args.has("--discrete"));
   if (args.has("--resolution")) {
     if (!args.has("--discrete")) args.fail("--resolution applies to --discrete motion checks");
@@ -75,7 +92,12 @@ inline std::string motion_mode(const CollisionChecker& checker) {
                   checker.resolution());
   else
     std::snprintf(text, sizeof text, "certified (sweep step %g m)", checker.sweep_step());
-  return text;
+  std::string out = text;
+  if (checker.scene().padding() > 0) {
+    std::snprintf(text, sizeof text, ", padding %g m", checker.scene().padding());
+    out += text;
+  }
+  return out;
 }
 
 // A number of seconds > 0 (>= 0 when zero_ok).

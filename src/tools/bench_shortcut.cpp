@@ -22,11 +22,14 @@ namespace {
 const char* kUsage =
     "usage: armada bench shortcut [--env A,B,..] [--planner rrt,cbs] [--limit K] [--time S]\n"
     "                             [--fcl-time S] [--plan-time S] [--method M] [--csv FILE]\n"
-    "                             [--quick] [--sweep-step M | --discrete [--resolution R]]\n"
+    "                             [--quick] [--mode certified,discrete] [--sweep-step M]\n"
+    "                             [--resolution R] [--padding M]\n"
     "  Initial trajectories: each planner (on our checker) on the paper's instances of each\n"
     "  scene (default panda_two_rod, panda_four, panda_four_bins); each is shortcut with our\n"
     "  checker for --time (default 1 s) and with FCL for --fcl-time (default 60 s), same seed.\n"
     "  --limit K: the first K instances per scene. --quick: 2 instances, rrt, 0.2 s / 2 s.\n"
+    "  --mode: motion checks, one pass per mode (default certified; --discrete = --mode\n"
+    "  discrete): each mode plans its own initial trajectories; discrete rows are rrt/d, cbs/d.\n"
     "  Prints the time each backend needs to reach 50/90/100% of the improvement ours reaches\n"
     "  in --time, averaged over instances; --csv writes the curves.\n";
 
@@ -109,7 +112,7 @@ int main(int argc, char** argv) {
   armada::cli::Args args(
       argc, argv, "bench shortcut",
       armada::cli::with_motion_options({"--env", "--planner", "--limit", "--time", "--fcl-time",
-                                        "--plan-time", "--method", "--csv"}),
+                                        "--plan-time", "--method", "--csv", "--mode"}),
       armada::cli::with_motion_flags({"--quick"}));
   if (args.help()) {
     std::cout << kUsage;
@@ -127,25 +130,49 @@ int main(int argc, char** argv) {
     args.fail("unknown method '" + args.get("--method") +
               "' (dts, composite, prioritized, path, rr)");
 
+  if (args.has("--mode") && args.has("--discrete")) args.fail("--discrete is --mode discrete");
+  const auto modes =
+      armada::cli::split(args.get("--mode", args.has("--discrete") ? "discrete" : "certified"), ',');
+  for (const auto& m : modes)
+    if (m != "certified" && m != "discrete")
+      args.fail("unknown mode '" + m + "' (certified, discrete)");
+  if (args.has("--resolution") && std::find(modes.begin(), modes.end(), "discrete") == modes.end())
+    args.fail("--resolution applies to discrete motion checks");
+  if (args.has("--sweep-step") && std::find(modes.begin(), modes.end(), "certified") == modes.end())
+    args.fail("--sweep-step applies to certified motion checks");
+
   std::vector<Run> runs;
   std::vector<std::string> unplanned;
-  std::string motion_mode;
+  std::vector<std::string> motion_modes;
   try {
     for (const auto& env :
          armada::cli::split(args.get("--env", "panda_two_rod,panda_four,panda_four_bins"), ',')) {
-      const armada::Scene scene = armada::load_scene(env);
+      armada::Scene scene = armada::load_scene(env);
+      armada::cli::configure_padding(args, scene);
       armada::SimdChecker simd(scene);
       armada::FclChecker fcl(scene);
       fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
-      armada::cli::configure_motion(args, simd);
-      armada::cli::configure_motion(args, fcl);
-      motion_mode = armada::cli::motion_mode(simd);
+      for (armada::CollisionChecker* c : {static_cast<armada::CollisionChecker*>(&simd),
+                                          static_cast<armada::CollisionChecker*>(&fcl)}) {
+        if (args.has("--sweep-step"))
+          c->set_sweep_step(armada::cli::number_in(args, "--sweep-step", 0,
+                                                   armada::CollisionChecker::kMaxSweepStep));
+        if (args.has("--resolution"))
+          c->set_resolution(
+              armada::cli::number_in(args, "--resolution", 0, armada::cli::kMaxResolution));
+      }
       auto problems = armada::cli::paper_instances(scene, simd);
       if (static_cast<long>(problems.size()) > limit) problems.resize(limit);
+      for (const auto& mode : modes)
       for (const auto& planner_name : planners) {
+        simd.set_discrete(mode == "discrete");
+        fcl.set_discrete(mode == "discrete");
+        const std::string described = armada::cli::motion_mode(simd);
+        if (std::find(motion_modes.begin(), motion_modes.end(), described) == motion_modes.end())
+          motion_modes.push_back(described);
         auto planner = armada::cli::make_planner(args, planner_name);
-        std::cerr << "bench shortcut: " << scene.name() << ", " << planner_name << ", "
-                  << problems.size() << " instances\n";
+        std::cerr << "bench shortcut: " << scene.name() << ", " << planner_name << ", " << mode
+                  << ", " << problems.size() << " instances\n";
         for (std::size_t i = 0; i < problems.size(); ++i) {
           armada::PlanRequest request;
           request.start = problems[i].start;
@@ -154,8 +181,9 @@ int main(int argc, char** argv) {
           request.seed = i + 1;
           const armada::PlanOutcome plan = planner->plan(simd, request);
           if (plan.status != armada::PlanStatus::kSuccess) {
-            unplanned.push_back(scene.name() + " " + planner_name + " " + problems[i].name + " (" +
-                                armada::plan_status_name(plan.status) + ")");
+            unplanned.push_back(scene.name() + " " + planner_name + " " + mode + " " +
+                                problems[i].name + " (" + armada::plan_status_name(plan.status) +
+                                ")");
             continue;
           }
           for (const char* backend : {"simd", "fcl"}) {
@@ -173,7 +201,7 @@ int main(int argc, char** argv) {
                     planner_name,
                     backend,
                     problems[i].name,
-                    simd.discrete() ? "discrete" : "certified",
+                    mode,
                     plan.trajectory.makespan(),
                     {}};
             for (const auto& p : result.log) run.curve.emplace_back(p.time, p.makespan);
@@ -191,7 +219,10 @@ int main(int argc, char** argv) {
   const auto& order = groups.order;
   std::cout << "\nShortcutting (method " << armada::shortcut_method_name(method) << "), ours "
             << ours_budget << " s, FCL " << fcl_budget
-            << " s, same initial trajectories and seeds; motion checks: " << motion_mode << "\n"
+            << " s, same initial trajectories and seeds; motion checks: ";
+  for (std::size_t m = 0; m < motion_modes.size(); ++m)
+    std::cout << (m ? "; " : "") << motion_modes[m];
+  std::cout << (modes.size() > 1 ? " (rows /d)" : "") << "\n"
             << "Improvement = fraction of the initial makespan removed, averaged over instances.\n"
             << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::right
             << std::setw(4) << "n" << std::setw(12) << "ours@0.1s" << std::setw(12) << "ours@end"
@@ -262,11 +293,11 @@ int main(int argc, char** argv) {
   if (args.has("--csv")) {
     std::ofstream csv(args.get("--csv"));
     if (!csv) args.fail(args.get("--csv") + ": cannot write");
-    csv << "scene,planner,backend,instance,time_s,makespan_s,initial_makespan_s\n";
+    csv << "scene,planner,backend,mode,instance,time_s,makespan_s,initial_makespan_s\n";
     for (const auto& r : runs)
       for (double t : log_times(r.backend == "simd" ? ours_budget : fcl_budget))
-        csv << r.scene << "," << r.planner << "," << r.backend << "," << r.instance << "," << t
-            << "," << r.makespan_at(t) << "," << r.initial << "\n";
+        csv << r.scene << "," << r.planner << "," << r.backend << "," << r.mode << "," << r.instance
+            << "," << t << "," << r.makespan_at(t) << "," << r.initial << "\n";
   }
   return 0;
 }

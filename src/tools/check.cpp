@@ -6,16 +6,19 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/common/error.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "backends.hpp"
 #include "cli.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: armada check --env SCENE --configs FILE [--all]\n"
+    "usage: armada check --env SCENE --configs FILE [--all] [--padding M]\n"
     "  FILE: one composite configuration per line (robots in scene order, numbers separated\n"
     "  by spaces or commas; blank lines and lines starting with # are skipped).\n"
     "  Prints 1 (valid) or 0 followed by what collides: self|env|robot PART PART, where a part\n"
-    "  is robot/link, attachment:NAME or an obstacle name. --all lists every colliding pair.\n";
+    "  is robot/link, attachment:NAME or an obstacle name. --all lists every colliding pair.\n"
+    "  --padding: robot geometry grown by M metres against obstacles and other robots (default:\n"
+    "  the scene file's padding, else 0).\n";
 
 // Parses one line into numbers; returns an error message or "".
 std::string parse_line(const std::string& line, std::vector<double>& out) {
@@ -38,7 +41,7 @@ std::string parse_line(const std::string& line, std::vector<double>& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  armada::cli::Args args(argc, argv, "check", {"--env", "--configs"}, {"--all"});
+  armada::cli::Args args(argc, argv, "check", {"--env", "--configs", "--padding"}, {"--all"});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -46,7 +49,9 @@ int main(int argc, char** argv) {
   const std::string env = args.require("--env");
   const std::string file = args.require("--configs");
   try {
-    armada::SimdChecker checker(armada::load_scene(env));
+    armada::Scene scene = armada::load_scene(env);
+    armada::cli::configure_padding(args, scene);
+    armada::SimdChecker checker(std::move(scene));
     std::ifstream in(file);
     if (!in) args.fail(file + ": cannot open file");
     const bool all = args.has("--all");

@@ -24,7 +24,7 @@ const char* kUsage =
     "                   [--tolerance MM,MRAD]\n"
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
     "                   [--shortcut S [--method dts|composite|prioritized|path|rr]]\n"
-    "                   [--sweep-step M | --discrete [--resolution R]]\n"
+    "                   [--sweep-step M | --discrete [--resolution R]] [--padding M]\n"
     "                   [--tpg FILE.json [--method-tpg transit|pointwise] [--group K]]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"

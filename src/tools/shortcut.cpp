@@ -16,6 +16,7 @@ const char* kUsage =
     "usage: armada shortcut --env SCENE --in TRAJ.csv [--time S]\n"
     "                       [--method dts|composite|prioritized|path|rr] [--backend simd|fcl]\n"
     "                       [--seed N] [--out FILE] [--sweep-step M | --discrete [--resolution R]]\n"
+    "                       [--padding M]\n"
     "  TRAJ.csv: t, then one column per joint (robot_joint, scene order), samples every dt.\n"
     "  --time: shortcutting budget in seconds (default 1). Prints makespan and path length\n"
     "  before and after; --out writes the shortcut trajectory as CSV.\n"

@@ -15,6 +15,7 @@ const char* kUsage =
     "usage: armada tpg --env SCENE --in TRAJ.csv|GRAPH.json [--method transit|pointwise]\n"
     "                  [--group K] [--backend simd|fcl] [--threads N] [--shortcut S]\n"
     "                  [--seed N] [--out FILE.json] [--sweep-step M | --discrete [--resolution R]]\n"
+    "                  [--padding M]\n"
     "  Builds the temporal plan graph of a trajectory (as armada plan --out writes it): what\n"
     "  each arm must wait for so that any delays stay collision-free. Prints nodes per robot,\n"
     "  type-2 edges before and after reduction, build time and the makespans of the\n"

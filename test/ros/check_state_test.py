@@ -14,10 +14,11 @@ from sensor_msgs.msg import JointState
 from tf2_msgs.msg import TFMessage
 
 from armada.msg import ErrorCodes
-from armada.srv import CheckState, CheckStateRequest
+from armada.srv import CheckState, CheckStateRequest, GetScene
 
 PKG = 'armada'
 SERVICE = '/armada_planner/check_state'
+PADDED = '/armada_planner_padded'  # the same scene with ~padding 0.05
 ROBOTS = ['panda0', 'panda1']
 JOINTS = ['panda_joint%d' % i for i in range(1, 8)]
 NAMES = ['%s/%s' % (r, j) for r in ROBOTS for j in JOINTS]
@@ -158,6 +159,24 @@ class CheckStateTest(unittest.TestCase):
             self.assertAlmostEqual(t.transform.translation.z, 0.1, places=6)
         # panda0 is turned half a turn about z.
         self.assertAlmostEqual(abs(frames['panda0/base'].transform.rotation.z), 1.0, places=6)
+
+    def test_padding(self):
+        # 5 cm of padding: the ready pose's bases stand closer than that to the table (and the
+        # hands come within twice that of each other), and get_scene says what is in force.
+        rospy.wait_for_service(PADDED + '/check_state', timeout=60.0)
+        padded = rospy.ServiceProxy(PADDED + '/check_state', CheckState)
+        res = padded(CheckStateRequest(state=positional(READY), all_contacts=True))
+        self.assert_code(res, ErrorCodes.SUCCESS)
+        self.assertFalse(res.valid)
+        pairs = {(c.kind, c.first, c.second) for c in res.contacts}
+        self.assertIn(('env', 'panda0/panda_link0', 'table_segment_0'), pairs)
+        self.assertIn('robot', {c.kind for c in res.contacts})
+        self.assertNotIn('self', {c.kind for c in res.contacts})
+        self.assertTrue(self.call(positional(READY)).valid)
+        for node, padding in (('/armada_planner', 0.0), (PADDED, 0.05)):
+            rospy.wait_for_service(node + '/get_scene', timeout=60.0)
+            scene = rospy.ServiceProxy(node + '/get_scene', GetScene)()
+            self.assertEqual(scene.padding, padding)
 
     def test_zz_alive_after_bad_requests(self):
         bad = [positional([]), positional([math.nan] * 14), positional(READY * 2),

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,66 @@ INSTANTIATE_TEST_SUITE_P(Shipped, BetweenSamples, ::testing::ValuesIn(kRequests)
                            return std::string(info.param.scene) + "_" + info.param.start + "_" +
                                   info.param.goal;
                          });
+
+// Many requests per scene: ordered pairs of its valid named poses in file order, both planners
+// (2 s each; what does not plan in time is counted, not failed), each then shortcut with DTS.
+// Three pairs per scene by default, 100 with ARMADA_FULL_TESTS=1 (the measurement).
+class BetweenSamplesMany : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BetweenSamplesMany, EveryReturnedTrajectoryIsFreeAllAlong) {
+  const char* full = std::getenv("ARMADA_FULL_TESTS");
+  const int wanted = full && std::string(full) == "1" ? 100 : 3;
+  const Scene scene = load_scene(GetParam());
+  SimdChecker simd(scene);
+  test::ReferenceChecker ref(scene);
+  std::vector<NamedPose> poses;
+  for (const NamedPose& p : load_poses(GetParam(), scene))
+    if (simd.valid(p.config)) poses.push_back(p);
+  armada_test::TempDir cache;
+  Cbs::Options cbs_options;
+  cbs_options.roadmap.samples = 600;
+  cbs_options.cache_dir = cache.path();
+  RrtConnect rrt;
+  Cbs cbs(cbs_options);
+  int requests = 0, returned = 0, crossing = 0;
+  double worst = INFINITY;
+  for (std::size_t i = 0; i < poses.size() && requests < wanted; ++i)
+    for (std::size_t j = 0; j < poses.size() && requests < wanted; ++j) {
+      if (i == j) continue;
+      ++requests;
+      for (Planner* planner : {static_cast<Planner*>(&rrt), static_cast<Planner*>(&cbs)}) {
+        PlanRequest req;
+        req.start = poses[i].config;
+        req.goal = poses[j].config;
+        req.time_budget = 2;
+        req.seed = requests;
+        const PlanOutcome plan = planner->plan(simd, req);
+        if (plan.status != PlanStatus::kSuccess) continue;
+        ShortcutOptions options;
+        options.time_budget = 0.2;
+        options.seed = requests;
+        const ShortcutOutcome s = shortcut_trajectory(simd, plan.trajectory, options);
+        ASSERT_EQ(s.status, ShortcutStatus::kSuccess) << s.message;
+        for (const Trajectory* t : {&plan.trajectory, &s.trajectory}) {
+          const double c = clearance_between(ref, *t);
+          ++returned;
+          crossing += c < -kRounding;
+          worst = std::min(worst, c);
+        }
+      }
+    }
+  std::printf("between samples, %s: %d requests, %d trajectories returned, %d through collision, "
+              "smallest clearance between samples %.3g m\n",
+              GetParam(), requests, returned, crossing, worst);
+  EXPECT_EQ(requests, wanted);
+  EXPECT_GT(returned, 0);
+  EXPECT_EQ(crossing, 0) << "smallest clearance " << worst;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, BetweenSamplesMany,
+                         ::testing::Values("panda_two", "panda_two_rod", "panda_four",
+                                           "panda_four_bins", "panda_single"),
+                         [](const auto& info) { return std::string(info.param); });
 
 // The premise: with the paper's discrete checks, trajectories on panda_two_rod cut through
 // collision between their samples (at least one of these requests does).

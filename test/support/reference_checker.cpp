@@ -476,11 +476,13 @@ struct ReferenceChecker::Impl {
 
     // Two bodies. Link spheres meet an attachment's exact shape; two attachments meet shape to
     // shape.
-    // Distances are measured between the bodies as they are and then reduced by their margins,
-    // so the cuts on the way grow by the margins.
+    // Distances are measured between the bodies as they are and then reduced by their margins
+    // (and the scene's padding, except between a robot's own bodies), so the cuts on the way
+    // grow by the margins.
     void body_body(const Body& a, const Body& b, ContactKind kind) {
       if (stopped) return;
-      const double m = a.margin + b.margin, cut_m = cut() + m;
+      const double pad = kind == ContactKind::kSelf ? 0.0 : 2 * impl.scene().padding();
+      const double m = a.margin + b.margin + pad, cut_m = cut() + m;
       if ((a.centre - b.centre).norm() - a.radius - b.radius > cut_m) return;
       double d = kInf;
       if (a.attachment >= 0 && b.attachment >= 0) {
@@ -506,14 +508,14 @@ struct ReferenceChecker::Impl {
     // Link spheres, or an attachment's exact shape, against an obstacle's exact shape.
     void body_obstacle(const Body& a, const WorldShape& o) {
       if (stopped) return;
-      const double cut_m = cut() + a.margin;
+      const double m = a.margin + impl.scene().padding(), cut_m = cut() + m;
       if (point_distance(o, a.centre) - a.radius > cut_m) return;
       double d = kInf;
       for (const auto& s : a.spheres) d = std::min(d, point_distance(o, s.head<3>()) - s.w());
       // An attachment's cover contains its shape, so the shape is no closer than the cover:
       // only a cover within the cut needs the exact distance.
       if (a.attachment >= 0 && d <= cut_m) d = shape_distance(a.exact, o);
-      record(d - a.margin, ContactKind::kEnvironment, a, nullptr, o.index);
+      record(d - m, ContactKind::kEnvironment, a, nullptr, o.index);
     }
 
     void self_and_env(const RobotState& st, int robot) {

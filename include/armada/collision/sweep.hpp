@@ -27,10 +27,11 @@ struct SweepRates {
   // [scene attachment][joint of its robot].
   std::vector<std::vector<double>> attachment;
 };
-SweepRates sweep_rates(const Scene& scene);
+SweepRates sweep_rates(const Scene& scene);  // bodies grown by the scene's padding
 
-// One robot model's link rates, [link * dof + joint] (links without spheres get zeros).
-std::vector<double> link_sweep_rates(const RobotModel& model);
+// One robot model's link rates, [link * dof + joint] (links without spheres get zeros), for
+// spheres grown by `padding`.
+std::vector<double> link_sweep_rates(const RobotModel& model, double padding = 0);
 
 // Distance bound of a point set from joint j's axis: the set is the ball (centre in FK frame
 // `frame`, radius) of the model; 0 when joint j does not move that frame, 1 when prismatic.

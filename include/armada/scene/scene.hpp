@@ -105,6 +105,14 @@ class Scene {
   void set_robot_pair_enabled(int robot_a, int robot_b, bool enabled);
   void set_robot_obstacle_enabled(int robot, const std::string& obstacle, bool enabled);
 
+  // Padding (metres, default 0, as MoveIt's link padding): a safety margin by which every
+  // robot body (link spheres and held objects) grows against obstacles and other robots. A
+  // robot's own links and what it holds are checked against each other unpadded, as MoveIt
+  // checks self-collision, since their geometry relative to each other is known exactly.
+  static constexpr double kMaxPadding = 0.5;
+  double padding() const { return padding_; }
+  void set_padding(double metres);  // [0, kMaxPadding]; throws Error otherwise
+
   // Filters as the checkers read them.
   bool robot_pair_enabled(int a, int b) const;
   bool link_pair_enabled(int robot_a, int link_a, int robot_b, int link_b) const;
@@ -138,6 +146,7 @@ class Scene {
   std::vector<LinkPair> link_pair_overrides_;
   std::vector<char> robot_pair_disabled_;  // robot_count^2
   std::vector<std::pair<int, std::string>> robot_obstacle_disabled_;
+  double padding_ = 0;
   SceneVersions versions_;
 };
 
