@@ -185,6 +185,7 @@ std::string roadmap_cache_key(CollisionChecker& checker, int robot, const Roadma
   w.f64(checker.resolution());
   w.i32(checker.discrete() ? 1 : 0);
   w.f64(checker.sweep_step());
+  w.f64(scene.padding());
   w.i32(options.samples);
   w.f64(options.radius);
   w.i32(options.max_neighbors);

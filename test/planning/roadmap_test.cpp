@@ -284,6 +284,8 @@ TEST(Roadmap, CacheMissesExactlyWhenRobotAffected) {
   expect_miss_then_hit("another resolution");
   simd.set_sweep_step(0.02);
   expect_miss_then_hit("another sweep step");
+  simd.scene().set_padding(0.01);
+  expect_miss_then_hit("another padding");
   // Each motion mode keeps its own file: switching back finds the certified roadmap again.
   const std::string certified = roadmap_cache_path(simd, 0, dir.path());
   simd.set_discrete(true);
