@@ -495,9 +495,17 @@ void FclChecker::Impl::place_bodies(RobotBodies& rb, const std::vector<Pose>& fr
   rb.manager.update();
 }
 
+// The SIMD checker's order: the environment before self for a verdict (cheaper in a cluttered
+// cell, README "FK_CC_Multi"), self first when contacts are reported (Alg. 1's order).
 void FclChecker::Impl::check_robot(int robot, Probe& p) {
-  own(robot).manager.collide(&p, on_collision);
-  if (!p.done()) robots[robot]->manager.collide(&env, &p, on_collision);
+  Manager& mine = robots[robot]->manager;
+  if (p.out) {
+    own(robot).manager.collide(&p, on_collision);
+    if (!p.done()) mine.collide(&env, &p, on_collision);
+    return;
+  }
+  mine.collide(&env, &p, on_collision);
+  if (!p.done()) own(robot).manager.collide(&p, on_collision);
 }
 
 void FclChecker::Impl::check_pair(int a, int b, Probe& p) {
@@ -505,7 +513,7 @@ void FclChecker::Impl::check_pair(int a, int b, Probe& p) {
   robots[a]->manager.collide(&robots[b]->manager, &p, on_collision);
 }
 
-// Alg. 1's order: per robot FK, self, environment; then the robot pairs.
+// Alg. 1's order: per robot FK, its own checks (check_robot); then the robot pairs.
 void FclChecker::Impl::check_composite(const double* q, Probe& p) {
   const int n = scene.robot_count();
   for (int r = 0; r < n; ++r) {

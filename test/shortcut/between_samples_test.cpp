@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, BetweenSamples, ::testing::ValuesIn(kRequests)
 
 // Many requests per scene: ordered pairs of its valid named poses in file order, both planners
 // (2 s each; what does not plan in time is counted, not failed), each then shortcut with DTS.
-// Three pairs per scene by default, 100 with ARMADA_FULL_TESTS=1 (the measurement).
+// Three pairs per scene by default, 100 (or all there are) with ARMADA_FULL_TESTS=1.
 class BetweenSamplesMany : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(BetweenSamplesMany, EveryReturnedTrajectoryIsFreeAllAlong) {
@@ -152,7 +152,9 @@ TEST_P(BetweenSamplesMany, EveryReturnedTrajectoryIsFreeAllAlong) {
   std::printf("between samples, %s: %d requests, %d trajectories returned, %d through collision, "
               "smallest clearance between samples %.3g m\n",
               GetParam(), requests, returned, crossing, worst);
-  EXPECT_EQ(requests, wanted);
+  const int pairs = static_cast<int>(poses.size() * (poses.size() - 1));
+  EXPECT_EQ(requests, std::min(wanted, pairs));  // panda_two has 90 ordered pairs
+  EXPECT_GE(pairs, 3);
   EXPECT_GT(returned, 0);
   EXPECT_EQ(crossing, 0) << "smallest clearance " << worst;
 }
