@@ -70,11 +70,18 @@ target_compile_options(armada_simd_avx512 PRIVATE ${ARMADA_WARNINGS} -Wno-maybe-
 target_link_libraries(armada_simd_avx512 PRIVATE armada_core)
 target_link_options(armada_simd_avx512 PRIVATE -Wl,-Bsymbolic -Wl,--no-undefined)
 
-# Command-line tools wrapped by scripts/armada.
+# Command-line tools wrapped by scripts/armada. The benchmarks print the flags the core was
+# built with (armada/tools/backends.hpp, build_flags).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" ARMADA_BUILD_TYPE)
+string(JOIN " " ARMADA_FLAGS_TEXT ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ARMADA_BUILD_TYPE}}
+  ${ARMADA_SIMD_FLAGS})
+string(JOIN " " ARMADA_AVX512_TEXT ${ARMADA_AVX512_FLAGS})
 foreach(tool assemble check ik plan shortcut tpg execute bench_collision bench_planning
     bench_shortcut bench_tpg bench_execution bench_assembly)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})
+  target_compile_definitions(armada_${tool} PRIVATE ARMADA_BUILD_FLAGS="${ARMADA_FLAGS_TEXT}"
+    ARMADA_AVX512_BUILD_FLAGS="${ARMADA_AVX512_TEXT}")
   target_link_libraries(armada_${tool} armada_core)
   add_dependencies(armada_${tool} armada_simd_avx512)
 endforeach()

@@ -163,9 +163,9 @@ class Kernel final : public collision::SimdKernel {
     q.resize(scene.dof());
     // The single kernels read the compiled radii alone: no padding.
     padding = static_cast<float>(scene.padding());
-    single_ok = padding == 0 && std::all_of(robots.begin(), robots.end(), [](const CompiledRobot& r) {
-      return r.parts.size() <= 64;
-    });
+    single_ok = padding == 0 &&
+                std::all_of(robots.begin(), robots.end(),
+                            [](const CompiledRobot& r) { return r.parts.size() <= 64; });
     layouts.assign(count, {});
     single_base.assign(count, {});
     single_world.assign(count, {});

@@ -7,6 +7,8 @@
 #include <set>
 #include <string>
 
+#include <fcl/config.h>
+
 #include "armada/baseline/fcl_checker.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/planning/cbs.hpp"
@@ -98,6 +100,20 @@ inline std::string motion_mode(const CollisionChecker& checker) {
     out += text;
   }
   return out;
+}
+
+// How both sides were built, for benchmark headers: ours from this build's flags (CMake), FCL
+// as Debian builds it (its library holds no AVX instructions: objdump finds no ymm register),
+// with our calls into it built with our flags.
+inline std::string build_flags() {
+#ifndef ARMADA_BUILD_FLAGS
+#define ARMADA_BUILD_FLAGS "unknown"
+#define ARMADA_AVX512_BUILD_FLAGS "unknown"
+#endif
+  return std::string("Build: ours g++ ") + __VERSION__ + " " + ARMADA_BUILD_FLAGS +
+         " (AVX-512 kernels also " + ARMADA_AVX512_BUILD_FLAGS + "); FCL " + FCL_VERSION +
+         " as Debian's libfcl package builds it (no AVX instructions), our calls into it with "
+         "our flags";
 }
 
 // A number of seconds > 0 (>= 0 when zero_ok).

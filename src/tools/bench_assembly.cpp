@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
     std::cout << "armada bench assembly: ours (SIMD) and FCL, the same algorithm and seeds; "
                  "certified motion checks; TPG construction on "
               << threads << (threads == 1 ? " thread" : " threads")
-              << " each, everything else on one\n";
+              << " each, everything else on one\n"
+              << armada::cli::build_flags() << "\n";
     std::cout << std::left << std::setw(8) << "task" << std::right << std::setw(6) << "parts"
               << std::setw(18) << "stage" << std::setw(11) << "ours s" << std::setw(11) << "FCL s"
               << std::setw(10) << "FCL/ours"

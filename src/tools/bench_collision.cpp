@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
 
   std::cout << "\nCollision checking, microseconds per call (" << samples
             << " random samples, the same for both, timed in alternating blocks; our kernels: "
-            << isa << ")\nmotion: " << sweep << "; motion_d: " << resolution << "\n";
+            << isa << ")\nmotion: " << sweep << "; motion_d: " << resolution << "\n"
+            << armada::cli::build_flags() << "\n";
   std::cout << std::left << std::setw(18) << "scene" << std::setw(8) << "check" << std::right
             << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
             << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours"

@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
 
   std::cout << "\nExecution in simulated time (tick 0.01 s, full check every tick), " << seeds
             << " seeds per graph\n"
+            << cli::build_flags() << "\n"
             << std::left << std::setw(16) << "scene" << std::setw(5) << "plan" << std::setw(7)
             << "delays" << std::setw(6) << "mode" << std::right << std::setw(6) << "runs"
             << std::setw(9) << "contact" << std::setw(10) << "c_ticks" << std::setw(7) << "dead"

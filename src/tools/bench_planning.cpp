@@ -201,6 +201,7 @@ int main(int argc, char** argv) {
   // Summary per scene and planner: each backend, then the ratio of median times.
   std::cout << "\nPlanning, budget " << budget << " s (same instances and seeds per backend)\n"
             << "motion checks: " << sweep_mode << "; planner/d: " << discrete_mode << "\n"
+            << armada::cli::build_flags() << "\n"
             << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"
             << std::setw(14) << "mean_s" << std::setw(12) << "fcl/ours"

@@ -131,8 +131,8 @@ int main(int argc, char** argv) {
               "' (dts, composite, prioritized, path, rr)");
 
   if (args.has("--mode") && args.has("--discrete")) args.fail("--discrete is --mode discrete");
-  const auto modes =
-      armada::cli::split(args.get("--mode", args.has("--discrete") ? "discrete" : "certified"), ',');
+  const std::string default_mode = args.has("--discrete") ? "discrete" : "certified";
+  const auto modes = armada::cli::split(args.get("--mode", default_mode), ',');
   for (const auto& m : modes)
     if (m != "certified" && m != "discrete")
       args.fail("unknown mode '" + m + "' (certified, discrete)");
@@ -223,6 +223,7 @@ int main(int argc, char** argv) {
   for (std::size_t m = 0; m < motion_modes.size(); ++m)
     std::cout << (m ? "; " : "") << motion_modes[m];
   std::cout << (modes.size() > 1 ? " (rows /d)" : "") << "\n"
+            << armada::cli::build_flags() << "\n"
             << "Improvement = fraction of the initial makespan removed, averaged over instances.\n"
             << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::right
             << std::setw(4) << "n" << std::setw(12) << "ours@0.1s" << std::setw(12) << "ours@end"

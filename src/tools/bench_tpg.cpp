@@ -150,6 +150,7 @@ int main(int argc, char** argv) {
   // Per scene and planner, on the trajectories' own grid: means over instances built by all.
   std::cout << "\nTPG construction (certified checks; transit K = " << group
             << "; FCL all cores = " << threads << " threads)\n"
+            << cli::build_flags() << "\n"
             << std::left << std::setw(16) << "scene" << std::setw(6) << "plan" << std::setw(11)
             << "method" << std::setw(6) << "back" << std::right << std::setw(4) << "thr"
             << std::setw(5) << "ok" << std::setw(12) << "build_s" << std::setw(10) << "nodes"

@@ -211,8 +211,8 @@ TEST_P(PaddedBackend, CertifiedMotionsKeepThePaddingAllAlong) {
     for (const auto& r : scene.robots())
       for (int j = 0; j < r.model->dof(); ++j) {
         const auto& jl = r.model->joints[j];
-        b.push_back(std::clamp(a[r.offset + j] + std::uniform_real_distribution<double>(-0.4, 0.4)(rng),
-                               jl.lower, jl.upper));
+        const double step = std::uniform_real_distribution<double>(-0.4, 0.4)(rng);
+        b.push_back(std::clamp(a[r.offset + j] + step, jl.lower, jl.upper));
       }
     if (!checker->valid(a)) continue;
     ++motions;
