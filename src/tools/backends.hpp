@@ -86,6 +86,14 @@ inline void configure_motion(const Args& args, CollisionChecker& checker) {
   }
 }
 
+// --sweep-step and --resolution alone, for the benchmarks that run both modes in one run.
+inline void configure_steps(const Args& args, CollisionChecker& checker) {
+  if (args.has("--sweep-step"))
+    checker.set_sweep_step(number_in(args, "--sweep-step", 0, CollisionChecker::kMaxSweepStep));
+  if (args.has("--resolution"))
+    checker.set_resolution(number_in(args, "--resolution", 0, kMaxResolution));
+}
+
 // "certified (sweep step 0.04 m)" or "discrete (resolution 0.1 rad)": for benchmark headers.
 inline std::string motion_mode(const CollisionChecker& checker) {
   char text[96];

@@ -152,15 +152,8 @@ int main(int argc, char** argv) {
       armada::SimdChecker simd(scene);
       armada::FclChecker fcl(scene);
       fcl.set_rake_lanes(simd.lanes());  // both visit an edge's states in the same order
-      for (armada::CollisionChecker* c : {static_cast<armada::CollisionChecker*>(&simd),
-                                          static_cast<armada::CollisionChecker*>(&fcl)}) {
-        if (args.has("--sweep-step"))
-          c->set_sweep_step(armada::cli::number_in(args, "--sweep-step", 0,
-                                                   armada::CollisionChecker::kMaxSweepStep));
-        if (args.has("--resolution"))
-          c->set_resolution(
-              armada::cli::number_in(args, "--resolution", 0, armada::cli::kMaxResolution));
-      }
+      armada::cli::configure_steps(args, simd);
+      armada::cli::configure_steps(args, fcl);
       auto problems = armada::cli::paper_instances(scene, simd);
       if (static_cast<long>(problems.size()) > limit) problems.resize(limit);
       for (const auto& mode : modes)
