@@ -56,8 +56,9 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   const Scene& scene = checker.scene();
   const int robots = scene.robot_count();
   const std::vector<char> moving = moving_robots(request, robots);
-  // Roadmaps (not planning time): the in-memory copy, else the disk cache, else a build.
-  const auto roadmap_started = Clock::now();
+  // Roadmaps: the in-memory one, else the disk cache, else a build. Only loads and builds go to
+  // roadmap_time (once per scene); the per-request copy and its key are planning time, since a
+  // user waits for them on every request.
   std::vector<Roadmap> maps;
   std::vector<std::string> keys;
   try {
@@ -68,15 +69,22 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
         continue;
       }
       auto it = roadmaps_.find(keys.back());
-      if (it == roadmaps_.end())
-        it = roadmaps_
-                 .emplace(keys.back(), load_or_build(checker, r, options_.roadmap,
-                                                     options_.cache_dir, nullptr, stop))
-                 .first;
+      if (it == roadmaps_.end()) {
+        const auto load_started = Clock::now();
+        try {
+          it = roadmaps_
+                   .emplace(keys.back(), load_or_build(checker, r, options_.roadmap,
+                                                       options_.cache_dir, nullptr, stop))
+                   .first;
+        } catch (const RoadmapInterrupted&) {
+          result.stats.roadmap_time += seconds(Clock::now() - load_started);
+          throw;
+        }
+        result.stats.roadmap_time += seconds(Clock::now() - load_started);
+      }
       maps.push_back(it->second);  // a copy: start and goal must not pollute the cached one
     }
   } catch (const RoadmapInterrupted&) {
-    result.stats.roadmap_time = seconds(Clock::now() - roadmap_started);
     return finish(PlanStatus::kTimedOut, "stopped while building roadmaps");
   }
   // Only the current scene's roadmaps stay in memory: a long-running node that sees many scene
@@ -84,7 +92,6 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   for (auto it = roadmaps_.begin(); it != roadmaps_.end();)
     it = std::find(keys.begin(), keys.end(), it->first) == keys.end() ? roadmaps_.erase(it)
                                                                       : std::next(it);
-  result.stats.roadmap_time = seconds(Clock::now() - roadmap_started);
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(request.time_budget));
 

@@ -172,6 +172,10 @@ TEST(CbsDeterminism, SameSeedSameResult) {
   const PlanOutcome c = first.plan(simd, req);
   ASSERT_EQ(c.status, PlanStatus::kSuccess) << c.message;
   EXPECT_EQ(a.path, c.path);
+  // The first call loaded or built the roadmaps (not planning time); the second found them in
+  // memory, so everything it did, the per-request copy included, is planning time.
+  EXPECT_GT(a.stats.roadmap_time, 0.0);
+  EXPECT_EQ(c.stats.roadmap_time, 0.0);
 }
 
 TEST(CbsRequests, InvalidStartAndGoal) {

@@ -12,8 +12,9 @@
 // forbids j that vertex (or that edge) at t.
 //
 // Roadmaps come from load_or_build (disk cache) and are kept in memory by the planner object;
-// their load/build time goes to PlanStats::roadmap_time, not planning_time. Start and goal join a
-// per-request copy with connect_vertex; when an arm's start and goal end up unconnected or in
+// their load/build time goes to PlanStats::roadmap_time, not planning_time (0 when every arm's
+// roadmap is already in memory). Start and goal join a per-request copy with connect_vertex,
+// whose making is planning time; when an arm's start and goal end up unconnected or in
 // different components, a single-arm RRT-Connect path between them (self + environment, seeded
 // from the request seed, within the time budget) is added to that copy.
 #include <map>
