@@ -34,12 +34,6 @@ double dense_clearance(test::ReferenceChecker& ref, const std::vector<double>& a
   return c;
 }
 
-std::unique_ptr<CollisionChecker> make(const std::string& backend, const Scene& scene) {
-  if (backend == "simd") return std::make_unique<SimdChecker>(scene);
-  if (backend == "fcl") return std::make_unique<FclChecker>(scene);
-  return std::make_unique<test::ReferenceChecker>(scene);
-}
-
 // One Panda turning its first joint by 0.4 rad; a small ball just outside the sphere that
 // reaches furthest from that axis, at the middle of the turn, `gap` metres from its surface
 // (negative: overlapping). Neither end state is near the ball.
@@ -72,7 +66,7 @@ TEST_P(CertifiedMotion, CatchesACollisionBetweenTheDiscreteStates) {
   ASSERT_GT(ref.signed_clearance(t.a.data()), 0);
   ASSERT_GT(ref.signed_clearance(t.b.data()), 0);
   ASSERT_LT(dense_clearance(ref, t.a, t.b, 400), 0);
-  auto c = make(GetParam(), t.scene);
+  auto c = make_backend(GetParam(), t.scene);
   c->set_discrete(true);
   c->set_resolution(0.4);  // one state: b
   EXPECT_TRUE(c->motion_valid(t.a, t.b)) << "the discrete check cannot see the ball";
@@ -88,7 +82,7 @@ TEST_P(CertifiedMotion, AcceptsAFreeMotionThatPassesCloserThanTheFirstMargins) {
   Turn t = turn_past_ball(0.002);
   test::ReferenceChecker ref(t.scene);
   ASSERT_GT(dense_clearance(ref, t.a, t.b, 400), 0.0015);
-  auto c = make(GetParam(), t.scene);
+  auto c = make_backend(GetParam(), t.scene);
   EXPECT_TRUE(c->motion_valid(t.a, t.b));
   EXPECT_TRUE(c->robot_motion_valid(0, t.a.data(), t.b.data()));
   // Coarse parts alone would have refused it: with a 0.1 m sweep step the first margins are
@@ -99,16 +93,16 @@ TEST_P(CertifiedMotion, AcceptsAFreeMotionThatPassesCloserThanTheFirstMargins) {
 
 TEST_P(CertifiedMotion, RefusesAMotionThatComesWithinTheFinestMargin) {
   Turn t = turn_past_ball(0.3 * CollisionChecker::kFinestMargin);
-  auto c = make(GetParam(), t.scene);
+  auto c = make_backend(GetParam(), t.scene);
   EXPECT_FALSE(c->motion_valid(t.a, t.b));
   Turn wide = turn_past_ball(30 * CollisionChecker::kFinestMargin);
-  auto w = make(GetParam(), wide.scene);
+  auto w = make_backend(GetParam(), wide.scene);
   EXPECT_TRUE(w->motion_valid(wide.a, wide.b));
 }
 
 TEST_P(CertifiedMotion, AMotionThatDoesNotMoveIsItsOneState) {
   Turn t = turn_past_ball(-0.001);
-  auto c = make(GetParam(), t.scene);
+  auto c = make_backend(GetParam(), t.scene);
   EXPECT_TRUE(c->motion_valid(t.a, t.a));
   const auto mid = lerp(t.a, t.b, 0.5);
   EXPECT_FALSE(c->motion_valid(mid, mid));
@@ -119,7 +113,7 @@ TEST_P(CertifiedMotion, PairsAlongAMotionSeeWhatTheirStatesMiss) {
   // ends clear: the pair collides between the states.
   const Scene scene = load_scene("panda_two");
   test::ReferenceChecker ref(scene);
-  auto c = make(GetParam(), scene);
+  auto c = make_backend(GetParam(), scene);
   std::mt19937_64 rng(21);
   int found = 0, certified_free = 0;
   for (int trial = 0; trial < 4000 && found < 3; ++trial) {

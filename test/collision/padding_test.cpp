@@ -25,21 +25,6 @@ namespace {
 // The Panda's ready pose (panda_four's pose file).
 const std::vector<double> kReady = {0.0, -0.5, 0.0, -1.5, 0.0, 1.0, 0.0};
 
-std::unique_ptr<CollisionChecker> make(const std::string& backend, const Scene& scene) {
-  if (backend == "simd") return std::make_unique<SimdChecker>(scene);
-  if (backend == "fcl") return std::make_unique<FclChecker>(scene);
-  return std::make_unique<test::ReferenceChecker>(scene);
-}
-
-std::vector<double> random_state(const Scene& scene, std::mt19937_64& rng) {
-  std::vector<double> q;
-  for (const auto& r : scene.robots()) {
-    const auto qr = random_robot_config(*r.model, rng);
-    q.insert(q.end(), qr.begin(), qr.end());
-  }
-  return q;
-}
-
 Scene padded(Scene scene, double padding) {
   scene.set_padding(padding);
   return scene;
@@ -89,7 +74,7 @@ TEST(Padding, TheReferenceMeasuresWhatPaddingMeans) {
     test::ReferenceChecker unpadded(scene), ref(padded(scene, 0.03));
     std::mt19937_64 rng(3);
     for (int i = 0; i < 200; ++i) {
-      const auto q = random_state(scene, rng);
+      const auto q = random_config(scene, rng);
       // Below 0.5 m the pairs within 1 m decide it; penetration depths beyond 1 cm do not
       // matter to a verdict.
       const auto clamp = [](double c) { return std::clamp(c, -0.01, 0.5); };
@@ -112,12 +97,12 @@ TEST_P(PaddedBackend, AgreesWithTheReferenceOnRandomStates) {
   for (const std::string name : {"panda_four", "panda_two_rod"}) {
     const Scene scene = load_scene(name);
     test::ReferenceChecker unpadded(scene), ref(padded(scene, padding));
-    auto checker = make(GetParam(), padded(scene, padding));
-    auto plain = make(GetParam(), scene);
+    auto checker = make_backend(GetParam(), padded(scene, padding));
+    auto plain = make_backend(GetParam(), scene);
     std::mt19937_64 rng(11);
     int valid = 0, valid_unpadded = 0, refused_more = 0, self_close = 0, states = 0;
     while (states < 3000) {
-      const auto q = random_state(scene, rng);
+      const auto q = random_config(scene, rng);
       const double c = ref.signed_clearance(q.data());
       if (std::abs(c) < 1e-4) continue;
       ++states;
@@ -149,7 +134,7 @@ TEST_P(PaddedBackend, OwnLinksAreCheckedUnpadded) {
   const std::vector<double> ready = kReady;
   test::ReferenceChecker unpadded(alone);
   EXPECT_FALSE(unpadded.near_contacts(ready.data(), 2 * Scene::kMaxPadding).empty());
-  EXPECT_TRUE(make(GetParam(), padded(alone, Scene::kMaxPadding))->valid(ready));
+  EXPECT_TRUE(make_backend(GetParam(), padded(alone, Scene::kMaxPadding))->valid(ready));
 }
 
 // Parts fixed to the base are checked once per scene version: they carry the padding too.
@@ -169,7 +154,7 @@ TEST_P(PaddedBackend, TheBaseCarriesThePadding) {
     if (n.contact.first != "panda0/panda_link0" || n.contact.second != "floor")
       other = std::min(other, n.contact.kind == ContactKind::kSelf ? INFINITY : n.distance);
   ASSERT_GT(other, base_gap + 0.01) << "the floor is not the nearest obstacle";
-  auto checker = make(GetParam(), padded(scene, base_gap - 0.002));
+  auto checker = make_backend(GetParam(), padded(scene, base_gap - 0.002));
   EXPECT_TRUE(checker->valid(ready));
   checker->scene().set_padding(base_gap + 0.002);
   const auto contacts = checker->contacts(ready.data(), true);
@@ -188,7 +173,7 @@ TEST_P(PaddedBackend, AChangeOfPaddingReachesTheChecker) {
     if (n.contact.kind != ContactKind::kSelf) gap = std::min(gap, n.distance);
   ASSERT_GT(gap, 0.01);
   ASSERT_LT(gap, 0.4);
-  auto checker = make(GetParam(), scene);
+  auto checker = make_backend(GetParam(), scene);
   EXPECT_TRUE(checker->valid(reach));
   checker->scene().set_padding(gap + 1e-3);  // the nearest pair now overlaps
   EXPECT_FALSE(checker->valid(reach));
@@ -201,12 +186,12 @@ TEST_P(PaddedBackend, AChangeOfPaddingReachesTheChecker) {
 TEST_P(PaddedBackend, CertifiedMotionsKeepThePaddingAllAlong) {
   const Scene scene = padded(load_scene("panda_four"), 0.02);
   test::ReferenceChecker ref(scene);
-  auto checker = make(GetParam(), scene);
+  auto checker = make_backend(GetParam(), scene);
   std::mt19937_64 rng(7);
   int certified = 0, motions = 0;
   double worst = INFINITY;
   while (motions < 60) {
-    const auto a = random_state(scene, rng);
+    const auto a = random_config(scene, rng);
     std::vector<double> b;
     for (const auto& r : scene.robots())
       for (int j = 0; j < r.model->dof(); ++j) {

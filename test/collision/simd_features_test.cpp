@@ -118,15 +118,6 @@ void expect_robot_valid(SimdChecker& c, int r, const std::vector<double>& q_robo
   EXPECT_EQ(c.robot_valid_batch(r, q_robot.data(), 1), expected) << "robot_valid_batch";
 }
 
-std::vector<double> random_config(const Scene& scene, std::mt19937_64& rng) {
-  std::vector<double> q;
-  for (const auto& r : scene.robots()) {
-    const auto qr = random_robot_config(*r.model, rng);
-    q.insert(q.end(), qr.begin(), qr.end());
-  }
-  return q;
-}
-
 // A named pose perturbed by normal noise, clamped to the joint limits.
 std::vector<double> perturbed(const Scene& scene, std::vector<double> q, double sigma,
                               std::mt19937_64& rng) {

@@ -69,6 +69,18 @@ PlanRequest request_of(const Scene& scene, const Request& r, std::uint64_t seed)
   return req;
 }
 
+// RRT-Connect, and CBS-MP on small roadmaps cached in a scratch directory.
+struct BothPlanners {
+  armada_test::TempDir cache;
+  RrtConnect rrt;
+  Cbs cbs{[this] {
+    Cbs::Options o;
+    o.roadmap.samples = 600;
+    o.cache_dir = cache.path();
+    return o;
+  }()};
+};
+
 class BetweenSamples : public ::testing::TestWithParam<Request> {};
 
 TEST_P(BetweenSamples, PlannedAndShortcutTrajectoriesAreFreeAllAlong) {
@@ -76,12 +88,9 @@ TEST_P(BetweenSamples, PlannedAndShortcutTrajectoriesAreFreeAllAlong) {
   const Scene scene = load_scene(r.scene);
   SimdChecker simd(scene);
   test::ReferenceChecker ref(scene);
-  armada_test::TempDir cache;
-  Cbs::Options cbs_options;
-  cbs_options.roadmap.samples = 600;
-  cbs_options.cache_dir = cache.path();
-  RrtConnect rrt;
-  Cbs cbs(cbs_options);
+  BothPlanners planners;
+  RrtConnect& rrt = planners.rrt;
+  Cbs& cbs = planners.cbs;
   for (Planner* planner : {static_cast<Planner*>(&rrt), static_cast<Planner*>(&cbs)}) {
     const bool is_rrt = planner == &rrt;
     SCOPED_TRACE(std::string(is_rrt ? "rrt " : "cbs ") + r.start + " -> " + r.goal);
@@ -116,12 +125,9 @@ TEST_P(BetweenSamplesMany, EveryReturnedTrajectoryIsFreeAllAlong) {
   std::vector<NamedPose> poses;
   for (const NamedPose& p : load_poses(GetParam(), scene))
     if (simd.valid(p.config)) poses.push_back(p);
-  armada_test::TempDir cache;
-  Cbs::Options cbs_options;
-  cbs_options.roadmap.samples = 600;
-  cbs_options.cache_dir = cache.path();
-  RrtConnect rrt;
-  Cbs cbs(cbs_options);
+  BothPlanners planners;
+  RrtConnect& rrt = planners.rrt;
+  Cbs& cbs = planners.cbs;
   int requests = 0, returned = 0, crossing = 0;
   double worst = INFINITY;
   for (std::size_t i = 0; i < poses.size() && requests < wanted; ++i)

@@ -4,12 +4,30 @@
 
 #include <algorithm>
 
+#include "armada/baseline/fcl_checker.hpp"
+#include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "support/reference_checker.hpp"
 
 namespace armada {
 
 void discrete_for_bins(CollisionChecker& checker) {
   if (checker.scene().name() == "panda_four_bins") checker.set_discrete(true);
+}
+
+std::vector<double> random_config(const Scene& scene, std::mt19937_64& rng) {
+  std::vector<double> q;
+  for (const auto& r : scene.robots()) {
+    const auto qr = random_robot_config(*r.model, rng);
+    q.insert(q.end(), qr.begin(), qr.end());
+  }
+  return q;
+}
+
+std::unique_ptr<CollisionChecker> make_backend(const std::string& backend, const Scene& scene) {
+  if (backend == "simd") return std::make_unique<SimdChecker>(scene);
+  if (backend == "fcl") return std::make_unique<FclChecker>(scene);
+  return std::make_unique<test::ReferenceChecker>(scene);
 }
 
 std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng) {

@@ -1,5 +1,6 @@
 #pragma once
 // Configurations the checker tests share: named poses and per-robot edits of composite ones.
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -30,6 +31,11 @@ std::vector<double> named_pose(const Scene& scene, const std::string& file,
                                const std::string& name);
 // A configuration of one robot, uniform within its joint limits.
 std::vector<double> random_robot_config(const RobotModel& model, std::mt19937_64& rng);
+// A composite configuration: every robot's, in scene order.
+std::vector<double> random_config(const Scene& scene, std::mt19937_64& rng);
+
+// A checker by backend name: "simd", "fcl", else the double-precision reference.
+std::unique_ptr<CollisionChecker> make_backend(const std::string& backend, const Scene& scene);
 
 // panda_four_bins plans in the paper's discrete mode in tests: its named poses clear the bins'
 // walls by 28 um to 0.3 mm, and certified planning between them rarely succeeds within a test's
