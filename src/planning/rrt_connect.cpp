@@ -215,7 +215,15 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
+  PlanTimes& times = result.stats.times;
+  double mark = 0;
+  auto lap = [&](double& part) {  // the time since the last lap goes to `part`
+    const double now = elapsed();
+    part += now - mark;
+    mark = now;
+  };
   result.status = validate_request(checker, request, result.message);
+  lap(times.validation);
   if (result.status != PlanStatus::kSuccess) {
     result.planning_time = elapsed();
     return result;
@@ -229,6 +237,7 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
   result.path = rrt::connect(checker, rrt::kComposite, request.start.data(), request.goal.data(),
                              options_, request.seed, out_of_time, result.stats,
                              moving_robots(request, checker.scene().robot_count()));
+  lap(times.search);
   if (result.path.empty()) {
     result.status = PlanStatus::kTimedOut;
     result.message = "no path within " + std::to_string(request.time_budget) + " s";
@@ -237,7 +246,10 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
   }
   result.trajectory =
       time_parametrize(result.path, request.dt, request.max_velocity, checker.scene());
-  if (!trajectory_valid(checker, result.trajectory)) {
+  lap(times.parametrization);
+  const bool dense_ok = trajectory_valid(checker, result.trajectory);
+  lap(times.recheck);
+  if (!dense_ok) {
     result.status = PlanStatus::kFailed;
     result.message = "internal error: the trajectory failed dense re-validation";
   } else {

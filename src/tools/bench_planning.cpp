@@ -47,6 +47,7 @@ struct Run {
   std::string mode;  // "certified" or "discrete"
   double time = 0, makespan = 0;
   long ct_expansions = -1;  // cbs only
+  armada::PlanTimes parts;
 };
 
 std::vector<double> problem_configuration(const YAML::Node& node, const armada::Scene& scene,
@@ -183,7 +184,8 @@ int main(int argc, char** argv) {
                             armada::plan_status_name(r.status), set.groups[i], mode,
                             r.planning_time,
                             r.trajectory.makespan(),
-                            planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1});
+                            planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1,
+                            r.stats.times});
           }
         }
     }
@@ -229,16 +231,49 @@ int main(int argc, char** argv) {
           std::cout << "  unsolved: " << r->instance << " (" << r->status << ")\n";
     }
   }
+  // Where the time goes, for the solved runs: the search alone compares with planners that
+  // return only a path.
+  std::cout << "\nParts of the planning time, mean over solved runs, ms\n"
+            << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
+            << "backend" << std::right << std::setw(12) << "validation" << std::setw(13)
+            << "preparation" << std::setw(12) << "search" << std::setw(12) << "param" << std::setw(12)
+            << "recheck" << std::setw(12) << "total"
+            << "\n";
+  for (const auto& key : order)
+    for (const auto& backend : backends) {
+      armada::PlanTimes sum;
+      double total = 0;
+      int solved = 0;
+      for (const Run* r : by[key][backend]) {
+        if (r->status != "success") continue;
+        ++solved;
+        sum.validation += r->parts.validation;
+        sum.preparation += r->parts.preparation;
+        sum.search += r->parts.search;
+        sum.parametrization += r->parts.parametrization;
+        sum.recheck += r->parts.recheck;
+        total += r->time;
+      }
+      if (solved == 0) continue;
+      const double k = 1e3 / solved;
+      std::cout << std::left << std::setw(18) << key.first << std::setw(8) << key.second
+                << std::setw(8) << backend << std::right << std::fixed << std::setprecision(3)
+                << std::setw(12) << k * sum.validation << std::setw(13) << k * sum.preparation
+                << std::setw(12) << k * sum.search << std::setw(12) << k * sum.parametrization
+                << std::setw(12) << k * sum.recheck << std::setw(12) << k * total << "\n";
+    }
   if (args.has("--csv")) {
     std::ofstream csv(args.get("--csv"));
     if (!csv) args.fail(args.get("--csv") + ": cannot write");
     csv << "scene,planner,backend,instance,status,planning_time_s,makespan_s,ct_expansions,mode,"
-           "group\n";
+           "group,validation_s,preparation_s,search_s,parametrization_s,recheck_s\n";
     for (const auto& r : runs)
       csv << r.scene << "," << r.planner << "," << r.backend << "," << r.instance << "," << r.status
           << "," << r.time << "," << r.makespan << ","
           << (r.ct_expansions >= 0 ? std::to_string(r.ct_expansions) : std::string()) << ","
-          << r.mode << "," << r.group << "\n";
+          << r.mode << "," << r.group << "," << r.parts.validation << "," << r.parts.preparation
+          << "," << r.parts.search << "," << r.parts.parametrization << "," << r.parts.recheck
+          << "\n";
   }
   return 0;
 }

@@ -30,8 +30,10 @@ const char* kUsage =
     "  --limit K: the first K instances per scene. --quick: 2 instances, rrt, 0.2 s / 2 s.\n"
     "  --mode: motion checks, one pass per mode (default certified; --discrete = --mode\n"
     "  discrete): each mode plans its own initial trajectories; discrete rows are rrt/d, cbs/d.\n"
-    "  Prints the time each backend needs to reach 50/90/100% of the improvement ours reaches\n"
-    "  in --time, averaged over instances; --csv writes the curves.\n";
+    "  Prints, per instance, the time each backend needs to reach FCL's improvement at 1 s and\n"
+    "  50% and 90% of it (exact times of the accepted changes), FCL's time / ours, and the\n"
+    "  medians; --csv FILE writes the curves (10 us to the budget) and FILE_instances.csv the\n"
+    "  per-instance times.\n";
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -62,48 +64,149 @@ double mean_improvement_at(const std::vector<const Run*>& runs, double t) {
   return runs.empty() ? 0 : sum / runs.size();
 }
 
-// Earliest time at which the improvement averaged over `runs` reaches `level`.
-double time_to_reach(const std::vector<const Run*>& runs, double level) {
-  struct Event {
-    double time;
-    std::size_t run;
-    double fraction;
-  };
-  std::vector<Event> events;
-  for (std::size_t i = 0; i < runs.size(); ++i)
-    for (const auto& [time, makespan] : runs[i]->curve)
-      events.push_back({time, i, fraction_removed(*runs[i], makespan)});
-  std::stable_sort(events.begin(), events.end(),
-                   [](const Event& a, const Event& b) { return a.time < b.time; });
-  std::vector<double> current(runs.size(), 0.0);
-  double sum = 0;
-  const double target = level * runs.size() - 1e-12;
-  if (sum >= target) return 0;
-  for (const Event& e : events) {
-    sum += e.fraction - current[e.run];
-    current[e.run] = e.fraction;
-    if (sum >= target) return e.time;
-  }
+// Earliest time at which `run` has removed `level` of its initial makespan: the time of an
+// accepted change, exact rather than read off a sampled curve.
+double time_to_reach(const Run& run, double level) {
+  if (level <= 1e-12) return 0;
+  for (const auto& [time, makespan] : run.curve)
+    if (fraction_removed(run, makespan) >= level - 1e-12) return time;
   return kInfinity;
 }
 
-// 1 ms to `end`, ten points a decade, and `end` itself.
+constexpr double kShares[] = {0.5, 0.9, 1.0};
+constexpr int kShareCount = 3;
+
+// One instance: FCL's improvement at the mark, and for each share of it the time each backend
+// first reaches it (infinite: not within its budget).
+struct InstanceRatios {
+  std::string scene, planner, instance;
+  double fcl_gain = 0;
+  double fcl_time[kShareCount] = {}, ours_time[kShareCount] = {};
+  // FCL's time / ours; when ours never got there, FCL's time / our budget, an upper bound.
+  double ratio(int k, double ours_budget) const {
+    return fcl_time[k] / (std::isfinite(ours_time[k]) ? ours_time[k] : ours_budget);
+  }
+};
+
+std::vector<InstanceRatios> instance_ratios(armada::cli::RunGroups<Run>& groups, double fcl_mark,
+                                            double ours_budget) {
+  std::vector<InstanceRatios> out;
+  for (const auto& key : groups.order) {
+    const auto& ours = groups.by[key]["simd"];
+    const auto& fcl = groups.by[key]["fcl"];
+    for (std::size_t i = 0; i < ours.size() && i < fcl.size(); ++i) {
+      InstanceRatios r;
+      r.scene = key.first;
+      r.planner = key.second;
+      r.instance = ours[i]->instance;
+      r.fcl_gain = fraction_removed(*fcl[i], fcl[i]->makespan_at(fcl_mark));
+      for (int k = 0; k < kShareCount; ++k) {
+        r.fcl_time[k] = r.fcl_gain > 0 ? time_to_reach(*fcl[i], kShares[k] * r.fcl_gain) : 0;
+        r.ours_time[k] = r.fcl_gain > 0 ? time_to_reach(*ours[i], kShares[k] * r.fcl_gain) : 0;
+        if (r.ours_time[k] > ours_budget) r.ours_time[k] = kInfinity;
+      }
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+std::string ms_text(double s) {
+  if (!std::isfinite(s)) return "-";
+  std::ostringstream o;
+  const double ms = 1e3 * s;
+  o << std::fixed << std::setprecision(ms < 0.1 ? 4 : ms < 10 ? 3 : 1) << ms;
+  return o.str();
+}
+
+std::string ratio_text(const InstanceRatios& r, int k, double ours_budget) {
+  std::ostringstream o;
+  const double x = r.ratio(k, ours_budget);
+  o << (std::isfinite(r.ours_time[k]) ? "" : "<") << std::fixed
+    << std::setprecision(x < 10 ? 2 : 0) << x << "x";
+  return o.str();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>& rows,
+                           double fcl_mark, double ours_budget) {
+  out << "\nPer instance: the time each backend first reaches FCL's improvement at " << fcl_mark
+      << " s (100%) and 50% / 90% of it, in ms; ratio = FCL's time / ours\n"
+      << "(\"<\": ours did not get there in its budget; the ratio uses the budget)\n"
+      << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::setw(22)
+      << "instance" << std::right << std::setw(8) << "gain";
+  for (int k = 0; k < kShareCount; ++k) {
+    const std::string pct = std::to_string(static_cast<int>(100 * kShares[k])) + "%";
+    out << std::setw(11) << "fcl" + pct << std::setw(11) << "ours" + pct << std::setw(9) << "ratio";
+  }
+  out << "\n";
+  std::size_t g = 0;
+  while (g < rows.size()) {
+    std::size_t end = g;
+    std::vector<double> ratios[kShareCount];
+    for (; end < rows.size() && rows[end].scene == rows[g].scene &&
+           rows[end].planner == rows[g].planner;
+         ++end) {
+      const InstanceRatios& r = rows[end];
+      out << std::left << std::setw(17) << r.scene << std::setw(8) << r.planner << std::setw(22)
+          << r.instance << std::right << std::fixed << std::setprecision(1) << std::setw(7)
+          << 100 * r.fcl_gain << "%";
+      if (!(r.fcl_gain > 0)) {
+        out << "  no gain\n";
+        continue;
+      }
+      for (int k = 0; k < kShareCount; ++k) {
+        out << std::setw(11) << ms_text(r.fcl_time[k]) << std::setw(11) << ms_text(r.ours_time[k])
+            << std::setw(9) << ratio_text(r, k, ours_budget);
+        ratios[k].push_back(r.ratio(k, ours_budget));
+      }
+      out << "\n";
+    }
+    out << std::left << std::setw(17) << rows[g].scene << std::setw(8) << rows[g].planner
+        << std::setw(22) << "median (" + std::to_string(ratios[0].size()) + " with gain)"
+        << std::right << std::setw(8) << "";
+    for (int k = 0; k < kShareCount; ++k) {
+      if (ratios[k].empty()) {
+        out << std::setw(31) << "-";
+        continue;
+      }
+      std::ostringstream x;
+      const double m = median(ratios[k]);
+      x << std::fixed << std::setprecision(m < 10 ? 2 : 0) << m << "x";
+      out << std::setw(22) << "" << std::setw(9) << x.str();
+    }
+    out << "\n";
+    g = end;
+  }
+}
+
+void write_instance_ratios(std::ostream& csv, const std::vector<InstanceRatios>& rows) {
+  csv << "scene,planner,instance,fcl_gain,share,fcl_time_s,ours_time_s\n"
+      << std::setprecision(9);
+  for (const auto& r : rows)
+    for (int k = 0; k < kShareCount; ++k)
+      csv << r.scene << "," << r.planner << "," << r.instance << "," << r.fcl_gain << ","
+          << kShares[k] << "," << r.fcl_time[k] << ","
+          << r.ours_time[k] << "\n";  // "inf": not reached
+}
+
+// 10 us to `end`, ten points a decade, and `end` itself: ours often reaches most of its gain
+// within the first millisecond.
 std::vector<double> log_times(double end) {
   std::vector<double> t;
   for (int i = 0;; ++i) {
-    const double v = 1e-3 * std::pow(10.0, i / 10.0);
+    const double v = 1e-5 * std::pow(10.0, i / 10.0);
     if (v >= end * (1 - 1e-9)) break;
     t.push_back(v);
   }
   t.push_back(end);
   return t;
-}
-
-std::string seconds_text(double s) {
-  if (!std::isfinite(s)) return "not reached";
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(s < 0.01 ? 5 : 3) << s;
-  return o.str();
 }
 
 }  // namespace
@@ -233,55 +336,11 @@ int main(int argc, char** argv) {
               << 100 * mean_improvement_at(fcl, fcl_budget) << "%" << std::setw(9)
               << (ours_end > 0 ? 100 * ours_early / ours_end : 0) << "%\n";
   }
-  std::cout << "\nTime to reach a share of the improvement ours reaches in " << ours_budget
-            << " s\n"
-            << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::right
-            << std::setw(7) << "share" << std::setw(13) << "ours_s" << std::setw(13) << "fcl_s"
-            << std::setw(11) << "fcl/ours"
-            << "\n";
-  for (const auto& key : order) {
-    const auto& ours = by[key]["simd"];
-    const auto& fcl = by[key]["fcl"];
-    const double goal = mean_improvement_at(ours, ours_budget);
-    for (double share : {0.5, 0.9, 1.0}) {
-      std::cout << std::left << std::setw(17) << key.first << std::setw(8) << key.second
-                << std::right << std::setw(6) << static_cast<int>(share * 100) << "%";
-      if (!(goal > 0)) {
-        std::cout << std::setw(13) << "no gain"
-                  << "\n";
-        continue;
-      }
-      const double t_ours = time_to_reach(ours, share * goal);
-      const double t_fcl = time_to_reach(fcl, share * goal);
-      std::cout << std::setw(13) << seconds_text(t_ours) << std::setw(13) << seconds_text(t_fcl);
-      if (std::isfinite(t_fcl) && t_ours > 0)
-        std::cout << std::setw(10) << std::fixed << std::setprecision(1) << t_fcl / t_ours << "x";
-      else if (!std::isfinite(t_fcl))
-        std::cout << std::setw(11)
-                  << ">" + std::to_string(static_cast<int>(fcl_budget / t_ours)) + "x";
-      std::cout << "\n";
-    }
-  }
-  // The target's form: how much sooner ours reaches what FCL reaches in one second.
+  // Per instance, the two times to reach the same improvement: FCL's at fcl_mark, and 50% and
+  // 90% of it. Both come from the logs of accepted changes, so neither is rounded to a grid.
   const double fcl_mark = std::min(1.0, fcl_budget);
-  std::cout << "\nTime ours needs to reach FCL's improvement at " << fcl_mark << " s\n"
-            << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::right
-            << std::setw(12) << "fcl_gain" << std::setw(13) << "ours_s" << std::setw(11) << "sooner"
-            << "\n";
-  for (const auto& key : order) {
-    const double gain = mean_improvement_at(by[key]["fcl"], fcl_mark);
-    std::cout << std::left << std::setw(17) << key.first << std::setw(8) << key.second << std::right
-              << std::fixed << std::setprecision(1) << std::setw(11) << 100 * gain << "%";
-    const double t = time_to_reach(by[key]["simd"], gain);
-    if (!(gain > 0))
-      std::cout << std::setw(13) << "no gain";
-    else if (!std::isfinite(t))
-      std::cout << std::setw(13) << "not reached";
-    else
-      std::cout << std::setw(13) << seconds_text(t) << std::setw(10) << std::setprecision(1)
-                << (t > 0 ? fcl_mark / t : kInfinity) << "x";
-    std::cout << "\n";
-  }
+  const std::vector<InstanceRatios> per_instance = instance_ratios(groups, fcl_mark, ours_budget);
+  print_instance_ratios(std::cout, per_instance, fcl_mark, ours_budget);
   for (const auto& u : unplanned) std::cout << "  not planned: " << u << "\n";
 
   if (args.has("--csv")) {
@@ -292,6 +351,13 @@ int main(int argc, char** argv) {
       for (double t : log_times(r.backend == "simd" ? ours_budget : fcl_budget))
         csv << r.scene << "," << r.planner << "," << r.backend << "," << r.mode << "," << r.instance
             << "," << t << "," << r.makespan_at(t) << "," << r.initial << "\n";
+    std::string ratios_path = args.get("--csv");
+    if (ratios_path.size() > 4 && ratios_path.compare(ratios_path.size() - 4, 4, ".csv") == 0)
+      ratios_path.resize(ratios_path.size() - 4);
+    ratios_path += "_instances.csv";
+    std::ofstream ratios(ratios_path);
+    if (!ratios) args.fail(ratios_path + ": cannot write");
+    write_instance_ratios(ratios, per_instance);
   }
   return 0;
 }

@@ -100,6 +100,10 @@ int main(int argc, char** argv) {
               << "message: " << result.message << "\n"
               << std::fixed << std::setprecision(6) << "planning_time_s: " << result.planning_time
               << "\n";
+    const armada::PlanTimes& parts = result.stats.times;
+    std::cout << "planning_parts_s: validation " << parts.validation << ", preparation "
+              << parts.preparation << ", search " << parts.search << ", parametrization "
+              << parts.parametrization << ", recheck " << parts.recheck << "\n";
     if (result.status != armada::PlanStatus::kSuccess) return 1;
     std::cout << std::setprecision(2) << "makespan_s: " << result.trajectory.makespan() << "\n"
               << "waypoints: " << result.path.size() << "\n"

@@ -178,6 +178,23 @@ TEST(CbsDeterminism, SameSeedSameResult) {
   EXPECT_EQ(c.stats.roadmap_time, 0.0);
 }
 
+// Where the time goes: validation, the per-request roadmap preparation, the search, sampling
+// and the dense re-check, with and without a roadmap load in the same request.
+TEST(CbsTimes, PartsFitInPlanningTime) {
+  SimdChecker simd(load_scene("panda_two"));
+  PlanRequest req;
+  req.start = named_pose(simd.scene(), "panda_two", "twist_left");
+  req.goal = named_pose(simd.scene(), "panda_two", "twist_right");
+  req.time_budget = 20.0;
+  Cbs cbs(small_options());
+  const PlanOutcome loaded = cbs.plan(simd, req);
+  EXPECT_GT(loaded.stats.roadmap_time, 0.0);
+  expect_parts_within_planning_time(loaded, true);
+  const PlanOutcome in_memory = cbs.plan(simd, req);
+  EXPECT_EQ(in_memory.stats.roadmap_time, 0.0);
+  expect_parts_within_planning_time(in_memory, true);
+}
+
 TEST(CbsRequests, InvalidStartAndGoal) {
   SimdChecker simd(load_scene("panda_two"));
   const Scene& scene = simd.scene();

@@ -130,6 +130,12 @@ TEST_F(RrtConnectRequests, ValidRequestPassesValidation) {
       << message;
 }
 
+// Where the time goes: validation, the search, sampling and the dense re-check; no roadmaps.
+TEST_F(RrtConnectRequests, PartsFitInPlanningTime) {
+  RrtConnect rrt;
+  expect_parts_within_planning_time(rrt.plan(simd, request(ready, twist)), false);
+}
+
 TEST_F(RrtConnectRequests, StartInCollisionNamesThePair) {
   ASSERT_FALSE(simd.valid(colliding));
   const auto contacts = simd.contacts(colliding.data(), false);

@@ -22,4 +22,19 @@ void expect_solved_with_exact_ends(const PlanOutcome& r, const std::vector<doubl
       << "the other backend rejects the trajectory (near-contact disagreement?)";
 }
 
+void expect_parts_within_planning_time(const PlanOutcome& r, bool prepares_roadmaps) {
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  const PlanTimes& t = r.stats.times;
+  EXPECT_GT(t.validation, 0.0);
+  EXPECT_GT(t.search, 0.0);
+  EXPECT_GT(t.parametrization, 0.0);
+  EXPECT_GT(t.recheck, 0.0);
+  if (prepares_roadmaps)
+    EXPECT_GT(t.preparation, 0.0);
+  else
+    EXPECT_EQ(t.preparation, 0.0);
+  const double sum = t.validation + t.preparation + t.search + t.parametrization + t.recheck;
+  EXPECT_LE(sum, r.planning_time + 1e-9);
+}
+
 }  // namespace armada

@@ -13,4 +13,9 @@ void expect_solved_with_exact_ends(const PlanOutcome& r, const std::vector<doubl
                                    const std::vector<double>& goal, CollisionChecker& planned_with,
                                    CollisionChecker& other);
 
+// The parts of a solved request's planning time (PlanTimes): each stage a planner runs took
+// time, `preparation` only for CBS, and together they fit in planning_time, which excludes
+// roadmap loads and builds.
+void expect_parts_within_planning_time(const PlanOutcome& r, bool prepares_roadmaps);
+
 }  // namespace armada

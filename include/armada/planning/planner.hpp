@@ -24,6 +24,16 @@ enum class PlanStatus {
 };
 const char* plan_status_name(PlanStatus s);  // "success", "timed_out", "invalid_start", ...
 
+// Where a request's planning time went, in seconds; the parts add up to planning_time but for
+// bookkeeping between them. CBS's roadmap loads and builds are roadmap_time, not a part.
+struct PlanTimes {
+  double validation = 0;       // the request: sizes, limits, start and goal collision-free
+  double preparation = 0;      // CBS: the request's copy of each roadmap, start and goal joined
+  double search = 0;           // RRT-Connect's trees; CBS's constraint tree and low-level search
+  double parametrization = 0;  // the path sampled at dt under the velocity limit
+  double recheck = 0;          // the sampled trajectory checked densely once more
+};
+
 struct PlanStats {
   std::uint64_t iterations = 0;
   std::uint64_t tree_nodes = 0;
@@ -31,6 +41,7 @@ struct PlanStats {
   std::uint64_t ct_expansions = 0;         // CBS: constraint-tree nodes expanded
   std::uint64_t low_level_expansions = 0;  // CBS: space-time A* states expanded
   double roadmap_time = 0;  // seconds loading/building roadmaps (not planning time; 0 on a hit)
+  PlanTimes times;
 };
 
 struct PlanRequest {
