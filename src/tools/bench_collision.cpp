@@ -95,8 +95,8 @@ struct Pools {
   long draws = 0;
 };
 
-Pools split_by_validity(const armada::Scene& scene, armada::CollisionChecker& checker,
-                        int count, std::mt19937_64& rng) {
+Pools split_by_validity(const armada::Scene& scene, armada::CollisionChecker& checker, int count,
+                        std::mt19937_64& rng) {
   Pools p;
   const int dof = scene.dof();
   const long max_draws = 1000L * count;
@@ -128,8 +128,8 @@ Timing mix(const Timing& a, int na, const Timing& b, int nb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  armada::cli::Args args(argc, argv, "bench collision", {"--samples", "--motions", "--env", "--csv"},
-                         {});
+  armada::cli::Args args(argc, argv, "bench collision",
+                         {"--samples", "--motions", "--env", "--csv"}, {});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
   const auto scenes = armada::cli::split(
       args.get("--env", "panda_two_rod,panda_four,panda_four_bins,panda_single"), ',');
   std::vector<Row> rows;
-  std::string isa;  // our kernels' instruction set, for the table and the CSV
+  std::string isa;                // our kernels' instruction set, for the table and the CSV
   std::string sweep, resolution;  // the two motion modes
   try {
     for (const auto& name : scenes) {
@@ -237,8 +237,7 @@ int main(int argc, char** argv) {
   for (const auto& r : rows)
     std::cout << std::left << std::setw(18) << r.scene << std::setw(13) << r.check << std::right
               << std::fixed << std::setprecision(3) << std::setw(12) << r.fcl.us << std::setw(12)
-              << r.ours.us << std::setprecision(1) << std::setw(10)
-              << speedup_text(r)
+              << r.ours.us << std::setprecision(1) << std::setw(10) << speedup_text(r)
               << std::setw(11) << r.fcl.valid << std::setw(12) << r.ours.valid << std::setw(9)
               << r.samples << "\n";
   if (args.has("--csv")) {
@@ -247,8 +246,8 @@ int main(int argc, char** argv) {
     csv << "scene,check,fcl_us,ours_us,speedup,valid_fcl,valid_ours,samples,isa\n";
     for (const auto& r : rows)
       csv << r.scene << "," << r.check << "," << r.fcl.us << "," << r.ours.us << ","
-          << (r.samples > 0 ? std::to_string(r.fcl.us / r.ours.us) : "") << "," << r.fcl.valid << "," << r.ours.valid << "," << r.samples
-          << "," << isa << "\n";
+          << (r.samples > 0 ? std::to_string(r.fcl.us / r.ours.us) : "") << "," << r.fcl.valid
+          << "," << r.ours.valid << "," << r.samples << "," << isa << "\n";
   }
   return 0;
 }

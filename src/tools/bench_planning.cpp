@@ -44,7 +44,7 @@ struct SceneProblems {
 struct Run {
   std::string scene, planner, backend, instance, status;
   std::string group;  // the plot's panel
-  std::string mode;  // "certified" or "discrete"
+  std::string mode;   // "certified" or "discrete"
   double time = 0, makespan = 0;
   long ct_expansions = -1;  // cbs only
   armada::PlanTimes parts;
@@ -114,11 +114,10 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  armada::cli::Args args(
-      argc, argv, "bench planning",
-      {"--env", "--planner", "--backend", "--time", "--limit", "--problems", "--csv", "--mode",
-       "--sweep-step", "--resolution"},
-      {"--quick"});
+  armada::cli::Args args(argc, argv, "bench planning",
+                         {"--env", "--planner", "--backend", "--time", "--limit", "--problems",
+                          "--csv", "--mode", "--sweep-step", "--resolution"},
+                         {"--quick"});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -166,28 +165,27 @@ int main(int argc, char** argv) {
       std::cerr << "bench planning: " << scene.name() << ", " << set.problems.size()
                 << " instances\n";
       for (const auto& mode : modes)
-      for (const auto& planner_name : planners)
-        for (const auto& backend : backends) {
-          armada::CollisionChecker& checker =
-              backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
-          checker.set_discrete(mode == "discrete");
-          const auto planner = armada::cli::make_planner(args, planner_name);
-          for (size_t i = 0; i < set.problems.size(); ++i) {
-            const Problem& p = set.problems[i];
-            armada::PlanRequest request;
-            request.start = p.start;
-            request.goal = p.goal;
-            request.time_budget = budget;
-            request.seed = i + 1;  // the same seed for both backends
-            const armada::PlanOutcome r = planner->plan(checker, request);
-            runs.push_back({scene.name(), planner_name, backend, p.name,
-                            armada::plan_status_name(r.status), set.groups[i], mode,
-                            r.planning_time,
-                            r.trajectory.makespan(),
-                            planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1,
-                            r.stats.times});
+        for (const auto& planner_name : planners)
+          for (const auto& backend : backends) {
+            armada::CollisionChecker& checker =
+                backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
+            checker.set_discrete(mode == "discrete");
+            const auto planner = armada::cli::make_planner(args, planner_name);
+            for (size_t i = 0; i < set.problems.size(); ++i) {
+              const Problem& p = set.problems[i];
+              armada::PlanRequest request;
+              request.start = p.start;
+              request.goal = p.goal;
+              request.time_budget = budget;
+              request.seed = i + 1;  // the same seed for both backends
+              const armada::PlanOutcome r = planner->plan(checker, request);
+              runs.push_back({scene.name(), planner_name, backend, p.name,
+                              armada::plan_status_name(r.status), set.groups[i], mode,
+                              r.planning_time, r.trajectory.makespan(),
+                              planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1,
+                              r.stats.times});
+            }
           }
-        }
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());
@@ -236,8 +234,8 @@ int main(int argc, char** argv) {
   std::cout << "\nParts of the planning time, mean over solved runs, ms\n"
             << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(12) << "validation" << std::setw(13)
-            << "preparation" << std::setw(12) << "search" << std::setw(12) << "param" << std::setw(12)
-            << "recheck" << std::setw(12) << "total"
+            << "preparation" << std::setw(12) << "search" << std::setw(12) << "param"
+            << std::setw(12) << "recheck" << std::setw(12) << "total"
             << "\n";
   for (const auto& key : order)
     for (const auto& backend : backends) {
