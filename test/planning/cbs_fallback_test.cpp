@@ -107,7 +107,8 @@ INSTANTIATE_TEST_SUITE_P(Cbs, CbsFallback,
 
 // panda0's q1 = -1.2 and q1 = +1.2 lie in different components of free space (a ball beside
 // link1 blocks |q1| < ~0.5; see rrt_connect_test.cpp): no roadmap and no RRT-Connect can join
-// them, so the fallback runs until the budget is spent and the plan times out.
+// them, so the fallback runs until the budget is spent and the plan times out at its first
+// check of the clock past the budget.
 TEST(CbsFallbackLimits, UnjoinableEndsTimeOutWithinTheBudget) {
   SimdChecker simd(load_scene("panda_two"));
   simd.scene().add_obstacle(shoulder_barrier());
@@ -119,6 +120,11 @@ TEST(CbsFallbackLimits, UnjoinableEndsTimeOutWithinTheBudget) {
   ASSERT_TRUE(simd.valid(req.start));
   ASSERT_TRUE(simd.valid(req.goal));
   req.time_budget = 0.3;
+  // A report at every poll of the deadline (interval 0): planning ends at the first poll past
+  // it, whatever the machine's load (no bound on seconds, which a busy machine may exceed).
+  req.progress_interval = 0;
+  std::vector<double> polls;
+  req.progress = [&](double elapsed, const PlanStats&) { polls.push_back(elapsed); };
   TempDir cache;
   Cbs cbs(options_with_cache(cache.path()));
   const PlanOutcome r = cbs.plan(simd, req);
@@ -126,7 +132,15 @@ TEST(CbsFallbackLimits, UnjoinableEndsTimeOutWithinTheBudget) {
   EXPECT_NE(r.message.find("panda0"), std::string::npos) << r.message;
   EXPECT_TRUE(r.path.empty());
   EXPECT_GE(r.planning_time, 0.3);
-  EXPECT_LT(r.planning_time, 2.0);
+  ASSERT_GE(polls.size(), 2u);
+  EXPECT_GE(polls.back(), 0.3) << "planning ended before its budget";
+  // The deadline counts from the end of the roadmap loads; the reported seconds from the start
+  // minus the loads, so they may run ahead of it by the set-up between the two, which is no
+  // more than the first poll's.
+  for (std::size_t i = 0; i + 1 < polls.size(); ++i)
+    ASSERT_LE(polls[i], 0.3 + polls.front() + 1e-9)
+        << "poll " << i << " of " << polls.size() << " was past the deadline and planning went on";
+  EXPECT_GE(r.planning_time, polls.back());
   EXPECT_GT(r.stats.motion_checks, 0u);
 }
 

@@ -247,6 +247,11 @@ TEST_F(Barrier, TheBarrierSeparatesStartFromGoal) {
 TEST_F(Barrier, UnreachableGoalTimesOutWithStatistics) {
   auto req = request(start, goal);
   req.time_budget = 0.3;
+  // A report at every poll of the clock (interval 0): planning ends at the first poll past the
+  // budget, whatever the machine's load (no bound on seconds, which a busy machine may exceed).
+  req.progress_interval = 0;
+  std::vector<double> polls;
+  req.progress = [&](double elapsed, const PlanStats&) { polls.push_back(elapsed); };
   RrtConnect rrt;
   const PlanOutcome r = rrt.plan(simd, req);
   EXPECT_EQ(r.status, PlanStatus::kTimedOut) << r.message;
@@ -254,7 +259,13 @@ TEST_F(Barrier, UnreachableGoalTimesOutWithStatistics) {
   EXPECT_TRUE(r.path.empty());
   EXPECT_TRUE(r.trajectory.points.empty());
   EXPECT_GE(r.planning_time, 0.3);
-  EXPECT_LT(r.planning_time, 2.0);
+  ASSERT_GE(polls.size(), 2u);
+  EXPECT_GT(polls.back(), 0.3) << "planning ended before its budget";
+  for (std::size_t i = 0; i + 1 < polls.size(); ++i)
+    ASSERT_LE(polls[i], 0.3) << "poll " << i << " of " << polls.size() << " was past the budget "
+                             << "and planning went on";
+  EXPECT_GE(r.planning_time, polls.back());
+  EXPECT_EQ(polls.size(), r.stats.iterations + 1);  // one poll per iteration, and the last
   EXPECT_GT(r.stats.iterations, 0u);
   EXPECT_GT(r.stats.tree_nodes, 2u);
   EXPECT_GT(r.stats.motion_checks, r.stats.iterations);
@@ -262,23 +273,28 @@ TEST_F(Barrier, UnreachableGoalTimesOutWithStatistics) {
 }
 
 TEST_F(Barrier, ProgressIsReportedWhilePlanning) {
+  // Four reports, then the stop flag (set from the fourth): counts, not seconds of a budget, so
+  // that a loaded machine gets the same reports. The budget only guards against a hang.
   auto req = request(start, goal);
-  req.time_budget = 0.3;
+  req.time_budget = 60.0;
   req.progress_interval = 0.05;
+  std::atomic<bool> stop{false};
   std::vector<std::pair<double, std::uint64_t>> reports;
   req.progress = [&](double elapsed, const PlanStats& stats) {
     reports.emplace_back(elapsed, stats.iterations);
+    if (reports.size() == 4) stop = true;
   };
-  const PlanOutcome r = RrtConnect().plan(simd, req);
+  const PlanOutcome r = RrtConnect().plan(simd, req, &stop);
   EXPECT_EQ(r.status, PlanStatus::kTimedOut);
-  ASSERT_GE(reports.size(), 4u);  // about every 0.05 s of 0.3 s
-  EXPECT_LE(reports.size(), 8u);  // throttled, not every iteration
+  ASSERT_EQ(reports.size(), 4u);  // the stop is seen at the poll that reported
   for (std::size_t i = 1; i < reports.size(); ++i) {
+    // Throttled: one report per progress_interval, not one per iteration.
     EXPECT_GE(reports[i].first - reports[i - 1].first, 0.05 - 1e-9);
-    EXPECT_GE(reports[i].second, reports[i - 1].second);
+    EXPECT_GT(reports[i].second, reports[i - 1].second) << "a report without an iteration";
   }
-  EXPECT_LE(reports.back().second, r.stats.iterations);
-  EXPECT_GT(reports.back().second, 0u);
+  EXPECT_EQ(reports.front().second, 0u);  // the first poll reports, before any iteration
+  EXPECT_EQ(reports.back().second, r.stats.iterations);
+  EXPECT_GE(r.planning_time, reports.back().first);
 }
 
 TEST_F(RrtConnectRequests, StopFlagEndsPlanning) {
@@ -287,11 +303,17 @@ TEST_F(RrtConnectRequests, StopFlagEndsPlanning) {
   std::atomic<bool> stop{true};
   auto req = request(ready, twist);
   req.time_budget = 10.0;
+  req.progress_interval = 0;  // a report at every poll of the flag
+  int polls = 0;
+  req.progress = [&](double, const PlanStats&) { ++polls; };
   RrtConnect rrt;
   const PlanOutcome r = rrt.plan(simd, req, &stop);
   EXPECT_EQ(r.status, PlanStatus::kTimedOut) << r.message;
   EXPECT_TRUE(r.path.empty());
-  EXPECT_LT(r.planning_time, 1.0);
+  // Ended at the first poll, before a single iteration.
+  EXPECT_EQ(polls, 1);
+  EXPECT_EQ(r.stats.iterations, 0u);
+  req.progress = nullptr;
   // Without the flag the same request succeeds.
   stop = false;
   EXPECT_EQ(rrt.plan(simd, req, &stop).status, PlanStatus::kSuccess);

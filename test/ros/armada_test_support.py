@@ -21,7 +21,8 @@ from shape_msgs.msg import SolidPrimitive
 from visualization_msgs.msg import Marker
 
 from armada.msg import CollisionObject as Obstacle
-from armada.msg import ErrorCodes, PlanAction, PlanGoal, ShortcutAction
+from armada.msg import (ErrorCodes, PlanAction, PlanActionFeedback, PlanActionResult, PlanGoal,
+                        ShortcutAction, ShortcutActionFeedback)
 from armada.srv import (AddObstacle, AllowContacts, AttachObject, CheckState, ComputeIk,
                         CheckStateRequest, DetachObject, GetScene, GetStateMarkers,
                         MoveObstacle, RemoveObstacle, SetBase, SetCollisionPair)
@@ -99,6 +100,51 @@ def plan_goal(start, goal, planner='rrt', time_budget=10.0, seed=1, shortcut_tim
     return g
 
 
+def wait_for(cond, timeout, what):
+    """Polls cond() until it is true; AssertionError naming `what` after timeout seconds (a guard
+    against a hang, not a bound the test asserts)."""
+    deadline = time.monotonic() + timeout
+    while not cond():
+        if time.monotonic() > deadline:
+            raise AssertionError('timed out after %.0f s waiting for %s' % (timeout, what))
+        time.sleep(0.005)
+
+
+class TopicLog:
+    """Every message of one topic, in the order it arrives: one publisher's messages come in the
+    order they were published, so this log orders what an action client cannot (its feedback
+    and results come on separate topics, and rospy drops a goal's feedback that arrives after its
+    result). Messages of an action's feedback or result topic carry their goal's id."""
+
+    def __init__(self, topic, msg_type, timeout=30.0):
+        self.topic = topic
+        self.lock = threading.Lock()
+        self.msgs = []
+        self.sub = rospy.Subscriber(topic, msg_type, self._cb)
+        wait_for(lambda: self.sub.get_num_connections() > 0, timeout, 'a connection to ' + topic)
+
+    def _cb(self, msg):
+        with self.lock:
+            self.msgs.append(msg)
+
+    def goal_ids(self):
+        with self.lock:
+            return [m.status.goal_id.id for m in self.msgs]
+
+    def of(self, run):
+        """One goal's (a Run's) feedback or results so far, in order, without their wrappers."""
+        with self.lock:
+            return [m.feedback if hasattr(m, 'feedback') else m.result for m in self.msgs
+                    if m.status.goal_id.id == run.goal_id]
+
+    def wait_count(self, run, n, timeout=30.0, cond=None):
+        """Until n messages of the goal (matching cond, if given) arrived; returns them all."""
+        def enough():
+            return len([m for m in self.of(run) if cond is None or cond(m)]) >= n
+        wait_for(enough, timeout, '%d message(s) of goal %s on %s' % (n, run.goal_id, self.topic))
+        return self.of(run)
+
+
 class Run:
     """One goal sent through an actionlib.ActionClient, with its feedback and timing.
 
@@ -116,9 +162,11 @@ class Run:
         self.t_done = None
         self.state = None
         self.result = None
+        self.result_stamp = None  # the result's header stamp: the server's time when it answered
         self.comm_state = None
         self.gh = client.send_goal(goal, transition_cb=self._transition,
                                    feedback_cb=self._feedback)
+        self.goal_id = self.gh.comm_state_machine.action_goal.goal_id.id
 
     def _transition(self, gh):
         cs = gh.get_comm_state()
@@ -129,6 +177,8 @@ class Run:
             self.t_done = time.monotonic()
             self.state = gh.get_goal_status()
             self.result = gh.get_result()
+            latest = gh.comm_state_machine.latest_result
+            self.result_stamp = latest.header.stamp if latest is not None else None
             self.done.set()
 
     def _feedback(self, gh, fb):
@@ -140,6 +190,12 @@ class Run:
     def wait(self, timeout):
         if not self.done.wait(timeout):
             raise AssertionError('no result within %.1f s (%s)' % (timeout, self.describe()))
+        return self
+
+    def wait_acknowledged(self, timeout=30.0):
+        """Until the server has acknowledged the goal (this node: accepted into its queue)."""
+        wait_for(lambda: self.comm_state not in (None, CommState.WAITING_FOR_GOAL_ACK), timeout,
+                 'the acknowledgement of goal ' + self.goal_id)
         return self
 
     def wait_running(self, timeout):
@@ -172,6 +228,11 @@ class Planner:
             setattr(self, name, rospy.ServiceProxy('%s/%s' % (node, name), srv_type))
         self.plan_client = self.new_plan_client()
         self.shortcut_client = self.new_shortcut_client()
+        # Every Plan / Shortcut goal's feedback and results, from any client, in the order the
+        # node published them.
+        self.plan_feedback = TopicLog(node + '/plan/feedback', PlanActionFeedback)
+        self.plan_results = TopicLog(node + '/plan/result', PlanActionResult)
+        self.shortcut_feedback = TopicLog(node + '/shortcut/feedback', ShortcutActionFeedback)
         self.refresh()
 
     def new_plan_client(self, timeout=30.0):
@@ -230,6 +291,20 @@ class Planner:
 
     def run_shortcut(self, goal, timeout=60.0, client=None):
         return Run(client or self.shortcut_client, goal).wait(timeout)
+
+    def drain(self, timeout=60.0):
+        """Until every goal queued so far has ended: the worker takes goals in order, and refuses
+        one with an unknown planner at once, so that goal's refusal comes after them. (A
+        cancel-all still on its way may catch the probe in the queue: then another.)"""
+        deadline = time.monotonic() + timeout
+        while True:
+            probe = Run(self.plan_client, PlanGoal(planner='queue_probe'))
+            probe.wait(max(1.0, deadline - time.monotonic()))
+            if probe.state == GoalStatus.ABORTED:
+                return
+            if time.monotonic() > deadline:
+                raise AssertionError('%s: the queue did not drain: %s'
+                                     % (self.node, probe.describe()))
 
     # --- process ----------------------------------------------------------------------------
     def pid(self):
@@ -453,9 +528,10 @@ class walled_off:
 
     def __exit__(self, *exc):
         # Whatever goals a failed test left running or queued: cancel them all (an empty goal
-        # id cancels every goal of the server), so that they do not hold up the next test.
+        # id cancels every goal of the server), and wait until they ended, so that they do not
+        # hold up the next test.
         self.planner.plan_client.cancel_all_goals()
-        time.sleep(0.3)
+        self.planner.drain()
         if not getattr(self, 'removed', False):
             for name, _, _ in WALLS:
                 self.planner.remove_obstacle(name=name)

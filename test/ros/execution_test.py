@@ -7,6 +7,7 @@ with their codes; a cancel, a controller fault and a contact each stop every arm
 TF through their robot_state_publishers. An assembly task planned by ~plan_task runs on the
 executor with its parts (attached and released at their nodes, shown in the markers) and leaves
 every part at its target. Tests run in name order: the last leaves the arms in contact."""
+import collections
 import copy
 import os
 import threading
@@ -28,7 +29,7 @@ from armada.msg import (ErrorCodes, ExecuteTpgAction, ExecuteTpgGoal,
                         FollowJointTrajectoryResult, PlanAction, PlanGoal, PlanTaskAction,
                         PlanTaskGoal, TemporalPlanGraph)
 from armada.srv import SetDelays
-from armada_test_support import Asserts, Run, load_poses
+from armada_test_support import Asserts, Run, load_poses, wait_for
 
 PLANNER = '/armada_planner'
 EXECUTOR = '/armada_executor'
@@ -50,6 +51,8 @@ class ExecutionTest(Asserts, unittest.TestCase):
         assert cls.exec_client.wait_for_server(rospy.Duration(60.0)), 'no execute server'
         cls.lock = threading.Lock()
         cls.states = {}
+        # Per arm, its latest joint_states (50 s of ticks) as (stamp, positions).
+        cls.history = {arm: collections.deque(maxlen=5000) for arm in ARMS}
         cls.markers = []
         for arm in ARMS:
             rospy.Subscriber('/%s/joint_states' % arm, JointState, cls.on_state, arm)
@@ -63,6 +66,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
     def on_state(cls, msg, arm):
         with cls.lock:
             cls.states[arm] = list(msg.position)
+            cls.history[arm].append((msg.header.stamp, tuple(msg.position)))
 
     def current(self):
         with self.lock:
@@ -83,14 +87,36 @@ class ExecutionTest(Asserts, unittest.TestCase):
         for a, b in zip(q, want):
             self.assertAlmostEqual(a, b, delta=tol)
 
-    def assert_still(self, seconds=0.3):
-        """Nothing moves any more once the stop has gone through. (How soon is the core's test:
-        within the 0.02 s tracking lag. Here messages take their time on a loaded machine, and
-        ROS time runs three times faster than the wall: 0.5 s of it to settle.)"""
-        rospy.sleep(0.5)
-        before = self.current()
-        rospy.sleep(seconds)
-        self.assertEqual(self.current(), before, 'an arm still moves after it was stopped')
+    def wait_at(self, want, tol=2e-3, timeout=60.0):
+        """Until the arms' joint_states show them at `want` (the last ones are on their way when
+        the executor answers), then the check itself."""
+        def there():
+            q = self.current()
+            return len(q) == len(want) and all(abs(a - b) <= tol for a, b in zip(q, want))
+        try:
+            wait_for(there, timeout, 'the arms at %s' % want)
+        except AssertionError:
+            pass  # the check below says where they are
+        self.assert_at(self.current(), want, tol)
+
+    def assert_still(self, run, settle=100, ticks=30):
+        """Nothing moves any more once the stop has gone through: of each arm's joint_states
+        stamped after the node answered `run` (a tick of its controller each, counted by their
+        stamps, so how late they reach us does not matter), the `ticks` after the first `settle`
+        are all the same. (How soon an arm stops is the core's test: within the 0.02 s tracking
+        lag. Here the executor's cancel to the controllers takes its time on a loaded machine:
+        `settle` ticks, 1 s of ROS time.)"""
+        after = run.result_stamp
+        self.assertIsNotNone(after, 'no answer')
+
+        def window(arm):
+            with self.lock:
+                return [q for t, q in self.history[arm] if t > after][settle:settle + ticks]
+        wait_for(lambda: all(len(window(arm)) == ticks for arm in ARMS), 120.0,
+                 '%d joint_states of each arm after the answer' % (settle + ticks))
+        for arm in ARMS:
+            w = window(arm)
+            self.assertEqual(w, [w[0]] * ticks, '%s still moves after it was stopped' % arm)
 
     def test_1_refuses_bad_graphs(self):
         graph = self.plan_from_current('twist_left').tpg
@@ -117,8 +143,9 @@ class ExecutionTest(Asserts, unittest.TestCase):
         endless.dt = 10.0
         endless.robots[0].points = endless.robots[0].points[:1] * 400
         endless.edges = []
-        self.assert_run(self.execute(endless), ABORTED, ErrorCodes.INVALID_REQUEST, 'an hour')
-        self.assert_still()  # nothing was sent to the arms
+        run = self.execute(endless)
+        self.assert_run(run, ABORTED, ErrorCodes.INVALID_REQUEST, 'an hour')
+        self.assert_still(run)  # nothing was sent to the arms
 
     def test_1_sim_controller_refuses_bad_goals(self):
         client = actionlib.ActionClient('/panda0/follow_joint_trajectory',
@@ -151,7 +178,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
         res = rospy.ServiceProxy('/panda0/set_delays', SetDelays)(delays='drift=1', seed=1)
         self.assertFalse(res.success)
         self.assertIn('drift', res.message)
-        self.assert_still()
+        self.assert_still(run)
 
     def test_2_plans_from_current_and_executes_under_delays(self):
         for goal_pose, delays in (('twist_left', 'mild'), ('twist_right', 'heavy')):
@@ -164,8 +191,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
             self.assertEqual(len(r.wait_time), 2)
             self.assertAlmostEqual(r.planned_makespan, result.tpg.makespan, places=6)
             self.assertGreater(r.executed_makespan, 0)
-            rospy.sleep(0.5)  # the last joint_states on their way (see assert_still)
-            self.assert_at(self.current(), self.poses[goal_pose])
+            self.wait_at(self.poses[goal_pose])
             # Feedback: each robot's reached node never goes back, and ends at its last node.
             reached = [fb.reached_node for _, fb in run.feedback]
             self.assertGreater(len(reached), 10)
@@ -183,7 +209,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
         run.cancel()
         run.wait(30.0)
         self.assert_run(run, PREEMPTED, ErrorCodes.PREEMPTED)
-        self.assert_still()
+        self.assert_still(run)
 
     def test_4_controller_fault_stops_the_others(self):
         fail = rospy.ServiceProxy('/panda1/set_delays', SetDelays)
@@ -193,7 +219,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
             result = self.plan_from_current('twist_left')
             run = self.execute(result.tpg)  # delay_seed 0: the controllers keep theirs
             self.assert_run(run, ABORTED, ErrorCodes.CONTROL_FAILED, 'panda1', 'simulated fault')
-            self.assert_still()
+            self.assert_still(run)
         finally:
             res = fail(delays='none', seed=1)
             self.assertTrue(res.success, res.message)
@@ -201,8 +227,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
     def test_4b_assembly_task_runs_with_its_parts(self):
         # From the task's home: plan it on the planner node, run its multi-modal graph here.
         self.assert_run(self.execute(self.plan_from_current('ready').tpg), OK, ErrorCodes.SUCCESS)
-        rospy.sleep(0.5)  # the last joint_states on their way (see assert_still)
-        self.assert_at(self.current(), self.poses['ready'], tol=1e-3)
+        self.wait_at(self.poses['ready'], tol=1e-3)
         task_client = actionlib.ActionClient(PLANNER + '/plan_task', PlanTaskAction)
         self.assertTrue(task_client.wait_for_server(rospy.Duration(30.0)))
         planned = Run(task_client, PlanTaskGoal(task=TASK, seed=1, tpg_shortcut_time=0.5))
@@ -261,7 +286,7 @@ class ExecutionTest(Asserts, unittest.TestCase):
         self.assert_run(run, ABORTED, ErrorCodes.COLLISION, 'contact')
         self.assertGreater(len(run.result.contacts), 0)
         self.assertEqual(len(run.result.contact_times), len(run.result.contacts))
-        self.assert_still()
+        self.assert_still(run)
 
 if __name__ == '__main__':
     rospy.init_node('execution_test')

@@ -14,6 +14,13 @@ from armada.msg import PlanAction
 from armada_test_support import SINGLE_GOAL, SINGLE_START, plan_goal
 
 
+def wait(cond, timeout=30.0):
+    """Polls cond() for up to timeout seconds (a guard against a hang)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and not cond():
+        time.sleep(0.01)
+
+
 def main():
     node, count = sys.argv[1], int(sys.argv[2])
     rospy.init_node('flood_client', anonymous=True)
@@ -25,11 +32,15 @@ def main():
         return 1
     goal = plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=60.0)
     handles = [client.send_goal(goal) for _ in range(count)]
-    deadline = time.monotonic() + 30.0
-    while time.monotonic() < deadline and any(
-            h.get_comm_state() == CommState.WAITING_FOR_GOAL_ACK for h in handles):
-        time.sleep(0.05)
-    time.sleep(1.0)  # the refusals' results
+    wait(lambda: not any(h.get_comm_state() == CommState.WAITING_FOR_GOAL_ACK for h in handles))
+    # One more goal (cancelled once acknowledged, unless refused): the node takes goals in order
+    # and answers a refusal at once, so this goal's answer comes after every answer to the
+    # others on the one result topic, and every refusal has arrived once it has.
+    last = client.send_goal(goal)
+    wait(lambda: last.get_comm_state() != CommState.WAITING_FOR_GOAL_ACK)
+    if last.get_result() is None:
+        last.cancel()
+    wait(lambda: last.get_result() is not None)
     acked = sum(h.get_comm_state() != CommState.WAITING_FOR_GOAL_ACK for h in handles)
     refused = sum(h.get_comm_state() == CommState.DONE and h.get_result() is not None and
                   'queue' in h.get_result().message for h in handles)

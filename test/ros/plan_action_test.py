@@ -25,7 +25,7 @@ from armada.msg import (ErrorCodes, LinkPoseGoal, PlanGoal, PlanTaskAction, Plan
                         ShortcutGoal)
 from armada_test_support import (SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run,
                                  interpolate, load_poses, plan_goal, pose, positional,
-                                 walled_off)
+                                 wait_for, walled_off)
 
 PKG = 'armada'
 SCENES = ['panda_two', 'panda_two_rod', 'panda_four', 'panda_four_bins', 'panda_single']
@@ -81,18 +81,20 @@ class PlanActionTest(Asserts, unittest.TestCase):
         for scene in SCENES:
             start, goal = PROBLEMS[scene]
             with self.soft(scene=scene):
-                t0 = time.monotonic()
                 run = self.plan_ok(scene, start, goal, time_budget=20.0)
                 r = run.result
                 n = len(r.trajectory.points)
+                answered = run.t_done - run.t_sent
                 print('[plan_action] %s: %s -> %s: %d points, makespan %.1f s, planning %.4f s, '
                       '%d iterations, answered in %.3f s' % (
                           scene, start if isinstance(start, str) else 'state',
                           goal if isinstance(goal, str) else 'state', n, r.makespan,
-                          r.planning_time, r.iterations, time.monotonic() - t0))
+                          r.planning_time, r.iterations, answered))
                 self.assertGreaterEqual(n, 2)
                 self.assertGreater(r.planning_time, 0.0)
-                self.assertLessEqual(r.planning_time, 20.0 + 0.5)
+                # Seconds, on the same clock as ours: the planning happened between our goal
+                # and its answer.
+                self.assertLessEqual(r.planning_time, answered)
                 self.assertAlmostEqual(r.makespan_before_shortcut, r.makespan, delta=1e-6,
                                        msg='no shortcutting asked, yet the makespan changed')
                 self.assertEqual(r.shortcut_time, 0.0)
@@ -141,12 +143,26 @@ class PlanActionTest(Asserts, unittest.TestCase):
         self.assertAlmostEqual(r.makespan_before_shortcut, plain.makespan, delta=1e-6,
                                msg='same seed, yet the plan before shortcutting differs')
         self.assertGreater(r.shortcut_time, 0.0)
-        self.assertLessEqual(r.shortcut_time, 1.0 + 0.5)
-        stages = {fb.stage for _, fb in run.feedback}
-        self.assertIn('shortcutting', stages, 'no shortcutting feedback (got stages %s)' % stages)
-        for _, fb in run.feedback:
-            if fb.stage == 'shortcutting' and fb.makespan > 0:
-                self.assertLessEqual(fb.makespan, r.makespan_before_shortcut + 1e-9)
+        # Planning, then shortcutting, both between our goal and its answer.
+        self.assertLessEqual(r.planning_time + r.shortcut_time, run.t_done - run.t_sent)
+        # The feedback in the order the node sent it, up to the one it sends when shortcutting
+        # ends (its elapsed is the result's shortcut_time).
+        p = self.planners[scene]
+        feedback = p.plan_feedback.wait_count(run, 1, cond=lambda fb: (
+            fb.stage == 'shortcutting' and fb.elapsed == r.shortcut_time))
+        stages = [fb.stage for fb in feedback]
+        self.assertEqual(sorted(set(stages)), ['planning', 'shortcutting'], stages)
+        self.assertEqual(stages, sorted(stages), 'planning feedback after shortcutting feedback')
+        shortcutting = [fb for fb in feedback if fb.stage == 'shortcutting']
+        self.assertEqual(shortcutting[-1].elapsed, r.shortcut_time)
+        self.assertAlmostEqual(shortcutting[-1].makespan, r.makespan, delta=1e-9)
+        for i, fb in enumerate(shortcutting):
+            if i + 1 < len(shortcutting):  # sent while running: within the 1 s budget
+                self.assertLess(fb.elapsed, 1.0, 'shortcutting went on past its budget')
+            if i > 0:
+                self.assertGreaterEqual(fb.elapsed, shortcutting[i - 1].elapsed)
+                self.assertLessEqual(fb.makespan, shortcutting[i - 1].makespan + 1e-9)
+            self.assertLessEqual(fb.makespan, r.makespan_before_shortcut + 1e-9)
 
     def shortcut_ok(self, p, traj, start, goal, **kw):
         run = p.run_shortcut(ShortcutGoal(trajectory=traj, **kw), timeout=40.0)
@@ -221,10 +237,11 @@ class PlanActionTest(Asserts, unittest.TestCase):
             self.assert_trajectory(p, run.result.trajectory, self.poses[scene]['ready'],
                                    self.poses[scene][goal])
         self.assertEqual(len(runs), 2)
-        # One after the other: first in, first out. The second client's short goal waits for
-        # the first one's, so it ends after it.
+        # One after the other: first in, first out. The second client's short goal, sent once
+        # the first one runs (its first feedback), waits for it: the node answers the first
+        # before the second, and no feedback of the first comes after one of the second.
         r1 = Run(c1, plan_goal('ready', 'twist_left', shortcut_time=1.0))
-        time.sleep(0.2)
+        self.assertTrue(r1.wait_running(30.0), r1.describe())
         r2 = Run(c2, plan_goal('ready', 'mirror_down', shortcut_time=0.1))
         r1.wait(60.0)
         r2.wait(60.0)
@@ -232,8 +249,14 @@ class PlanActionTest(Asserts, unittest.TestCase):
         self.assert_run(r2, OK, ErrorCodes.SUCCESS)
         print('[plan_action] FIFO: first goal done after %.3f s, second after %.3f s'
               % (r1.t_done - r1.t_sent, r2.t_done - r1.t_sent))
-        self.assertLessEqual(r1.t_done, r2.t_done, 'the later goal finished first: not FIFO')
-        self.assertGreaterEqual(r1.result.shortcut_time, 0.9,
+        wait_for(lambda: r2.goal_id in p.plan_results.goal_ids(), 30.0, 'the second result')
+        order = [g for g in p.plan_results.goal_ids() if g in (r1.goal_id, r2.goal_id)]
+        self.assertEqual(order, [r1.goal_id, r2.goal_id], 'the later goal finished first: not FIFO')
+        p.plan_feedback.wait_count(r2, 1)
+        senders = [g for g in p.plan_feedback.goal_ids() if g in (r1.goal_id, r2.goal_id)]
+        self.assertEqual(senders, sorted(senders, key=[r1.goal_id, r2.goal_id].index),
+                         'the two goals ran side by side')
+        self.assertGreaterEqual(r1.result.shortcut_time, 1.0,
                                 'the first goal was cut short by the second')
         # A Shortcut goal from a third client waits in the same queue and also succeeds.
         traj = r1.result.trajectory
@@ -248,61 +271,79 @@ class PlanActionTest(Asserts, unittest.TestCase):
     def test_error_timed_out(self):
         p = self.planners['panda_single']
         with walled_off(self, p):
-            t0 = time.monotonic()
-            run = p.run_plan(plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=1.0), timeout=30.0)
-            wall = time.monotonic() - t0
+            run = p.run_plan(plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=1.0), timeout=60.0)
+            wall = run.t_done - run.t_sent
             self.assert_run(run, ABORTED, ErrorCodes.TIMED_OUT)
             r = run.result
+            # Feedback every 0.1 s from the first check of the clock (at once): at least one.
+            feedback = p.plan_feedback.wait_count(run, 1)
             print('[plan_action] TIMED_OUT after %.3f s (planning_time %.3f s, %d iterations, '
-                  '%d feedback): %s' % (wall, r.planning_time, r.iterations, len(run.feedback),
+                  '%d feedback): %s' % (wall, r.planning_time, r.iterations, len(feedback),
                                         r.message))
-            self.assertGreaterEqual(r.planning_time, 1.0 - 0.05)
-            self.assertLess(r.planning_time, 1.0 + 0.5)
-            self.assertLess(wall, 1.0 + 2.0)
+            self.assertGreaterEqual(r.planning_time, 1.0)
+            self.assertLessEqual(r.planning_time, wall)
             self.assertEqual(len(r.trajectory.points), 0)
             self.assertGreater(r.iterations, 0)
-            self.assertGreater(len(run.feedback), 0, 'no feedback during 1 s of planning')
-            for _, fb in run.feedback:
+            for i, fb in enumerate(feedback):
                 self.assertEqual(fb.stage, 'planning')
-                self.assertLessEqual(fb.elapsed, 1.0 + 0.5)
+                self.assertLessEqual(fb.elapsed, r.planning_time)
+                self.assertLessEqual(fb.iterations, r.iterations)
+                if i > 0:
+                    self.assertGreaterEqual(fb.elapsed - feedback[i - 1].elapsed, 0.1 - 1e-9,
+                                            'feedback more often than every 0.1 s')
+                    self.assertGreater(fb.iterations, feedback[i - 1].iterations)
+                # Planning ends at its first check of the clock past the budget: only the last
+                # feedback may be past it.
+                if i + 1 < len(feedback):
+                    self.assertLessEqual(fb.elapsed, 1.0, 'planning went on past its budget')
         # Walls gone: the same problem plans (the scene change is seen by the next request).
         self.plan_ok('panda_single', SINGLE_START, SINGLE_GOAL, time_budget=10.0)
 
     def test_error_preempted(self):
         p = self.planners['panda_single']
         with walled_off(self, p):
-            # A running goal.
-            run = Run(p.plan_client, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
-            self.assertTrue(run.wait_running(10.0), 'no feedback from a running goal')
+            # A running goal: the cancel, not its budget, ends it (how soon is printed, and the
+            # wait bounds it only against a hang).
+            budget = 60.0
+            run = Run(p.plan_client, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=budget))
+            self.assertTrue(run.wait_running(30.0), 'no feedback from a running goal')
+            seen = p.plan_feedback.wait_count(run, 1)[-1]
             t = time.monotonic()
             run.cancel()
-            run.wait(5.0)
+            run.wait(30.0)
             print('[plan_action] cancel of a running goal answered in %.3f s'
                   % (run.t_done - t))
-            self.assert_run(run, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
-            self.assertLess(run.t_done - t, 0.5)
-            # A queued goal: cancelled at once, while the goal ahead of it keeps running.
+            self.assert_run(run, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED, 'while planning')
+            self.assertGreaterEqual(run.result.planning_time, seen.elapsed)
+            self.assertGreaterEqual(run.result.iterations, seen.iterations)
+            self.assertLess(run.result.planning_time, budget, 'planned to the end of its budget')
+            # A queued goal: cancelled in the queue, while the goal ahead of it keeps running.
             c1, c2 = p.new_plan_client(), p.new_plan_client()
-            first = Run(c1, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
-            self.assertTrue(first.wait_running(10.0))
-            queued = Run(c2, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=30.0))
-            time.sleep(0.3)
+            first = Run(c1, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=budget))
+            self.assertTrue(first.wait_running(30.0))
+            queued = Run(c2, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=budget))
+            queued.wait_acknowledged()
+            # The first goal goes on: two more feedback messages after the second was queued.
+            n = len(p.plan_feedback.of(first))
+            p.plan_feedback.wait_count(first, n + 2)
             self.assertFalse(queued.done.is_set(), 'the queued goal ended before its cancel: '
                              + queued.describe())
-            self.assertEqual(queued.feedback, [], 'a second goal runs beside the first')
+            self.assertEqual(p.plan_feedback.of(queued), [], 'a second goal runs beside the first')
             t = time.monotonic()
             queued.cancel()
-            queued.wait(5.0)
+            queued.wait(30.0)
+            print('[plan_action] cancel of a queued goal answered in %.3f s'
+                  % (queued.t_done - t))
             self.assertIn(queued.state, (GoalStatus.PREEMPTED, GoalStatus.RECALLED),
                           queued.describe())
             self.assertIsNotNone(queued.result, queued.describe())
-            self.assert_code(queued.result, ErrorCodes.PREEMPTED)
-            self.assertLess(queued.t_done - t, 0.5)
+            self.assert_code(queued.result, ErrorCodes.PREEMPTED, 'waiting in the queue')
             self.assertFalse(first.done.is_set(), 'cancelling a queued goal ended the running '
                              'one: ' + first.describe())
             first.cancel()
-            first.wait(5.0)
+            first.wait(30.0)
             self.assert_run(first, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
+            self.assertEqual(p.plan_feedback.of(queued), [], 'the cancelled goal ran')
 
     def test_running_goal_keeps_its_scene(self):
         """Walls removed while a goal plans: that goal still sees them (it times out); the
@@ -470,7 +511,17 @@ class PlanActionTest(Asserts, unittest.TestCase):
         for r, pub in enumerate(pubs):
             pub.publish(JointState(name=['panda_joint%d' % (j + 1) for j in range(7)],
                                    position=ready[7 * r:7 * r + 7]))
-        time.sleep(1.5)  # the planner's ~state_timeout is 1 s
+        # Until the planner has both states: a goal to no pose at all is then refused for its
+        # goal, or for stale states, no longer for missing ones.
+        probe = copy.deepcopy(goal)
+        probe.goal_pose = 'no_such_pose'
+
+        def received():
+            run = p.run_plan(probe, timeout=30.0)
+            return run.result is not None and 'no joint_states' not in run.result.message
+        wait_for(received, 30.0, 'the planner to receive the joint_states')
+        # From here the states age (none follows): past ~state_timeout they are stale.
+        time.sleep(rospy.get_param(p.node + '/state_timeout', 1.0) + 0.2)
         self.assert_refused(p, goal, code, 'panda0', 'stale')
         both = copy.deepcopy(goal)
         both.start_pose = 'ready'

@@ -14,12 +14,12 @@ from geometry_msgs.msg import Pose
 from sensor_msgs.msg import JointState
 from shape_msgs.msg import SolidPrimitive
 from tf2_msgs.msg import TFMessage
-from visualization_msgs.msg import MarkerArray
+from visualization_msgs.msg import Marker, MarkerArray
 
 from armada.msg import AttachedObject, ErrorCodes
 from armada.msg import CollisionObject as Obstacle
 from armada_test_support import (Asserts, Planner, box, load_poses, obstacle, pose, pose_key,
-                                 scene_key)
+                                 scene_key, wait_for)
 
 PKG = 'armada'
 NODE = '/planner_scene'
@@ -238,22 +238,31 @@ class SceneServicesTest(Asserts, unittest.TestCase):
                 self.assert_free(READY)
         self.assertEqual(self.key(), scene_key(self.initial))
 
+    @staticmethod
+    def marks_far_away(msg):
+        """Whether a scene_markers message shows the 'marked' box (a 0.1 m cube at FAR_AWAY)."""
+        return any(m.ns == 'obstacles' and m.type == Marker.CUBE and
+                   abs(m.scale.x - 0.1) < 1e-9 and
+                   all(abs(a - b) < 1e-9 for a, b in zip(
+                       (m.pose.position.x, m.pose.position.y, m.pose.position.z), FAR_AWAY))
+                   for m in msg.markers)
+
     def test_scene_markers_republished(self):
-        deadline = time.monotonic() + 10.0
-        while not self.marker_msgs and time.monotonic() < deadline:
-            time.sleep(0.05)
-        self.assertTrue(self.marker_msgs, 'nothing latched on %s/scene_markers' % NODE)
-        t = time.monotonic()
+        # By what they show, not by when they arrive: a message sent before a change may still
+        # be on its way after it. (Messages of one topic come in order.)
+        wait_for(lambda: self.marker_msgs, 10.0, 'the latched %s/scene_markers' % NODE)
+        self.assertFalse(self.marks_far_away(self.marker_msgs[-1][1]), 'the box before its add')
         self.assert_code(self.p.add_obstacle(obstacle=box('marked', FAR_AWAY, [0.1] * 3)),
                          ErrorCodes.SUCCESS)
         try:
-            deadline = time.monotonic() + 5.0
-            while time.monotonic() < deadline and not [m for m in self.marker_msgs if m[0] > t]:
-                time.sleep(0.05)
-            self.assertTrue([m for m in self.marker_msgs if m[0] > t],
-                            'scene_markers not republished after add_obstacle')
+            wait_for(lambda: any(self.marks_far_away(m) for _, m in self.marker_msgs), 30.0,
+                     'scene_markers showing the box added')
         finally:
-            self.p.remove_obstacle(name='marked')
+            seen = len(self.marker_msgs)
+            self.assert_code(self.p.remove_obstacle(name='marked'), ErrorCodes.SUCCESS)
+        # Removed: a later message without it.
+        wait_for(lambda: any(not self.marks_far_away(m) for _, m in self.marker_msgs[seen:]),
+                 30.0, 'scene_markers without the box removed')
 
     # --- collision pairs ------------------------------------------------------------------
     def test_collision_pair_robot_obstacle(self):

@@ -5,10 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
 #include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "armada/baseline/fcl_checker.hpp"
@@ -140,17 +138,20 @@ TEST_F(ShortcutTest, SameSeedMakesTheSameChangesOnEitherBackend) {
 }
 
 TEST_F(ShortcutTest, StopFlagEndsAHugeBudgetWithTheBestSoFar) {
+  // The flag is set from the progress callback once a change shortened the trajectory (a
+  // callback at every iteration): set while shortcutting runs, whatever the machine's speed.
   std::atomic<bool> stop{false};
   ShortcutOptions options;
-  options.time_budget = 600;
-  std::thread stopper([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(30));
-    stop = true;
-  });
-  const ShortcutOutcome r = shortcut_trajectory(simd, initial, options, &stop);
-  stopper.join();
-  EXPECT_EQ(r.status, ShortcutStatus::kPreempted);
-  EXPECT_LT(r.log.back().time, 600);
+  options.time_budget = 600;  // would run for minutes if the flag were not seen
+  options.feedback_interval = 0;
+  const double before = initial.makespan();
+  const ShortcutOutcome r =
+      shortcut_trajectory(simd, initial, options, &stop, [&](const ShortcutProgress& p) {
+        if (p.makespan < before - 1e-9) stop = true;
+      });
+  EXPECT_EQ(r.status, ShortcutStatus::kPreempted) << r.message;
+  EXPECT_LT(r.trajectory.makespan(), before - 1e-9) << "not the best so far";
+  expect_log_consistent(r, before);
   expect_valid_shortcut(initial, r.trajectory, simd, fcl);
 }
 
@@ -163,14 +164,24 @@ TEST_F(ShortcutTest, StopFlagSetBeforehandReturnsTheInput) {
 }
 
 TEST_F(ShortcutTest, ProgressCallbackReportsWhileRunningAndAtTheEnd) {
+  // Runs until three callbacks came while running and one of them saw a shorter trajectory,
+  // then stops (the flag, set from the callback): counts, not a budget's worth of seconds.
   std::vector<ShortcutProgress> seen;
+  std::atomic<bool> stop{false};
   ShortcutOptions options;
-  options.time_budget = 0.1;
+  options.time_budget = 600;  // only a guard
   options.feedback_interval = 0.01;
-  const ShortcutOutcome r = shortcut_trajectory(
-      simd, initial, options, nullptr, [&](const ShortcutProgress& p) { seen.push_back(p); });
-  ASSERT_GE(seen.size(), 3u);
-  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].time, seen[i - 1].time);
+  const ShortcutOutcome r =
+      shortcut_trajectory(simd, initial, options, &stop, [&](const ShortcutProgress& p) {
+        seen.push_back(p);
+        if (seen.size() >= 3 && p.makespan < initial.makespan() - 1e-9) stop = true;
+      });
+  ASSERT_GE(seen.size(), 4u);  // three or more while running, one at the end
+  // Throttled to feedback_interval while running.
+  for (std::size_t i = 1; i + 1 < seen.size(); ++i)
+    EXPECT_GE(seen[i].time - seen[i - 1].time, 0.01 - 1e-9) << "callback " << i;
+  EXPECT_GE(seen.back().time, seen[seen.size() - 2].time);
+  EXPECT_NEAR(seen.back().time, r.log.back().time, 1e-12);
   EXPECT_NEAR(seen.back().makespan, r.trajectory.makespan(), 1e-9);
   EXPECT_LT(seen.back().makespan, initial.makespan());
 }
