@@ -86,19 +86,19 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
   plan_server_.registerGoalCallback(
       [this](PlanServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan); });
   plan_server_.registerCancelCallback(
-      [this](PlanServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+      [this](PlanServer::GoalHandle gh) { cancel(gh.getGoalID().id); });
   shortcut_server_.registerGoalCallback(
       [this](ShortcutServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_shortcut); });
   shortcut_server_.registerCancelCallback(
-      [this](ShortcutServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+      [this](ShortcutServer::GoalHandle gh) { cancel(gh.getGoalID().id); });
   build_tpg_server_.registerGoalCallback(
       [this](BuildTpgServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_build_tpg); });
   build_tpg_server_.registerCancelCallback(
-      [this](BuildTpgServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+      [this](BuildTpgServer::GoalHandle gh) { cancel(gh.getGoalID().id); });
   plan_task_server_.registerGoalCallback(
       [this](PlanTaskServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan_task); });
   plan_task_server_.registerCancelCallback(
-      [this](PlanTaskServer::GoalHandle gh) { queue_.cancel(gh.getGoalID().id); });
+      [this](PlanTaskServer::GoalHandle gh) { cancel(gh.getGoalID().id); });
   // actionlib's goal subscriber keeps 50 messages by default: a burst of goals behind a long
   // one would lose goals before they reach the queue, leaving their clients waiting for ever.
   // Room for every goal the queue may refuse at once, and for their results.
@@ -119,8 +119,17 @@ void MotionActions::enqueue(actionlib::ServerGoalHandle<Action> gh,
                             void (MotionActions::*run)(actionlib::ServerGoalHandle<Action>,
                                                        const std::atomic<bool>&)) {
   using Result = typename Action::_action_result_type::_result_type;
+  // actionlib calls the goal and cancel callbacks unlocked, from different spinner threads: the
+  // lock keeps a cancel from landing between the accept and the push, where the queue would not
+  // know the goal yet.
+  std::lock_guard<std::mutex> lock(accept_mutex_);
   // Accepted first: the worker may finish the goal before push() even returns.
   gh.setAccepted("queued");
+  if (gh.getGoalStatus().status == actionlib_msgs::GoalStatus::PREEMPTING) {
+    Result result;  // its cancel came before its goal callback ran
+    finish(gh, result, Codes::PREEMPTED, "cancelled before it was queued");
+    return;
+  }
   auto job = std::make_shared<Job>();
   job->id = gh.getGoalID().id;
   job->run = [this, gh, run](const std::atomic<bool>& stop) { (this->*run)(gh, stop); };
@@ -134,6 +143,11 @@ void MotionActions::enqueue(actionlib::ServerGoalHandle<Action> gh,
            "queue full: " + std::to_string(settings_.max_queued_goals) +
                " goals are already waiting; try again later");
   }
+}
+
+void MotionActions::cancel(const std::string& goal_id) {
+  std::lock_guard<std::mutex> lock(accept_mutex_);
+  queue_.cancel(goal_id);
 }
 
 double MotionActions::budget(const char* action, double requested, double fallback,

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,8 @@ class MotionActions {
   void enqueue(actionlib::ServerGoalHandle<Action> gh,
                void (MotionActions::*run)(actionlib::ServerGoalHandle<Action>,
                                           const std::atomic<bool>&));
+  // Cancels a goal, waiting in the queue or running (see enqueue).
+  void cancel(const std::string& goal_id);
   void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop);
   void run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop);
@@ -88,6 +91,7 @@ class MotionActions {
   PlanTaskServer plan_task_server_;
   ros::Publisher tpg_markers_;
   CurrentStates current_;
+  std::mutex accept_mutex_;  // a goal's accept and push against a cancel of it
   JobQueue queue_;  // last: destroyed first, so the worker stops before what it uses goes
 };
 
