@@ -181,7 +181,7 @@ std::string roadmap_cache_key(CollisionChecker& checker, int robot, const Roadma
   const RobotModel& m = *sr.model;
   Writer w;
   w.str("armada-roadmap-key/1");
-  w.str(checker.backend_name());
+  w.str(options.builder.empty() ? checker.backend_name() : options.builder);
   w.f64(checker.resolution());
   w.i32(checker.discrete() ? 1 : 0);
   w.f64(checker.sweep_step());
@@ -271,12 +271,13 @@ std::string default_roadmap_cache_dir() {
 }
 
 std::string roadmap_cache_path(const CollisionChecker& checker, int robot,
-                               const std::string& cache_dir) {
+                               const std::string& cache_dir, const std::string& builder) {
   const Scene& scene = checker.scene();
   // One file per backend and motion mode too: their roadmaps differ, and sharing a file would
   // rebuild each whenever the other ran.
   return cache_dir + "/" + sanitized(scene.name()) + "_" + std::to_string(robot) + "_" +
-         sanitized(scene.robots().at(robot).name) + "_" + checker.backend_name() +
+         sanitized(scene.robots().at(robot).name) + "_" +
+         (builder.empty() ? checker.backend_name() : builder) +
          (checker.discrete() ? "_discrete" : "") + ".roadmap";
 }
 
@@ -378,11 +379,13 @@ Roadmap load_or_build(CollisionChecker& checker, int robot, const RoadmapOptions
   const std::string key = roadmap_cache_key(checker, robot, options);
   const std::string dir = cache_dir.empty() ? default_roadmap_cache_dir() : cache_dir;
   if (dir.empty()) {
+    if (!options.builder.empty() && options.builder != checker.backend_name())
+      throw Error("roadmap", "builder", "no cache directory to load another backend's roadmap");
     Roadmap rm = build_roadmap(checker, robot, options, stop);
     rm.cache_message = "no cache directory ($ARMADA_CACHE_DIR and $HOME unset): nothing cached";
     return rm;
   }
-  const std::string path = roadmap_cache_path(checker, robot, dir);
+  const std::string path = roadmap_cache_path(checker, robot, dir, options.builder);
   Roadmap cached;
   std::string why;
   if (load_roadmap(path, key, cached, why) && cached.robot == robot &&
@@ -391,6 +394,11 @@ Roadmap load_or_build(CollisionChecker& checker, int robot, const RoadmapOptions
     if (from_cache) *from_cache = true;
     return cached;
   }
+  if (!options.builder.empty() && options.builder != checker.backend_name())
+    throw Error("roadmap", "builder",
+                "no roadmap of backend '" + options.builder + "' for robot " +
+                    std::to_string(robot) + " at " + path + " (" + why + "); plan once with " +
+                    options.builder + " first");
   Roadmap rm = build_roadmap(checker, robot, options, stop);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -30,7 +30,9 @@ const char* kUsage =
     "  the plot's panel, default the folder of env's file or the scene). --quick: 3\n"
     "  instances per scene with a 5 s budget. --mode certified,discrete: motion checks along\n"
     "  the whole line (certified, default; --sweep-step M) and/or the paper's discrete states\n"
-    "  (--resolution R), in one run; discrete rows are labelled planner/d.\n";
+    "  (--resolution R), in one run; discrete rows are labelled planner/d.\n"
+    "  --fcl-roadmaps ours|own: CBS on FCL searches the roadmaps our checker built (default:\n"
+    "  the same graphs; ours run first, or are cached) or builds its own (minutes per arm).\n";
 
 using armada::cli::paper_instances;
 using armada::cli::Problem;
@@ -116,7 +118,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "bench planning",
                          {"--env", "--planner", "--backend", "--time", "--limit", "--problems",
-                          "--csv", "--mode", "--sweep-step", "--resolution"},
+                          "--csv", "--mode", "--sweep-step", "--resolution", "--fcl-roadmaps"},
                          {"--quick"});
   if (args.help()) {
     std::cout << kUsage;
@@ -127,6 +129,9 @@ int main(int argc, char** argv) {
   const long limit = args.integer("--limit", quick ? 3 : 1000000);
   const auto planners = armada::cli::split(args.get("--planner", "rrt,cbs"), ',');
   for (const auto& p : planners) armada::cli::make_planner(args, p);  // fails on unknown names
+  const std::string fcl_roadmaps = args.get("--fcl-roadmaps", "ours");
+  if (fcl_roadmaps != "ours" && fcl_roadmaps != "own")
+    args.fail("--fcl-roadmaps: ours or own, got '" + fcl_roadmaps + "'");
   const auto modes = armada::cli::split(args.get("--mode", "certified"), ',');
   for (const auto& m : modes)
     if (m != "certified" && m != "discrete")
@@ -170,7 +175,12 @@ int main(int argc, char** argv) {
             armada::CollisionChecker& checker =
                 backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
             checker.set_discrete(mode == "discrete");
-            const auto planner = armada::cli::make_planner(args, planner_name);
+            auto planner = armada::cli::make_planner(args, planner_name);
+          if (planner_name == "cbs" && backend == "fcl" && fcl_roadmaps == "ours") {
+            armada::Cbs::Options borrowed;
+            borrowed.roadmap.builder = simd.backend_name();
+            planner = std::make_unique<armada::Cbs>(borrowed);
+          }
             for (size_t i = 0; i < set.problems.size(); ++i) {
               const Problem& p = set.problems[i];
               armada::PlanRequest request;
@@ -194,6 +204,10 @@ int main(int argc, char** argv) {
   // Summary per scene and planner: each backend, then the ratio of median times.
   std::cout << "\nPlanning, budget " << budget << " s (same instances and seeds per backend)\n"
             << "motion checks: " << sweep_mode << "; planner/d: " << discrete_mode << "\n"
+            << "CBS roadmaps on FCL: "
+            << (fcl_roadmaps == "ours" ? "the ones our checker built (the same graphs)"
+                                       : "built by FCL")
+            << "; roadmap loads and builds are not planning time\n"
             << armada::cli::build_flags() << "\n"
             << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"

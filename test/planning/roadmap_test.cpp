@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "armada/baseline/fcl_checker.hpp"
+#include "armada/common/error.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "support/scene_helpers.hpp"
@@ -188,6 +189,25 @@ TEST(Roadmap, CacheHitOnSecondCall) {
   SimdChecker again(load_scene("panda_four"));
   load_or_build(again, 0, small(150), dir.path(), &hit);
   EXPECT_TRUE(hit);
+}
+
+// The baseline can search the roadmap our checker built (RoadmapOptions::builder): the same file
+// and graph; without that roadmap cached it is refused, never built under our name.
+TEST(Roadmap, AnotherBackendsRoadmapIsLoadedNotBuilt) {
+  TempDir dir;
+  SimdChecker simd(load_scene("panda_four"));
+  FclChecker fcl(load_scene("panda_four"));
+  RoadmapOptions borrowed = small(150);
+  borrowed.builder = simd.backend_name();
+  EXPECT_THROW(load_or_build(fcl, 0, borrowed, dir.path()), Error);
+  EXPECT_FALSE(std::filesystem::exists(roadmap_cache_path(fcl, 0, dir.path(), "simd")));
+  const Roadmap ours = load_or_build(simd, 0, small(150), dir.path());
+  bool hit = false;
+  const Roadmap theirs = load_or_build(fcl, 0, borrowed, dir.path(), &hit);
+  EXPECT_TRUE(hit);
+  expect_same(ours, theirs);
+  EXPECT_EQ(theirs.cache_file, ours.cache_file);
+  EXPECT_FALSE(std::filesystem::exists(roadmap_cache_path(fcl, 0, dir.path())));
 }
 
 // After each change that affects robot 0, the cache misses once (rebuild + overwrite), then hits.

@@ -30,6 +30,11 @@ struct RoadmapOptions {
   double radius = 4.0;     // L1 neighbour radius (rad; m for prismatic joints)
   int max_neighbors = 25;  // candidate neighbours a vertex chooses itself
   std::uint64_t seed = 1;
+  // The backend whose roadmap to use (its cache file and key); empty: the planning checker's.
+  // A roadmap is built offline, once per scene: a benchmark hands the baseline the roadmap our
+  // checker built, so that both search the same graph. Never built under another's name: when
+  // that roadmap is not cached, load_or_build throws.
+  std::string builder;
 };
 
 struct Roadmap {
@@ -75,9 +80,10 @@ std::string roadmap_key_digest(const std::string& key);
 
 // $ARMADA_CACHE_DIR, else ~/.cache/armada/roadmaps; empty when neither can be determined.
 std::string default_roadmap_cache_dir();
-// The file load_or_build uses in `cache_dir` for this scene and robot.
+// The file load_or_build uses in `cache_dir` for this scene and robot (of the roadmap `builder`
+// built; empty: the checker's backend, see RoadmapOptions::builder).
 std::string roadmap_cache_path(const CollisionChecker& checker, int robot,
-                               const std::string& cache_dir);
+                               const std::string& cache_dir, const std::string& builder = "");
 
 // File I/O. save writes atomically (temporary file + rename); false with `error` set on failure.
 // load returns false with `error` set when the file is missing, malformed, fails its checksum or
