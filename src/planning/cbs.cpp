@@ -37,6 +37,22 @@ std::string describe_failure(CollisionChecker& checker, const Trajectory& trajec
   return "";
 }
 
+// Makes `work` equal to `base` again after a request added to it: requests only append vertices
+// and add edges, so restoring the lists whose length changed suffices, without the allocation per
+// vertex a fresh copy costs on every request. Anything else (another roadmap, a held robot's
+// one-vertex map, a copy moved away) is replaced by a copy.
+void reset_to(Roadmap& work, const Roadmap& base) {
+  if (work.key != base.key || work.robot != base.robot || work.dof != base.dof ||
+      work.size() < base.size() || work.adjacency.size() != work.vertices.size() / base.dof) {
+    work = base;
+    return;
+  }
+  work.vertices.resize(base.vertices.size());
+  work.adjacency.resize(base.adjacency.size());
+  for (std::size_t v = 0; v < base.adjacency.size(); ++v)
+    if (work.adjacency[v].size() != base.adjacency[v].size()) work.adjacency[v] = base.adjacency[v];
+}
+
 }  // namespace
 
 PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
@@ -57,7 +73,13 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
     roadmap_time_at_mark = result.stats.roadmap_time;
     stage = next;
   };
+  // Each moving robot's roadmap for this request: the planner's working copy, moved in and
+  // moved back when the request ends (reset_to restores it at the next request).
+  std::vector<Roadmap> maps;
+  std::vector<std::string> keys, borrowed;  // borrowed[r]: the working copy's key, or empty
   auto finish = [&](PlanStatus status, std::string message) {
+    for (std::size_t r = 0; r < borrowed.size(); ++r)
+      if (!borrowed[r].empty()) working_[borrowed[r]] = std::move(maps[r]);
     enter(stage);
     result.status = status;
     result.message = std::move(message);
@@ -72,10 +94,8 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   const int robots = scene.robot_count();
   const std::vector<char> moving = moving_robots(request, robots);
   // Roadmaps: the in-memory one, else the disk cache, else a build. Only loads and builds go to
-  // roadmap_time (once per scene); the per-request copy and its key are planning time, since a
-  // user waits for them on every request.
-  std::vector<Roadmap> maps;
-  std::vector<std::string> keys;
+  // roadmap_time (once per scene); the working copy's reset and the key are planning time, since
+  // a user waits for them on every request.
   try {
     for (int r = 0; r < robots; ++r) {
       keys.push_back(roadmap_cache_key(checker, r, options_.roadmap));
@@ -97,16 +117,23 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
         }
         result.stats.roadmap_time += seconds(Clock::now() - load_started);
       }
-      maps.push_back(it->second);  // a copy: start and goal must not pollute the cached one
+      // Start and goal must not pollute the cached roadmap: they go into the working copy.
+      Roadmap& work = working_[keys.back()];
+      reset_to(work, it->second);
+      maps.push_back(std::move(work));
     }
   } catch (const RoadmapInterrupted&) {
     return finish(PlanStatus::kTimedOut, "stopped while building roadmaps");
   }
   // Only the current scene's roadmaps stay in memory: a long-running node that sees many scene
   // changes would otherwise keep one set per change (older ones reload from disk if needed).
-  for (auto it = roadmaps_.begin(); it != roadmaps_.end();)
-    it = std::find(keys.begin(), keys.end(), it->first) == keys.end() ? roadmaps_.erase(it)
-                                                                      : std::next(it);
+  for (auto* kept : {&roadmaps_, &working_})
+    for (auto it = kept->begin(); it != kept->end();)
+      it = std::find(keys.begin(), keys.end(), it->first) == keys.end() ? kept->erase(it)
+                                                                        : std::next(it);
+  borrowed.assign(keys.size(), "");
+  for (int r = 0; r < robots; ++r)
+    if (moving[r]) borrowed[r] = keys[r];
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(request.time_budget));
 

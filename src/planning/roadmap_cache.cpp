@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -290,7 +291,10 @@ bool save_roadmap(const Roadmap& rm, const std::string& path, std::string& error
   w.str(rm.key);
   w.u64(payload.size());
   w.u64(fnv1a(payload.data(), payload.size()));
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  // Unique per process and call: two threads of one node may save the same roadmap at once.
+  static std::atomic<std::uint64_t> saves{0};
+  const std::string tmp =
+      path + ".tmp" + std::to_string(::getpid()) + "." + std::to_string(saves++);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (out) {

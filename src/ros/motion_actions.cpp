@@ -72,17 +72,21 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       poses_(std::move(poses)),
       settings_(std::move(settings)),
       planned_(std::move(planned)),
-      checker_(scene.snapshot()),
       plan_server_(nh, "plan", false),
       shortcut_server_(nh, "shortcut", false),
       build_tpg_server_(nh, "build_tpg", false),
       plan_task_server_(nh, "plan_task", false),
       tpg_markers_(nh.advertise<visualization_msgs::MarkerArray>("tpg_markers", 1, true)),
       current_(nh, scene.snapshot(), settings_.controllers, settings_.state_timeout),
-      queue_(settings_.max_queued_goals) {
-  checker_.set_discrete(settings_.discrete);
-  checker_.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
-  checker_.set_resolution(settings_.resolution);
+      queue_(settings_.max_queued_goals, std::max<std::size_t>(settings_.workers, 1)) {
+  // One checker and planner set per worker, each synced to the shared scene at its next goal.
+  for (std::size_t i = 0; i < queue_.workers(); ++i) {
+    auto w = std::make_unique<Worker>(scene.snapshot());
+    w->checker.set_discrete(settings_.discrete);
+    w->checker.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
+    w->checker.set_resolution(settings_.resolution);
+    workers_.push_back(std::move(w));
+  }
   plan_server_.registerGoalCallback(
       [this](PlanServer::GoalHandle gh) { enqueue(gh, &MotionActions::run_plan); });
   plan_server_.registerCancelCallback(
@@ -117,7 +121,7 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
 template <class Action>
 void MotionActions::enqueue(actionlib::ServerGoalHandle<Action> gh,
                             void (MotionActions::*run)(actionlib::ServerGoalHandle<Action>,
-                                                       const std::atomic<bool>&)) {
+                                                       const std::atomic<bool>&, Worker&)) {
   using Result = typename Action::_action_result_type::_result_type;
   // actionlib calls the goal and cancel callbacks unlocked, from different spinner threads: the
   // lock keeps a cancel from landing between the accept and the push, where the queue would not
@@ -132,7 +136,10 @@ void MotionActions::enqueue(actionlib::ServerGoalHandle<Action> gh,
   }
   auto job = std::make_shared<Job>();
   job->id = gh.getGoalID().id;
-  job->run = [this, gh, run](const std::atomic<bool>& stop) { (this->*run)(gh, stop); };
+  job->client = client_of_goal(job->id);
+  job->run = [this, gh, run](const std::atomic<bool>& stop, std::size_t worker) {
+    (this->*run)(gh, stop, *workers_[worker]);
+  };
   job->cancel_waiting = [gh]() mutable {
     Result result;
     finish(gh, result, Codes::PREEMPTED, "cancelled while waiting in the queue");
@@ -160,10 +167,10 @@ double MotionActions::budget(const char* action, double requested, double fallba
   return requested;
 }
 
-std::vector<double> MotionActions::end_state(const std::string& pose,
+std::vector<double> MotionActions::end_state(Worker& w, const std::string& pose,
                                              const sensor_msgs::JointState& state,
                                              const std::string& field, int collision_code) {
-  const armada::Scene& scene = checker_.scene();
+  const armada::Scene& scene = w.checker.scene();
   std::vector<double> q;
   if (!pose.empty() && (!state.position.empty() || !state.name.empty()))
     throw RequestError(Codes::INVALID_REQUEST, "plan", field,
@@ -186,13 +193,13 @@ std::vector<double> MotionActions::end_state(const std::string& pose,
   } else {
     q = to_checked_configuration(state, scene, "plan", field);
   }
-  if (collision_code != 0) require_free(q, field, collision_code);
+  if (collision_code != 0) require_free(w, q, field, collision_code);
   return q;
 }
 
-void MotionActions::require_free(const std::vector<double>& q, const std::string& field,
+void MotionActions::require_free(Worker& w, const std::vector<double>& q, const std::string& field,
                                  int collision_code) {
-  const auto contacts = checker_.contacts(q.data(), false);
+  const auto contacts = w.checker.contacts(q.data(), false);
   if (!contacts.empty())
     throw RequestError(collision_code, "plan", field,
                        std::string("in collision: ") + armada::contact_kind_name(contacts[0].kind) +
@@ -201,9 +208,9 @@ void MotionActions::require_free(const std::vector<double>& q, const std::string
 
 // The composite goal: goal / goal_pose (or the start), held robots at their start, link pose
 // goals solved by IK around it; collision-free.
-std::vector<double> MotionActions::plan_goal(const armada::PlanGoal& goal,
+std::vector<double> MotionActions::plan_goal(Worker& w, const armada::PlanGoal& goal,
                                              armada::PlanRequest& request) {
-  const armada::Scene& scene = checker_.scene();
+  const armada::Scene& scene = w.checker.scene();
   std::vector<char> listed(static_cast<std::size_t>(scene.robot_count()), 0);
   for (std::size_t i = 0; i < goal.robots.size(); ++i) {
     const std::string field = "robots[" + std::to_string(i) + "]";
@@ -221,7 +228,7 @@ std::vector<double> MotionActions::plan_goal(const armada::PlanGoal& goal,
   if (!composite && goal.goal_link_poses.empty())
     throw RequestError(Codes::INVALID_REQUEST, "plan", "goal",
                        "give goal_pose, goal or goal_link_poses");
-  request.goal = composite ? end_state(goal.goal_pose, goal.goal, "goal", 0) : request.start;
+  request.goal = composite ? end_state(w, goal.goal_pose, goal.goal, "goal", 0) : request.start;
   armada::hold_unlisted_at_start(request, scene);
   if (!goal.goal_link_poses.empty()) {
     const std::vector<char> moving = armada::moving_robots(request, scene.robot_count());
@@ -238,27 +245,27 @@ std::vector<double> MotionActions::plan_goal(const armada::PlanGoal& goal,
     ik.seed = request.seed;
     armada::PoseGoal solved;
     try {
-      solved = armada::solve_pose_goals(checker_, targets, request.goal, ik, "goal_link_poses");
+      solved = armada::solve_pose_goals(w.checker, targets, request.goal, ik, "goal_link_poses");
     } catch (const armada::Error& e) {  // two goals for one robot
       throw RequestError(Codes::INVALID_REQUEST, "plan", "", e.what());
     }
     if (!solved.found) throw RequestError(Codes::NO_IK_SOLUTION, "plan", "", solved.message);
     request.goal = solved.state;
   }
-  require_free(request.goal, "goal", Codes::GOAL_IN_COLLISION);
+  require_free(w, request.goal, "goal", Codes::GOAL_IN_COLLISION);
   return request.goal;
 }
 
-void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop) {
+void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop, Worker& w) {
   armada::PlanResult result;
   try {
-    scene_.sync(checker_, seen_revision_);
+    scene_.sync(w.checker, w.seen_revision);
     const armada::PlanGoal& goal = *gh.getGoal();
     const std::string planner_name =
         goal.planner.empty() ? settings_.default_planner : goal.planner;
     armada::Planner* planner = nullptr;
-    if (planner_name == "rrt") planner = &rrt_;
-    if (planner_name == "cbs") planner = &cbs_;
+    if (planner_name == "rrt") planner = &w.rrt;
+    if (planner_name == "cbs") planner = &w.cbs;
     if (!planner)
       throw RequestError(Codes::INVALID_REQUEST, "plan", "planner",
                          "unknown planner '" + planner_name + "' (rrt, cbs)");
@@ -272,14 +279,14 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
         throw RequestError(Codes::INVALID_REQUEST, "plan", "start_from_current",
                            "give start_from_current, start_pose or start, not two of them");
       sensor_msgs::JointState now;
-      now.position = current_.composite(checker_.scene());
-      request.start = end_state("", now, "start", Codes::START_STATE_IN_COLLISION);
+      now.position = current_.composite(w.checker.scene());
+      request.start = end_state(w, "", now, "start", Codes::START_STATE_IN_COLLISION);
     } else {
       request.start =
-          end_state(goal.start_pose, goal.start, "start", Codes::START_STATE_IN_COLLISION);
+          end_state(w, goal.start_pose, goal.start, "start", Codes::START_STATE_IN_COLLISION);
     }
-    plan_goal(goal, request);
-    const bool cbs = planner == &cbs_;
+    plan_goal(w, goal, request);
+    const bool cbs = planner == &w.cbs;
     request.progress = [&](double elapsed, const armada::PlanStats& stats) {
       armada::PlanFeedback feedback;
       feedback.stage = "planning";
@@ -288,7 +295,7 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       gh.publishFeedback(feedback);
     };
 
-    const armada::PlanOutcome plan = planner->plan(checker_, request, &stop);
+    const armada::PlanOutcome plan = planner->plan(w.checker, request, &stop);
     result.planning_time = plan.planning_time;
     result.iterations = cbs ? plan.stats.ct_expansions : plan.stats.iterations;
     if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled while planning");
@@ -313,7 +320,7 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       armada::ShortcutOptions options;
       options.time_budget = shortcut_budget;
       options.seed = request.seed;
-      const auto shortcut = armada::shortcut_trajectory(checker_, trajectory, options, &stop,
+      const auto shortcut = armada::shortcut_trajectory(w.checker, trajectory, options, &stop,
                                                         [&](const armada::ShortcutProgress& p) {
                                                           armada::PlanFeedback feedback;
                                                           feedback.stage = "shortcutting";
@@ -328,7 +335,7 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       result.shortcut_time = shortcut.log.back().time;
       message += "; shortcut for " + std::to_string(result.shortcut_time) + " s";
     }
-    result.trajectory = to_msg(trajectory, checker_.scene());
+    result.trajectory = to_msg(trajectory, w.checker.scene());
     result.makespan = trajectory.makespan();
     if (stop)  // during shortcutting: the trajectory so far is valid and goes back with the code
       return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
@@ -339,13 +346,13 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       feedback.makespan = result.makespan;
       gh.publishFeedback(feedback);
       armada::TpgBuildOptions options;
-      options.group = checker_.lanes();
-      const armada::TpgBuildOutcome b = armada::build_tpg({&checker_}, trajectory, options, &stop);
+      options.group = w.checker.lanes();
+      const armada::TpgBuildOutcome b = armada::build_tpg({&w.checker}, trajectory, options, &stop);
       result.tpg_build_time = b.stats.build_seconds;
       if (b.status != armada::TpgBuildStatus::kSuccess)
         return finish(gh, result, tpg_code(b.status), "tpg: " + b.message);
-      result.tpg = to_msg(b.graph, checker_.scene());
-      tpg_markers_.publish(tpg_markers(b.graph, checker_.scene()));
+      result.tpg = to_msg(b.graph, w.checker.scene());
+      tpg_markers_.publish(tpg_markers(b.graph, w.checker.scene()));
       message += "; temporal plan graph built in " + std::to_string(result.tpg_build_time) + " s";
     }
     if (planned_) planned_(request.goal);
@@ -355,10 +362,11 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
   }
 }
 
-void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop) {
+void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop,
+                                 Worker& w) {
   armada::ShortcutResult result;
   try {
-    scene_.sync(checker_, seen_revision_);
+    scene_.sync(w.checker, w.seen_revision);
     const armada::ShortcutGoal& goal = *gh.getGoal();
     armada::ShortcutOptions options;
     options.time_budget = budget("shortcut", goal.time_budget, 1.0, "time_budget");
@@ -367,8 +375,8 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
     if (!armada::parse_shortcut_method(method, options.method))
       throw RequestError(Codes::INVALID_REQUEST, "shortcut", "method",
                          "unknown method '" + method + "' (dts, composite, prioritized, path, rr)");
-    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "shortcut");
-    const auto out = armada::shortcut_trajectory(checker_, input, options, &stop,
+    const armada::Trajectory input = to_trajectory(goal.trajectory, w.checker.scene(), "shortcut");
+    const auto out = armada::shortcut_trajectory(w.checker, input, options, &stop,
                                                  [&](const armada::ShortcutProgress& p) {
                                                    armada::ShortcutFeedback feedback;
                                                    feedback.elapsed = p.time;
@@ -378,7 +386,7 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
                                                  });
     if (out.status == armada::ShortcutStatus::kInvalidInput)
       throw RequestError(Codes::INVALID_REQUEST, "shortcut", "", out.message);
-    result.trajectory = to_msg(out.trajectory, checker_.scene());
+    result.trajectory = to_msg(out.trajectory, w.checker.scene());
     result.makespan_before = input.makespan();
     result.makespan = out.trajectory.makespan();
     result.shortcut_time = out.log.back().time;
@@ -392,10 +400,11 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
   }
 }
 
-void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop) {
+void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop,
+                                  Worker& w) {
   armada::BuildTpgResult result;
   try {
-    scene_.sync(checker_, seen_revision_);
+    scene_.sync(w.checker, w.seen_revision);
     const armada::BuildTpgGoal& goal = *gh.getGoal();
     armada::TpgBuildOptions options;
     const std::string method = goal.method.empty() ? "transit" : goal.method;
@@ -406,9 +415,9 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
       throw RequestError(
           Codes::INVALID_REQUEST, "build_tpg", "group_size",
           "must be in [0, 4096] (0: the SIMD lane count), got " + std::to_string(goal.group_size));
-    options.group = goal.group_size == 0 ? checker_.lanes() : goal.group_size;
+    options.group = goal.group_size == 0 ? w.checker.lanes() : goal.group_size;
     const double shortcut_budget = budget("build_tpg", goal.shortcut_time, 0, "shortcut_time");
-    const armada::Trajectory input = to_trajectory(goal.trajectory, checker_.scene(), "build_tpg");
+    const armada::Trajectory input = to_trajectory(goal.trajectory, w.checker.scene(), "build_tpg");
     const auto started = std::chrono::steady_clock::now();
     const auto feedback = [&](const char* stage) {
       armada::BuildTpgFeedback f;
@@ -417,7 +426,7 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
       gh.publishFeedback(f);
     };
     feedback("building");
-    const armada::TpgBuildOutcome b = armada::build_tpg({&checker_}, input, options, &stop);
+    const armada::TpgBuildOutcome b = armada::build_tpg({&w.checker}, input, options, &stop);
     result.build_time = b.stats.build_seconds;
     if (b.status != armada::TpgBuildStatus::kSuccess)
       return finish(gh, result, tpg_code(b.status), b.message);
@@ -430,12 +439,12 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
       armada::TpgShortcutOptions so;
       so.time_budget = shortcut_budget;
       so.seed = goal.seed == 0 ? 1 : goal.seed;
-      const armada::TpgShortcutStats s = armada::shortcut_tpg(checker_, graph, so, &stop);
+      const armada::TpgShortcutStats s = armada::shortcut_tpg(w.checker, graph, so, &stop);
       result.shortcut_time = s.seconds;
       message += "; shortcut to " + std::to_string(s.makespan_after) + " s";
     }
-    result.graph = to_msg(graph, checker_.scene());
-    tpg_markers_.publish(tpg_markers(graph, checker_.scene()));
+    result.graph = to_msg(graph, w.checker.scene());
+    tpg_markers_.publish(tpg_markers(graph, w.checker.scene()));
     if (stop)  // during shortcutting: the graph so far is valid and goes back with the code
       return finish(gh, result, Codes::PREEMPTED, "cancelled while shortcutting");
     finish(gh, result, Codes::SUCCESS, message);
@@ -444,12 +453,13 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
   }
 }
 
-void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atomic<bool>& stop) {
+void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atomic<bool>& stop,
+                                  Worker& w) {
   armada::PlanTaskResult result;
   try {
-    scene_.sync(checker_, seen_revision_);
+    scene_.sync(w.checker, w.seen_revision);
     const armada::PlanTaskGoal& goal = *gh.getGoal();
-    const armada::Scene& scene = checker_.scene();
+    const armada::Scene& scene = w.checker.scene();
     if (goal.task.empty() || goal.task.size() > 4096)
       throw RequestError(Codes::INVALID_REQUEST, "plan_task", "task",
                          "a task name (config/tasks/NAME.yaml) or a path, at most 4096 characters");
@@ -485,17 +495,17 @@ void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atom
     };
     feedback("assignment");
     auto t = std::chrono::steady_clock::now();
-    const std::vector<int> assignment = armada::assign_steps(checker_, task);
+    const std::vector<int> assignment = armada::assign_steps(w.checker, task);
     result.assignment_time = seconds(t);
     if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after the assignment");
     feedback("planning");
     t = std::chrono::steady_clock::now();
-    const armada::AssemblyPlan plan = armada::plan_assembly(checker_, task, assignment, options);
+    const armada::AssemblyPlan plan = armada::plan_assembly(w.checker, task, assignment, options);
     result.planning_time = seconds(t);
     if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after planning");
     feedback("tpg");
     armada::ModalBuildStats stats;
-    armada::ModalTpg tpg = armada::build_modal_tpg(checker_, task, plan, &stats);
+    armada::ModalTpg tpg = armada::build_modal_tpg(w.checker, task, plan, &stats);
     result.tpg_time = stats.build_seconds;
     result.synchronous_makespan = stats.synchronous_makespan;
     result.built_makespan = result.makespan = stats.makespan;
@@ -506,7 +516,7 @@ void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atom
       o.time_budget = tpg_shortcut_time;
       o.seed = options.seed;
       o.max_velocity = plan.max_velocity;
-      const armada::TpgShortcutStats s = armada::shortcut_modal_tpg(checker_, tpg, o, &stop);
+      const armada::TpgShortcutStats s = armada::shortcut_modal_tpg(w.checker, tpg, o, &stop);
       result.tpg_shortcut_time = s.seconds;
       result.makespan = s.makespan_after;
     }

@@ -1,8 +1,8 @@
 #pragma once
 // The ~plan, ~shortcut, ~build_tpg and ~plan_task action servers, and the latched ~tpg_markers of
-// the last graph built. Goals are queued (job_queue.hpp) and run on the worker thread against the
-// worker's own checker, synced to the shared scene when a goal starts, so a running goal keeps the
-// scene it started with.
+// the last graph built. Goals are queued (job_queue.hpp) and run on one of the worker threads
+// against that worker's own checker, synced to the shared scene when a goal starts, so a running
+// goal keeps the scene it started with.
 #include <actionlib/server/action_server.h>
 #include <armada/BuildTpgAction.h>
 #include <armada/PlanAction.h>
@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct ActionSettings {
   double default_time_budget = 10;
   double max_time_budget = 300;
   std::size_t max_queued_goals = 50;
+  std::size_t workers = 1;  // goals run at once, on their own checkers (job_queue.hpp)
   // Motion checks (CollisionChecker): certified with this sweep step, or the paper's discrete
   // states `resolution` apart.
   bool discrete = false;
@@ -54,24 +56,38 @@ class MotionActions {
   using BuildTpgServer = actionlib::ActionServer<armada::BuildTpgAction>;
   using PlanTaskServer = actionlib::ActionServer<armada::PlanTaskAction>;
 
+  // What one worker thread plans with: its own checker (synced to the shared scene when a goal
+  // starts, so a running goal keeps the scene it started with) and planners (CBS keeps its
+  // roadmaps in memory per worker).
+  struct Worker {
+    explicit Worker(armada::Scene scene) : checker(std::move(scene)) {}
+    armada::SimdChecker checker;
+    std::uint64_t seen_revision = 0;
+    armada::RrtConnect rrt;
+    armada::Cbs cbs;
+  };
+
   template <class Action>
   void enqueue(actionlib::ServerGoalHandle<Action> gh,
                void (MotionActions::*run)(actionlib::ServerGoalHandle<Action>,
-                                          const std::atomic<bool>&));
+                                          const std::atomic<bool>&, Worker&));
   // Cancels a goal, waiting in the queue or running (see enqueue).
   void cancel(const std::string& goal_id);
-  void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop);
-  void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop);
-  void run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop);
-  void run_plan_task(PlanTaskServer::GoalHandle gh, const std::atomic<bool>& stop);
+  void run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>& stop, Worker& w);
+  void run_shortcut(ShortcutServer::GoalHandle gh, const std::atomic<bool>& stop, Worker& w);
+  void run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop, Worker& w);
+  void run_plan_task(PlanTaskServer::GoalHandle gh, const std::atomic<bool>& stop, Worker& w);
   // Throws `collision_code` when the state is in collision, naming the first contact.
-  void require_free(const std::vector<double>& q, const std::string& field, int collision_code);
+  void require_free(Worker& w, const std::vector<double>& q, const std::string& field,
+                    int collision_code);
   // Sets request.robots and request.goal (after request.start) from the Plan goal.
-  std::vector<double> plan_goal(const armada::PlanGoal& goal, armada::PlanRequest& request);
+  std::vector<double> plan_goal(Worker& w, const armada::PlanGoal& goal,
+                                armada::PlanRequest& request);
   // A start or goal: a named pose, or a state; in limits, and collision-free unless
   // collision_code is 0.
-  std::vector<double> end_state(const std::string& pose, const sensor_msgs::JointState& state,
-                                const std::string& field, int collision_code);
+  std::vector<double> end_state(Worker& w, const std::string& pose,
+                                const sensor_msgs::JointState& state, const std::string& field,
+                                int collision_code);
   double budget(const char* action, double requested, double fallback,
                 const std::string& field) const;
 
@@ -79,11 +95,7 @@ class MotionActions {
   std::vector<armada::NamedPose> poses_;
   ActionSettings settings_;
   std::function<void(const std::vector<double>&)> planned_;
-  // Worker thread only.
-  armada::SimdChecker checker_;
-  std::uint64_t seen_revision_ = 0;
-  armada::RrtConnect rrt_;
-  armada::Cbs cbs_;
+  std::vector<std::unique_ptr<Worker>> workers_;  // workers_[i]: worker thread i's only
 
   PlanServer plan_server_;
   ShortcutServer shortcut_server_;
@@ -92,7 +104,7 @@ class MotionActions {
   ros::Publisher tpg_markers_;
   CurrentStates current_;
   std::mutex accept_mutex_;  // a goal's accept and push against a cancel of it
-  JobQueue queue_;  // last: destroyed first, so the worker stops before what it uses goes
+  JobQueue queue_;           // last: destroyed first, so the worker stops before what it uses goes
 };
 
 }  // namespace armada_ros

@@ -18,6 +18,7 @@
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "armada/collision/simd_checker.hpp"
@@ -262,6 +263,15 @@ int main(int argc, char** argv) {
   int max_queued = 50;
   private_nh.param("max_queued_goals", max_queued, 50);
   settings.max_queued_goals = static_cast<std::size_t>(std::max(1, max_queued));
+  // Goals of different clients run side by side, each worker on its own checker.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int workers = cores;
+  private_nh.param("workers", workers, cores);
+  if (workers < 1 || workers > 64) {
+    ROS_FATAL("armada_planner: ~workers must be from 1 to 64, got %d", workers);
+    return 1;
+  }
+  settings.workers = static_cast<std::size_t>(workers);
 
   std::unique_ptr<armada_ros::PlannerNode> node;
   try {
@@ -286,7 +296,8 @@ int main(int argc, char** argv) {
                                                      settings);
     ROS_INFO_STREAM(summary << "; collision kernels " << node->kernels() << "; motion checks "
                             << (settings.discrete ? "discrete" : "certified") << "; padding "
-                            << padding << " m; serving "
+                            << padding << " m; " << settings.workers
+                            << (settings.workers == 1 ? " worker" : " workers") << "; serving "
                             << private_nh.resolveName("plan") << ", "
                             << private_nh.resolveName("shortcut") << ", "
                             << private_nh.resolveName("build_tpg") << " and the scene services");

@@ -139,7 +139,7 @@ void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>&
   out << "\nPer instance: the time each backend first reaches FCL's improvement at " << fcl_mark
       << " s (100%) and 50% / 90% of it, in ms; ratio = FCL's time / ours\n"
       << "(\"<\": ours did not get there in its budget; the ratio uses the budget)\n"
-      << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::setw(22)
+      << std::left << std::setw(17) << "scene" << std::setw(8) << "planner" << std::setw(26)
       << "instance" << std::right << std::setw(8) << "gain";
   for (int k = 0; k < kShareCount; ++k) {
     const std::string pct = std::to_string(static_cast<int>(100 * kShares[k])) + "%";
@@ -154,7 +154,7 @@ void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>&
            rows[end].planner == rows[g].planner;
          ++end) {
       const InstanceRatios& r = rows[end];
-      out << std::left << std::setw(17) << r.scene << std::setw(8) << r.planner << std::setw(22)
+      out << std::left << std::setw(17) << r.scene << std::setw(8) << r.planner << std::setw(26)
           << r.instance << std::right << std::fixed << std::setprecision(1) << std::setw(7)
           << 100 * r.fcl_gain << "%";
       if (!(r.fcl_gain > 0)) {
@@ -169,7 +169,7 @@ void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>&
       out << "\n";
     }
     out << std::left << std::setw(17) << rows[g].scene << std::setw(8) << rows[g].planner
-        << std::setw(22) << "median (" + std::to_string(ratios[0].size()) + " with gain)"
+        << std::setw(26) << "median (" + std::to_string(ratios[0].size()) + " with gain)"
         << std::right << std::setw(8) << "";
     for (int k = 0; k < kShareCount; ++k) {
       if (ratios[k].empty()) {

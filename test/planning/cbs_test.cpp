@@ -172,6 +172,14 @@ TEST(CbsDeterminism, SameSeedSameResult) {
   const PlanOutcome c = first.plan(simd, req);
   ASSERT_EQ(c.status, PlanStatus::kSuccess) << c.message;
   EXPECT_EQ(a.path, c.path);
+  // Nor by another request's ends in between: its vertices and edges are taken out again.
+  PlanRequest other = req;
+  other.start = named_pose(scene, "panda_two", "ready");
+  ASSERT_EQ(first.plan(simd, other).status, PlanStatus::kSuccess);
+  const PlanOutcome d = first.plan(simd, req);
+  ASSERT_EQ(d.status, PlanStatus::kSuccess) << d.message;
+  EXPECT_EQ(a.path, d.path);
+  EXPECT_EQ(a.stats.low_level_expansions, d.stats.low_level_expansions);
   // The first call loaded or built the roadmaps (not planning time); the second found them in
   // memory, so everything it did, the per-request copy included, is planning time.
   EXPECT_GT(a.stats.roadmap_time, 0.0);

@@ -11,6 +11,7 @@ import sys
 import threading
 import time
 import traceback
+import types
 import unittest
 
 import actionlib
@@ -22,7 +23,7 @@ from actionlib_msgs.msg import GoalStatus
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
-from armada.msg import ErrorCodes, PlanAction, ShortcutGoal
+from armada.msg import ErrorCodes, PlanAction, PlanActionGoal, ShortcutGoal
 from armada.srv import (AddObstacle, CheckState, CheckStateRequest, GetStateMarkers,
                         MoveObstacle, RemoveObstacle)
 from armada_test_support import (SINGLE_GOAL, SINGLE_START, Asserts, Planner, Run, box,
@@ -31,6 +32,7 @@ from armada_test_support import (SINGLE_GOAL, SINGLE_START, Asserts, Planner, Ru
 
 PKG = 'armada'
 SINGLE = '/robust_single'    # panda_single: the walled-off problem (no plan exists)
+WORKERS = '/robust_workers'  # panda_single on two workers
 FOUR = '/robust_four'        # panda_four: scene change and burst
 MAX_QUEUED = 50              # ~max_queued_goals (default)
 POSES = load_poses('panda_four')
@@ -45,6 +47,7 @@ class RobustnessTest(Asserts, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.single = Planner(SINGLE)
+        cls.workers = Planner(WORKERS)
         cls.four = Planner(FOUR)
 
     # --- cancel latency -------------------------------------------------------------------
@@ -174,6 +177,42 @@ class RobustnessTest(Asserts, unittest.TestCase):
             finally:
                 p.plan_client.cancel_all_goals()
                 running.wait(10.0)
+
+    # --- workers --------------------------------------------------------------------------
+    def test_workers_run_another_clients_goal_beside_a_long_one(self):
+        # ~workers 2: while this client's long goal runs (60 s budget, no plan exists), a short
+        # goal of another client runs on the second worker and is answered first; this client's
+        # own next goal waits for its long one (each client's goals run in order).
+        p = self.workers
+        near = list(SINGLE_START)
+        near[6] += 0.3  # the wrist turned: a short straight motion
+        with walled_off(self, p):
+            self.assertTrue(p.is_free(near), 'the short goal collides with the walls')
+            long = Run(p.plan_client, plan_goal(SINGLE_START, SINGLE_GOAL, time_budget=60.0))
+            p.plan_feedback.wait_count(long, 2)  # running
+            same = Run(p.plan_client, plan_goal(SINGLE_START, near)).wait_acknowledged()
+            # Another client: actionlib names a goal CALLER-COUNT-STAMP; the node runs goals of
+            # different callers side by side.
+            pub = rospy.Publisher(WORKERS + '/plan/goal', PlanActionGoal, queue_size=10)
+            wait_for(lambda: pub.get_num_connections() > 0, 30.0, 'a connection to plan/goal')
+            other = PlanActionGoal()
+            other.header.stamp = other.goal_id.stamp = rospy.Time.now()
+            other.goal_id.id = '/another_client-1-%d.0' % other.goal_id.stamp.secs
+            other.goal = plan_goal(SINGLE_START, near)
+            pub.publish(other)
+            answer = p.plan_results.wait_count(types.SimpleNamespace(goal_id=other.goal_id.id), 1,
+                                               timeout=60.0)[0]
+            self.assertFalse(long.done.is_set(), long.describe())
+            self.assertEqual(answer.error_code.val, ErrorCodes.SUCCESS, answer.message)
+            self.assertFalse(same.done.is_set(), same.describe())
+            self.assertEqual(p.plan_feedback.of(same), [], "the same client's goal started")
+            long.cancel()
+            long.wait(30.0)
+            same.wait(30.0)
+            self.assert_run(long, GoalStatus.PREEMPTED, ErrorCodes.PREEMPTED)
+            self.assert_run(same, GoalStatus.SUCCEEDED, ErrorCodes.SUCCESS)
+            ids = [other.goal_id.id, long.goal_id, same.goal_id]
+            self.assertEqual([i for i in p.plan_results.goal_ids() if i in ids], ids)
 
     def wait_until(self, cond, timeout, what):
         deadline = time.monotonic() + timeout

@@ -43,6 +43,9 @@ class Cbs final : public Planner {
  private:
   Options options_;
   std::map<std::string, Roadmap> roadmaps_;  // by roadmap_cache_key
+  // Per key, the roadmap with the last request's start, goal and joining paths added, reset and
+  // reused by the next request (cheaper than a copy per request).
+  std::map<std::string, Roadmap> working_;
 };
 
 }  // namespace armada
