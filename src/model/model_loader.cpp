@@ -74,6 +74,12 @@ struct Walker {
         add_link(**child, frame, parent_to_joint);
         continue;
       }
+      // A mimic joint moves with its master, not on its own: taking it as another degree of
+      // freedom would plan motions the robot cannot make.
+      if (joint->mimic)
+        throw Error(path, "joint '" + joint->name + "' <mimic>",
+                    "joints that follow another joint ('" + joint->mimic->joint_name +
+                        "') are not supported; make it fixed at one position");
       JointInfo j;
       j.name = joint->name;
       if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS)

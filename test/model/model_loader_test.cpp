@@ -494,6 +494,16 @@ TEST_F(MalformedModel, PlanarJointNamesTheJoint) {
   EXPECT_TRUE(urdf_fails(edited, {"panda_joint5", "type"}));
 }
 
+// The shipped Panda's fingers are fixed; a moving finger that mimics the other is refused by
+// name rather than planned as a joint of its own.
+TEST_F(MalformedModel, MimicJointNamesTheJoint) {
+  const std::string edited = replace_once(
+      urdf_text, "<joint name=\"panda_finger_joint2\" type=\"fixed\">",
+      "<joint name=\"panda_finger_joint2\" type=\"prismatic\">"
+      "<limit effort=\"20\" lower=\"0\" upper=\"0.04\" velocity=\"0.2\"></limit>");
+  EXPECT_TRUE(urdf_fails(edited, {"panda_finger_joint2", "mimic", "panda_finger_joint1"}));
+}
+
 TEST_F(MalformedModel, MissingLimitsNameTheJoint) {
   const std::string edited = replace_once(
       urdf_text,
