@@ -15,6 +15,7 @@
 
 #include "cbs_internal.hpp"
 #include "cbs_roadmap_ends.hpp"
+#include "stage_timer.hpp"
 
 namespace armada {
 namespace {
@@ -60,19 +61,9 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   const auto started = Clock::now();
   PlanOutcome result;
   auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
-  // The stage running now gets the time since the last stage change (PlanTimes); roadmap loads
-  // and builds are taken out of it.
+  // Roadmap loads and builds are taken out of the stages, as out of planning time.
   PlanTimes& times = result.stats.times;
-  double* stage = &times.validation;
-  auto mark = started;
-  double roadmap_time_at_mark = 0;
-  auto enter = [&](double* next) {
-    const auto now = Clock::now();
-    *stage += seconds(now - mark) - (result.stats.roadmap_time - roadmap_time_at_mark);
-    mark = now;
-    roadmap_time_at_mark = result.stats.roadmap_time;
-    stage = next;
-  };
+  StageTimer stages(started, &times.validation, &result.stats.roadmap_time);
   // Each moving robot's roadmap for this request: the planner's working copy, moved in and
   // moved back when the request ends (reset_to restores it at the next request).
   std::vector<Roadmap> maps;
@@ -80,7 +71,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   auto finish = [&](PlanStatus status, std::string message) {
     for (std::size_t r = 0; r < borrowed.size(); ++r)
       if (!borrowed[r].empty()) working_[borrowed[r]] = std::move(maps[r]);
-    enter(stage);
+    stages.enter(nullptr);
     result.status = status;
     result.message = std::move(message);
     result.planning_time = seconds(Clock::now() - started) - result.stats.roadmap_time;
@@ -88,7 +79,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   };
   result.status = validate_request(checker, request, result.message);
   if (result.status != PlanStatus::kSuccess) return finish(result.status, result.message);
-  enter(&times.preparation);
+  stages.enter(&times.preparation);
 
   const Scene& scene = checker.scene();
   const int robots = scene.robot_count();
@@ -172,7 +163,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   cbs::ConflictDetector conflicts(checker, timeline, result.stats);
 
   // The constraint tree.
-  enter(&times.search);
+  stages.enter(&times.search);
   std::vector<std::unique_ptr<cbs::CtNode>> nodes;
   using Entry = std::tuple<int, int, std::size_t>;  // makespan, conflicts, node id
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
@@ -213,9 +204,9 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
     const cbs::CtNode& node = *nodes[id];
     if (node.conflicts == 0) {
       result.path = timeline.waypoints(node.paths);
-      enter(&times.parametrization);
+      stages.enter(&times.parametrization);
       result.trajectory = time_parametrize(result.path, request.dt, request.max_velocity, scene);
-      enter(&times.recheck);
+      stages.enter(&times.recheck);
       if (!trajectory_valid(checker, result.trajectory))
         return finish(PlanStatus::kFailed,
                       "internal error: the trajectory failed dense re-validation" +

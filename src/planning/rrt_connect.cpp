@@ -9,6 +9,7 @@
 
 #include "armada/collision/motion.hpp"
 #include "rrt_connect_search.hpp"
+#include "stage_timer.hpp"
 
 namespace armada {
 namespace rrt {
@@ -216,14 +217,9 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
   PlanTimes& times = result.stats.times;
-  double mark = 0;
-  auto lap = [&](double& part) {  // the time since the last lap goes to `part`
-    const double now = elapsed();
-    part += now - mark;
-    mark = now;
-  };
+  StageTimer stages(started, &times.validation);
   result.status = validate_request(checker, request, result.message);
-  lap(times.validation);
+  stages.enter(&times.search);
   if (result.status != PlanStatus::kSuccess) {
     result.planning_time = elapsed();
     return result;
@@ -237,7 +233,7 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
   result.path = rrt::connect(checker, rrt::kComposite, request.start.data(), request.goal.data(),
                              options_, request.seed, out_of_time, result.stats,
                              moving_robots(request, checker.scene().robot_count()));
-  lap(times.search);
+  stages.enter(&times.parametrization);
   if (result.path.empty()) {
     result.status = PlanStatus::kTimedOut;
     result.message = "no path within " + std::to_string(request.time_budget) + " s";
@@ -246,9 +242,9 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
   }
   result.trajectory =
       time_parametrize(result.path, request.dt, request.max_velocity, checker.scene());
-  lap(times.parametrization);
+  stages.enter(&times.recheck);
   const bool dense_ok = trajectory_valid(checker, result.trajectory);
-  lap(times.recheck);
+  stages.enter(nullptr);
   if (!dense_ok) {
     result.status = PlanStatus::kFailed;
     result.message = "internal error: the trajectory failed dense re-validation";

@@ -79,7 +79,6 @@ void JobQueue::work(std::size_t worker) {
     std::shared_ptr<Job> job;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      running_[worker].reset();
       wake_.wait(lock, [this] { return closing_ || next_runnable() != waiting_.end(); });
       if (closing_) return;
       const auto it = next_runnable();

@@ -106,13 +106,6 @@ std::vector<SceneProblems> problems_from_file(const std::string& path) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,11 +169,11 @@ int main(int argc, char** argv) {
                 backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
             checker.set_discrete(mode == "discrete");
             auto planner = armada::cli::make_planner(args, planner_name);
-          if (planner_name == "cbs" && backend == "fcl" && fcl_roadmaps == "ours") {
-            armada::Cbs::Options borrowed;
-            borrowed.roadmap.builder = simd.backend_name();
-            planner = std::make_unique<armada::Cbs>(borrowed);
-          }
+            if (planner_name == "cbs" && backend == "fcl" && fcl_roadmaps == "ours") {
+              armada::Cbs::Options borrowed;
+              borrowed.roadmap.builder = simd.backend_name();
+              planner = std::make_unique<armada::Cbs>(borrowed);
+            }
             for (size_t i = 0; i < set.problems.size(); ++i) {
               const Problem& p = set.problems[i];
               armada::PlanRequest request;
@@ -229,7 +222,7 @@ int main(int argc, char** argv) {
         sum += r->time;
         solved += r->status == "success";
       }
-      medians[backend] = median(times);
+      medians[backend] = armada::cli::median(times);
       std::cout << std::left << std::setw(18) << key.first << std::setw(8) << key.second
                 << std::setw(8) << backend << std::right << std::setw(5) << solved << "/"
                 << std::setw(4) << list.size() << std::fixed << std::setprecision(6)

@@ -122,16 +122,9 @@ std::string ms_text(double s) {
 std::string ratio_text(const InstanceRatios& r, int k, double ours_budget) {
   std::ostringstream o;
   const double x = r.ratio(k, ours_budget);
-  o << (std::isfinite(r.ours_time[k]) ? "" : "<") << std::fixed
-    << std::setprecision(x < 10 ? 2 : 0) << x << "x";
+  o << (std::isfinite(r.ours_time[k]) ? "" : "<") << std::fixed << std::setprecision(x < 10 ? 2 : 0)
+    << x << "x";
   return o.str();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>& rows,
@@ -177,7 +170,7 @@ void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>&
         continue;
       }
       std::ostringstream x;
-      const double m = median(ratios[k]);
+      const double m = armada::cli::median(ratios[k]);
       x << std::fixed << std::setprecision(m < 10 ? 2 : 0) << m << "x";
       out << std::setw(22) << "" << std::setw(9) << x.str();
     }
@@ -187,13 +180,12 @@ void print_instance_ratios(std::ostream& out, const std::vector<InstanceRatios>&
 }
 
 void write_instance_ratios(std::ostream& csv, const std::vector<InstanceRatios>& rows) {
-  csv << "scene,planner,instance,fcl_gain,share,fcl_time_s,ours_time_s\n"
-      << std::setprecision(9);
+  csv << "scene,planner,instance,fcl_gain,share,fcl_time_s,ours_time_s\n" << std::setprecision(9);
   for (const auto& r : rows)
     for (int k = 0; k < kShareCount; ++k)
       csv << r.scene << "," << r.planner << "," << r.instance << "," << r.fcl_gain << ","
-          << kShares[k] << "," << r.fcl_time[k] << ","
-          << r.ours_time[k] << "\n";  // "inf": not reached
+          << kShares[k] << "," << r.fcl_time[k] << "," << r.ours_time[k]
+          << "\n";  // "inf": not reached
 }
 
 // 10 us to `end`, ten points a decade, and `end` itself: ours often reaches most of its gain
@@ -260,51 +252,51 @@ int main(int argc, char** argv) {
       auto problems = armada::cli::paper_instances(scene, simd);
       if (static_cast<long>(problems.size()) > limit) problems.resize(limit);
       for (const auto& mode : modes)
-      for (const auto& planner_name : planners) {
-        simd.set_discrete(mode == "discrete");
-        fcl.set_discrete(mode == "discrete");
-        const std::string described = armada::cli::motion_mode(simd);
-        if (std::find(motion_modes.begin(), motion_modes.end(), described) == motion_modes.end())
-          motion_modes.push_back(described);
-        auto planner = armada::cli::make_planner(args, planner_name);
-        std::cerr << "bench shortcut: " << scene.name() << ", " << planner_name << ", " << mode
-                  << ", " << problems.size() << " instances\n";
-        for (std::size_t i = 0; i < problems.size(); ++i) {
-          armada::PlanRequest request;
-          request.start = problems[i].start;
-          request.goal = problems[i].goal;
-          request.time_budget = plan_budget;
-          request.seed = i + 1;
-          const armada::PlanOutcome plan = planner->plan(simd, request);
-          if (plan.status != armada::PlanStatus::kSuccess) {
-            unplanned.push_back(scene.name() + " " + planner_name + " " + mode + " " +
-                                problems[i].name + " (" + armada::plan_status_name(plan.status) +
-                                ")");
-            continue;
-          }
-          for (const char* backend : {"simd", "fcl"}) {
-            const bool ours = backend == std::string("simd");
-            armada::ShortcutOptions options;
-            options.method = method;
-            options.seed = i + 1;  // the same seed for both backends
-            options.time_budget = ours ? ours_budget : fcl_budget;
-            armada::CollisionChecker& checker =
-                ours ? static_cast<armada::CollisionChecker&>(simd) : fcl;
-            const auto result = armada::shortcut_trajectory(checker, plan.trajectory, options);
-            if (result.status != armada::ShortcutStatus::kSuccess)
-              throw armada::Error(scene.name() + " " + problems[i].name, backend, result.message);
-            Run run{scene.name(),
-                    planner_name,
-                    backend,
-                    problems[i].name,
-                    mode,
-                    plan.trajectory.makespan(),
-                    {}};
-            for (const auto& p : result.log) run.curve.emplace_back(p.time, p.makespan);
-            runs.push_back(std::move(run));
+        for (const auto& planner_name : planners) {
+          simd.set_discrete(mode == "discrete");
+          fcl.set_discrete(mode == "discrete");
+          const std::string described = armada::cli::motion_mode(simd);
+          if (std::find(motion_modes.begin(), motion_modes.end(), described) == motion_modes.end())
+            motion_modes.push_back(described);
+          auto planner = armada::cli::make_planner(args, planner_name);
+          std::cerr << "bench shortcut: " << scene.name() << ", " << planner_name << ", " << mode
+                    << ", " << problems.size() << " instances\n";
+          for (std::size_t i = 0; i < problems.size(); ++i) {
+            armada::PlanRequest request;
+            request.start = problems[i].start;
+            request.goal = problems[i].goal;
+            request.time_budget = plan_budget;
+            request.seed = i + 1;
+            const armada::PlanOutcome plan = planner->plan(simd, request);
+            if (plan.status != armada::PlanStatus::kSuccess) {
+              unplanned.push_back(scene.name() + " " + planner_name + " " + mode + " " +
+                                  problems[i].name + " (" + armada::plan_status_name(plan.status) +
+                                  ")");
+              continue;
+            }
+            for (const char* backend : {"simd", "fcl"}) {
+              const bool ours = backend == std::string("simd");
+              armada::ShortcutOptions options;
+              options.method = method;
+              options.seed = i + 1;  // the same seed for both backends
+              options.time_budget = ours ? ours_budget : fcl_budget;
+              armada::CollisionChecker& checker =
+                  ours ? static_cast<armada::CollisionChecker&>(simd) : fcl;
+              const auto result = armada::shortcut_trajectory(checker, plan.trajectory, options);
+              if (result.status != armada::ShortcutStatus::kSuccess)
+                throw armada::Error(scene.name() + " " + problems[i].name, backend, result.message);
+              Run run{scene.name(),
+                      planner_name,
+                      backend,
+                      problems[i].name,
+                      mode,
+                      plan.trajectory.makespan(),
+                      {}};
+              for (const auto& p : result.log) run.curve.emplace_back(p.time, p.makespan);
+              runs.push_back(std::move(run));
+            }
           }
         }
-      }
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());

@@ -1,6 +1,7 @@
 #pragma once
 // Benchmark runs grouped for the summary tables: by (scene, planner) in the order first seen,
-// each group split by backend.
+// each group split by backend; and the median the tables report.
+#include <algorithm>
 #include <map>
 #include <string>
 #include <utility>
@@ -25,6 +26,14 @@ RunGroups<Run> group_runs(const std::vector<Run>& runs) {
     g.by[key][r.backend].push_back(&r);
   }
   return g;
+}
+
+// The median of `v` (0 when empty).
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace armada::cli
