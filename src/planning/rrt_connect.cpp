@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "armada/collision/motion.hpp"
+#include "halton_sequence.hpp"
 #include "rrt_connect_search.hpp"
 #include "stage_timer.hpp"
 
@@ -21,13 +22,16 @@ struct Coordinate {
   double lower, upper;
 };
 
+using Options = RrtConnect::Options;
+
 // The configuration space of the whole scene (robot == kComposite) or of one robot. In the
 // composite space, robots whose `moving` entry is 0 are not sampled: they keep the values of
 // the configurations the trees start from.
 class Space {
  public:
-  Space(CollisionChecker& checker, int robot, const std::vector<char>& moving)
-      : checker_(checker), robot_(robot) {
+  Space(CollisionChecker& checker, int robot, const std::vector<char>& moving,
+        Options::Metric metric)
+      : checker_(checker), robot_(robot), metric_(metric) {
     const Scene& scene = checker.scene();
     size_ = robot == kComposite ? scene.dof() : scene.robots()[robot].model->dof();
     for (int r = 0; r < scene.robot_count(); ++r) {
@@ -44,11 +48,13 @@ class Space {
   int dof() const { return size_; }  // values in a configuration
   const std::vector<Coordinate>& coordinates() const { return coordinates_; }
 
-  // The largest L1 distance of any one robot.
+  // The largest distance of any one robot.
   double distance(const double* a, const double* b) const {
     double worst = 0;
     for (const auto& [first, n] : ranges_)
-      worst = std::max(worst, l1_distance(a + first, b + first, n));
+      worst =
+          std::max(worst, metric_ == Options::Metric::kL1 ? l1_distance(a + first, b + first, n)
+                                                          : l2_distance(a + first, b + first, n));
     return worst;
   }
   bool valid(const double* q) {
@@ -60,28 +66,41 @@ class Space {
   }
 
  private:
+  static double l2_distance(const double* a, const double* b, int n) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+    return std::sqrt(sum);
+  }
+
   CollisionChecker& checker_;
   int robot_;
+  Options::Metric metric_;
   int size_ = 0;
   std::vector<std::pair<int, int>> ranges_;  // first coordinate and count, per robot
   std::vector<Coordinate> coordinates_;      // in sampling order
 };
 
-// A tree with configurations stored flat, `dof` doubles a node.
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+// A tree with configurations stored flat, `dof` doubles a node, and each node's dynamic-domain
+// radius (unbounded until an extension from it fails).
 struct Tree {
   int dof;
   std::vector<double> nodes;
   std::vector<int> parent;
+  std::vector<double> radius;
   const double* at(int i) const { return nodes.data() + static_cast<size_t>(i) * dof; }
   int size() const { return static_cast<int>(parent.size()); }
   int add(const double* q, int from) {
     nodes.insert(nodes.end(), q, q + dof);
     parent.push_back(from);
+    radius.push_back(kUnbounded);
     return size() - 1;
   }
-  int nearest(const double* q, const Space& space) const {
+  // The node nearest to q and its distance.
+  std::pair<int, double> nearest(const double* q, const Space& space) const {
     int best = 0;
-    double best_d = std::numeric_limits<double>::infinity();
+    double best_d = kUnbounded;
     for (int i = 0; i < size(); ++i) {
       const double d = space.distance(at(i), q);
       if (d < best_d) {
@@ -89,7 +108,7 @@ struct Tree {
         best = i;
       }
     }
-    return best;
+    return {best, best_d};
   }
 };
 
@@ -98,20 +117,21 @@ enum class Extend { kTrapped, kAdvanced, kReached };
 class Search {
  public:
   // Coordinates that are not sampled keep their value in `start`.
-  Search(Space& space, const RrtConnect::Options& opt, std::uint64_t seed, PlanStats& stats,
+  Search(Space& space, const Options& opt, std::uint64_t seed, PlanStats& stats,
          const double* start)
       : space_(space),
         opt_(opt),
         stats_(stats),
         rng_(seed),
+        halton_(static_cast<int>(space.coordinates().size()), seed),
+        unit_(space.coordinates().size()),
         target_(start, start + space.dof()),
         scratch_(space.dof()) {}
 
-  // Grows `tree` one step from its node nearest to q. On success `added` is the new node.
-  Extend extend(Tree& tree, const double* q, int& added) {
-    const int near = tree.nearest(q, space_);
+  // Grows `tree` one step from node `near`, at distance d from q. On success `added` is the
+  // new node.
+  Extend extend_from(Tree& tree, int near, double d, const double* q, int& added) {
     const double* from = tree.at(near);
-    const double d = space_.distance(from, q);
     const bool reaches = d <= opt_.step;
     for (int j = 0; j < space_.dof(); ++j)
       scratch_[j] = reaches ? q[j] : from[j] + (q[j] - from[j]) * (opt_.step / d);
@@ -125,29 +145,41 @@ class Search {
   Extend connect(Tree& tree, const double* q, int& added) {
     Extend e;
     do {
-      e = extend(tree, q, added);
+      const auto [near, d] = tree.nearest(q, space_);
+      e = extend_from(tree, near, d, q, added);
     } while (e == Extend::kAdvanced);
     return e;
   }
 
-  // A valid configuration uniform in the joint limits.
+  // A configuration within the joint limits from the options' sampler; collision-free when
+  // the options check samples.
   const double* sample() {
-    do {
-      for (const Coordinate& c : space_.coordinates())
-        target_[c.index] = std::uniform_real_distribution<double>(c.lower, c.upper)(rng_);
+    const auto& coords = space_.coordinates();
+    for (;;) {
+      if (opt_.sampler == Options::Sampler::kHalton) {
+        halton_.next(unit_.data());
+        for (std::size_t k = 0; k < coords.size(); ++k)
+          target_[coords[k].index] =
+              coords[k].lower + unit_[k] * (coords[k].upper - coords[k].lower);
+      } else {
+        for (const Coordinate& c : coords)
+          target_[c.index] = std::uniform_real_distribution<double>(c.lower, c.upper)(rng_);
+      }
+      if (!opt_.check_samples) return target_.data();
       ++stats_.state_checks;
-    } while (!space_.valid(target_.data()));
-    return target_.data();
+      if (space_.valid(target_.data())) return target_.data();
+    }
   }
 
   bool coin(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
 
  private:
   Space& space_;
-  const RrtConnect::Options& opt_;
+  const Options& opt_;
   PlanStats& stats_;
   std::mt19937_64 rng_;
-  std::vector<double> target_, scratch_;
+  HaltonSequence halton_;
+  std::vector<double> unit_, target_, scratch_;
 };
 
 std::vector<std::vector<double>> path_to_root(const Tree& tree, int node) {
@@ -157,6 +189,12 @@ std::vector<std::vector<double>> path_to_root(const Tree& tree, int node) {
   return out;
 }
 
+// After a failed extension from `node`: its domain shrinks (or becomes bounded).
+void shrink_domain(Tree& tree, int node, const Options& opt) {
+  double& r = tree.radius[node];
+  r = r == kUnbounded ? opt.domain_radius : std::max(r * (1 - opt.domain_alpha), opt.domain_min);
+}
+
 }  // namespace
 
 std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, const double* start,
@@ -164,34 +202,47 @@ std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, c
                                          std::uint64_t seed,
                                          const std::function<bool()>& out_of_time, PlanStats& stats,
                                          const std::vector<char>& moving) {
-  Space space(checker, robot, moving);
+  Space space(checker, robot, moving, options.metric);
   const int dof = space.dof();
-  Tree from_start{dof, {}, {}}, from_goal{dof, {}, {}};
+  Tree from_start{dof, {}, {}, {}}, from_goal{dof, {}, {}, {}};
   from_start.add(start, -1);
   from_goal.add(goal, -1);
   Search search(space, options, seed, stats, start);
-  Tree* a = &from_start;
-  Tree* b = &from_goal;
+  // `a` grows this iteration; the swap at the top of the loop makes the start tree grow first.
+  Tree* a = &from_goal;
+  Tree* b = &from_start;
   int meet_a = -1, meet_b = -1;
   // The straight motion first: many requests need nothing more.
   ++stats.motion_checks;
   if (space.motion_valid(start, goal)) {
+    a = &from_start;
+    b = &from_goal;
     meet_a = 0;
     meet_b = from_goal.add(start, 0);
   }
   while (meet_a < 0 && !out_of_time()) {
     ++stats.iterations;
-    const double* target = search.coin(options.goal_bias) ? b->at(0) : search.sample();
+    // Balanced: the tree that just grew grows again only while the other is over (1 + ratio)
+    // times its size.
+    const double grew = a->size(), other = b->size();
+    if (!options.balance || std::abs(grew - other) / grew < options.tree_ratio) std::swap(a, b);
+    const bool toward_root = search.coin(options.goal_bias);
+    const double* target = toward_root ? b->at(0) : search.sample();
+    const auto [near, d] = a->nearest(target, space);
+    if (options.dynamic_domain && !toward_root && d > a->radius[near]) continue;
     int added = -1;
-    if (search.extend(*a, target, added) != Extend::kTrapped) {
-      int reached = -1;
-      if (search.connect(*b, a->at(added), reached) == Extend::kReached) {
-        meet_a = added;
-        meet_b = reached;
-        break;
-      }
+    if (search.extend_from(*a, near, d, target, added) == Extend::kTrapped) {
+      if (options.dynamic_domain) shrink_domain(*a, near, options);
+      continue;
     }
-    std::swap(a, b);
+    if (options.dynamic_domain && a->radius[near] != kUnbounded)
+      a->radius[near] *= 1 + options.domain_alpha;
+    int reached = -1;
+    if (search.connect(*b, a->at(added), reached) == Extend::kReached) {
+      meet_a = added;
+      meet_b = reached;
+      break;
+    }
   }
   stats.tree_nodes = static_cast<std::uint64_t>(from_start.size() + from_goal.size());
   if (meet_a < 0) return {};
@@ -219,7 +270,7 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
   PlanTimes& times = result.stats.times;
   StageTimer stages(started, &times.validation);
   result.status = validate_request(checker, request, result.message);
-  stages.enter(&times.search);
+  stages.enter(nullptr);
   if (result.status != PlanStatus::kSuccess) {
     result.planning_time = elapsed();
     return result;
@@ -230,28 +281,38 @@ PlanOutcome RrtConnect::plan(CollisionChecker& checker, const PlanRequest& reque
     ticker.poll(t, result.stats);
     return t > request.time_budget || (stop && stop->load());
   };
-  result.path = rrt::connect(checker, rrt::kComposite, request.start.data(), request.goal.data(),
-                             options_, request.seed, out_of_time, result.stats,
-                             moving_robots(request, checker.scene().robot_count()));
-  stages.enter(&times.parametrization);
-  if (result.path.empty()) {
-    result.status = PlanStatus::kTimedOut;
-    result.message = "no path within " + std::to_string(request.time_budget) + " s";
-    result.planning_time = elapsed();
-    return result;
+  const auto moving = moving_robots(request, checker.scene().robot_count());
+  // Certified checks refuse a motion that passes within kFinestMargin of contact, and where a
+  // motion is split decides which: the trajectory's samples split the path's edges anew, and a
+  // path that grazes an obstacle can fail the re-check although every edge passed. Both verdicts
+  // are sound; the trajectory must pass the re-check (the shortcutter and the TPG re-check it
+  // too), so such a path is dropped and the search runs again with the next seed.
+  for (std::uint64_t attempt = 0;; ++attempt) {
+    stages.enter(&times.search);
+    result.path = rrt::connect(checker, rrt::kComposite, request.start.data(), request.goal.data(),
+                               options_, request.seed + attempt * 0x9e3779b97f4a7c15ULL,
+                               out_of_time, result.stats, moving);
+    stages.enter(&times.parametrization);
+    if (result.path.empty()) {
+      result.status = PlanStatus::kTimedOut;
+      result.message = "no path within " + std::to_string(request.time_budget) + " s";
+      if (attempt > 0)
+        result.message += " (" + std::to_string(attempt) +
+                          " path(s) found grazed an obstacle and failed the re-check)";
+      break;
+    }
+    result.trajectory =
+        time_parametrize(result.path, request.dt, request.max_velocity, checker.scene());
+    stages.enter(&times.recheck);
+    if (trajectory_valid(checker, result.trajectory)) {
+      result.status = PlanStatus::kSuccess;
+      result.message = "path of " + std::to_string(result.path.size()) + " waypoints";
+      break;
+    }
+    ++result.stats.refused_paths;
+    result.trajectory = Trajectory{};
   }
-  result.trajectory =
-      time_parametrize(result.path, request.dt, request.max_velocity, checker.scene());
-  stages.enter(&times.recheck);
-  const bool dense_ok = trajectory_valid(checker, result.trajectory);
   stages.enter(nullptr);
-  if (!dense_ok) {
-    result.status = PlanStatus::kFailed;
-    result.message = "internal error: the trajectory failed dense re-validation";
-  } else {
-    result.status = PlanStatus::kSuccess;
-    result.message = "path of " + std::to_string(result.path.size()) + " waypoints";
-  }
   result.planning_time = elapsed();
   return result;
 }

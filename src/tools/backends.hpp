@@ -25,11 +25,28 @@ inline std::unique_ptr<CollisionChecker> make_checker(const Args& args, const st
   args.fail("unknown backend '" + name + "' (simd, fcl)");
 }
 
-// "rrt" or "cbs".
+// "rrt" or "cbs"; "rrt:before" for RRT-Connect's earlier settings, and "rrt[:before]:KEY=VALUE
+// [:KEY=VALUE...]" to set its options (RrtConnect::Options::set).
 inline std::unique_ptr<Planner> make_planner(const Args& args, const std::string& name) {
-  if (name == "rrt") return std::make_unique<RrtConnect>();
   if (name == "cbs") return std::make_unique<Cbs>();
-  args.fail("unknown planner '" + name + "' (available: rrt, cbs)");
+  if (name == "rrt" || name.rfind("rrt:", 0) == 0) {
+    RrtConnect::Options options;
+    const auto parts = split(name, ':');
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+      if (i == 1 && parts[i] == "before") {
+        options = RrtConnect::Options::before();
+        continue;
+      }
+      const std::size_t eq = parts[i].find('=');
+      std::string error;
+      if (eq == std::string::npos)
+        args.fail("planner '" + name + "': expected KEY=VALUE after ':', got '" + parts[i] + "'");
+      if (!options.set(parts[i].substr(0, eq), parts[i].substr(eq + 1), error))
+        args.fail("planner '" + name + "': " + error);
+    }
+    return std::make_unique<RrtConnect>(options);
+  }
+  args.fail("unknown planner '" + name + "' (available: rrt, rrt:before, rrt:KEY=VALUE, cbs)");
 }
 
 // The motion-check options every tool that checks motions takes (and the scene's padding).

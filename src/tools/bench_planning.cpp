@@ -195,6 +195,8 @@ int main(int argc, char** argv) {
   }
 
   // Summary per scene and planner: each backend, then the ratio of median times.
+  int pw = 8;  // the planner column fits the longest label (rrt:KEY=VALUE..., planner/d)
+  for (const auto& r : runs) pw = std::max<int>(pw, static_cast<int>(r.planner.size()) + 4);
   std::cout << "\nPlanning, budget " << budget << " s (same instances and seeds per backend)\n"
             << "motion checks: " << sweep_mode << "; planner/d: " << discrete_mode << "\n"
             << "CBS roadmaps on FCL: "
@@ -202,7 +204,7 @@ int main(int argc, char** argv) {
                                        : "built by FCL")
             << "; roadmap loads and builds are not planning time\n"
             << armada::cli::build_flags() << "\n"
-            << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
+            << std::left << std::setw(18) << "scene" << std::setw(pw) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"
             << std::setw(14) << "mean_s" << std::setw(12) << "fcl/ours"
             << "\n";
@@ -223,7 +225,7 @@ int main(int argc, char** argv) {
         solved += r->status == "success";
       }
       medians[backend] = armada::cli::median(times);
-      std::cout << std::left << std::setw(18) << key.first << std::setw(8) << key.second
+      std::cout << std::left << std::setw(18) << key.first << std::setw(pw) << key.second
                 << std::setw(8) << backend << std::right << std::setw(5) << solved << "/"
                 << std::setw(4) << list.size() << std::fixed << std::setprecision(6)
                 << std::setw(14) << medians[backend] << std::setw(14) << sum / list.size();
@@ -239,7 +241,7 @@ int main(int argc, char** argv) {
   // Where the time goes, for the solved runs: the search alone compares with planners that
   // return only a path.
   std::cout << "\nParts of the planning time, mean over solved runs, ms\n"
-            << std::left << std::setw(18) << "scene" << std::setw(8) << "planner" << std::setw(8)
+            << std::left << std::setw(18) << "scene" << std::setw(pw) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(12) << "validation" << std::setw(13)
             << "preparation" << std::setw(12) << "search" << std::setw(12) << "param"
             << std::setw(12) << "recheck" << std::setw(12) << "total"
@@ -261,7 +263,7 @@ int main(int argc, char** argv) {
       }
       if (solved == 0) continue;
       const double k = 1e3 / solved;
-      std::cout << std::left << std::setw(18) << key.first << std::setw(8) << key.second
+      std::cout << std::left << std::setw(18) << key.first << std::setw(pw) << key.second
                 << std::setw(8) << backend << std::right << std::fixed << std::setprecision(3)
                 << std::setw(12) << k * sum.validation << std::setw(13) << k * sum.preparation
                 << std::setw(12) << k * sum.search << std::setw(12) << k * sum.parametrization

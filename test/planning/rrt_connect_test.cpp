@@ -275,7 +275,7 @@ TEST_F(Barrier, UnreachableGoalTimesOutWithStatistics) {
   EXPECT_GT(r.stats.iterations, 0u);
   EXPECT_GT(r.stats.tree_nodes, 2u);
   EXPECT_GT(r.stats.motion_checks, r.stats.iterations);
-  EXPECT_GT(r.stats.state_checks, 0u);
+  EXPECT_EQ(r.stats.state_checks > 0, rrt.options().check_samples);
 }
 
 TEST_F(Barrier, ProgressIsReportedWhilePlanning) {
@@ -357,6 +357,73 @@ TEST(RrtConnectSeeds, SameSeedSamePathAndTrajectory) {
   ASSERT_EQ(c.status, PlanStatus::kSuccess) << c.message;
   EXPECT_NE(c.path, a.path);
 }
+
+}  // namespace
+}  // namespace armada
+
+namespace armada {
+namespace {
+
+// A path whose edges all pass the certified motion check but whose sampled trajectory grazes
+// the cage within kFinestMargin (found by the single-arm benchmark: the trajectory's samples
+// split an edge at other points, and one piece is refused). The planner drops that path and
+// searches again, so the trajectory it returns passes the same re-check the shortcutter and the
+// TPG run.
+TEST(RrtConnectRecheck, APathWhoseTrajectoryFailsTheRecheckIsSearchedAgain) {
+  const Scene scene = load_scene("panda_cage");
+  SimdChecker simd(scene);
+  RrtConnect::Options o;
+  std::string error;
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"balance", "1"}, {"check_samples", "0"}, {"goal_bias", "0"}, {"sampler", "halton"}})
+    ASSERT_TRUE(o.set(key, value, error)) << error;
+  PlanRequest req;
+  req.start = named_pose(scene, "panda_cage", "inside_high_right");
+  req.goal = named_pose(scene, "panda_cage", "behind");
+  req.seed = 33;
+  const PlanOutcome r = RrtConnect(o).plan(simd, req);
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  EXPECT_EQ(r.stats.refused_paths, 1u);
+  EXPECT_TRUE(trajectory_valid(simd, r.trajectory));
+}
+
+}  // namespace
+}  // namespace armada
+
+namespace armada {
+namespace {
+
+// The single-arm benchmark's scenes (a cage open on one side, a shelf, a table): twelve named
+// poses that both checkers find collision-free, and RRT-Connect with its default options
+// reaching each of them from `ready`, every trajectory re-validated by FCL.
+class SingleArmScenes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SingleArmScenes, TwelveFreePosesAllReachedFromReady) {
+  const std::string env = GetParam();
+  const Scene scene = load_scene(env);
+  SimdChecker simd(scene);
+  FclChecker fcl(scene);
+  const auto poses = load_poses(env, scene);
+  ASSERT_EQ(poses.size(), 12u);
+  for (const auto& p : poses) {
+    EXPECT_TRUE(simd.valid(p.config)) << p.name;
+    EXPECT_TRUE(fcl.valid(p.config)) << p.name;
+  }
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  ASSERT_EQ(poses.front().name, "ready");
+  RrtConnect rrt;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    SCOPED_TRACE(env + ": ready -> " + poses[i].name);
+    PlanRequest req;
+    req.start = poses.front().config;
+    req.goal = poses[i].config;
+    req.seed = i;
+    expect_solved_with_exact_ends(rrt.plan(simd, req), req.start, req.goal, simd, fcl);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, SingleArmScenes,
+                         ::testing::Values("panda_cage", "panda_shelf", "panda_table"));
 
 }  // namespace
 }  // namespace armada

@@ -40,6 +40,8 @@ struct PlanStats {
   std::uint64_t state_checks = 0, motion_checks = 0;
   std::uint64_t ct_expansions = 0;         // CBS: constraint-tree nodes expanded
   std::uint64_t low_level_expansions = 0;  // CBS: space-time A* states expanded
+  // RRT-Connect: paths dropped because their sampled trajectory failed the re-check
+  std::uint64_t refused_paths = 0;
   double roadmap_time = 0;  // seconds loading/building roadmaps (not planning time; 0 on a hit)
   PlanTimes times;
 };
