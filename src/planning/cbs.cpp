@@ -1,5 +1,6 @@
 // CBS-MP's high level: roadmaps per request, start and goal on them, then best-first search of
-// the constraint tree. The parts are declared in cbs_internal.hpp.
+// the constraint tree (best-first, or focal within a bound on makespan). The parts are declared
+// in cbs_internal.hpp.
 #include "armada/planning/cbs.hpp"
 
 #include <algorithm>
@@ -7,7 +8,6 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <queue>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -165,8 +165,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
   // The constraint tree.
   stages.enter(&times.search);
   std::vector<std::unique_ptr<cbs::CtNode>> nodes;
-  using Entry = std::tuple<int, int, std::size_t>;  // makespan, conflicts, node id
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cbs::FocalQueue open(options_.suboptimality);
   auto timed_out = [&] {
     return finish(PlanStatus::kTimedOut,
                   "no conflict-free plan within " + std::to_string(request.time_budget) +
@@ -193,13 +192,12 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
         return finish(PlanStatus::kFailed, "robot " + scene.robots()[r].name + ": no roadmap path");
     }
     conflicts.evaluate(*root);
-    open.emplace(root->makespan, root->conflicts, 0);
+    open.push(root->makespan, root->conflicts, 0);
     nodes.push_back(std::move(root));
   }
   while (!open.empty()) {
     if (out_of_time()) return timed_out();
-    const std::size_t id = std::get<2>(open.top());
-    open.pop();
+    const std::size_t id = open.pop();
     ++result.stats.ct_expansions;
     const cbs::CtNode& node = *nodes[id];
     if (node.conflicts == 0) {
@@ -229,7 +227,7 @@ PlanOutcome Cbs::plan(CollisionChecker& checker, const PlanRequest& request,
       if (low == cbs::LowLevelStatus::kTimedOut) return timed_out();
       if (low == cbs::LowLevelStatus::kNoPath) continue;
       conflicts.evaluate(*child);
-      open.emplace(child->makespan, child->conflicts, nodes.size());
+      open.push(child->makespan, child->conflicts, nodes.size());
       nodes.push_back(std::move(child));
     }
     ++result.stats.iterations;

@@ -6,8 +6,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <climits>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <set>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -138,6 +142,56 @@ class ConflictDetector {
   // Robot r alone from a to b (composite; qs: the timestep's n samples, discrete checks only).
   bool robot_free(int r, const std::vector<double>& a, const std::vector<double>& b,
                   const std::vector<double>& qs, int n);
+};
+
+// The constraint tree's open nodes. With suboptimality w = 1, best-first on (makespan,
+// conflicts): the first conflict-free node has the least makespan on these roadmaps. With w > 1,
+// expansions alternate between that best-first choice and a focal one (Barer et al. 2014): of
+// the open nodes whose makespan is at most w times the least open makespan, the one with the
+// fewest conflicts (then the least makespan). Focal choices find a plan sooner where many nodes
+// tie on makespan; the best-first ones keep the search from following few-conflict nodes deep
+// into a subtree without a plan, so neither kind of instance costs more than about twice the
+// expansions the better of the two needs. Any plan found is within w times the least makespan.
+class FocalQueue {
+ public:
+  // w outside [1, 100] (or NaN) is taken as the nearest end (1 for NaN).
+  explicit FocalQueue(double suboptimality) : w_(std::min(100.0, std::max(1.0, suboptimality))) {}
+  bool empty() const { return open_.empty(); }
+  void push(int makespan, int conflicts, std::size_t id) {
+    open_.emplace(makespan, conflicts, id);
+    if (makespan <= bound_) focal_.emplace(conflicts, makespan, id);
+  }
+  // The node to expand next (the queue must not be empty).
+  std::size_t pop() {
+    focal_turn_ = !focal_turn_;
+    if (w_ == 1.0 || !focal_turn_) {
+      const auto [makespan, conflicts, id] = *open_.begin();
+      open_.erase(open_.begin());
+      focal_.erase({conflicts, makespan, id});
+      return id;
+    }
+    // The bound follows the least open makespan, which never falls: children are planned under
+    // more constraints than their parent.
+    const int least = std::get<0>(*open_.begin());
+    const int bound = static_cast<int>(std::floor(w_ * least + 1e-9));
+    if (bound > bound_ || focal_.empty()) {
+      for (auto it = open_.lower_bound({bound_ + 1, INT_MIN, 0});
+           it != open_.end() && std::get<0>(*it) <= bound; ++it)
+        focal_.emplace(std::get<1>(*it), std::get<0>(*it), std::get<2>(*it));
+      bound_ = std::max(bound_, bound);
+    }
+    const auto [conflicts, makespan, id] = *focal_.begin();
+    focal_.erase(focal_.begin());
+    open_.erase({makespan, conflicts, id});
+    return id;
+  }
+
+ private:
+  double w_;
+  int bound_ = INT_MIN;
+  std::set<std::tuple<int, int, std::size_t>> open_;   // makespan, conflicts, id
+  std::set<std::tuple<int, int, std::size_t>> focal_;  // conflicts, makespan, id: within bound_
+  bool focal_turn_ = false;  // flips at every pop: the first pop is a focal one
 };
 
 // The children's new constraints for node's first conflict, {robot, constraint} each: an

@@ -25,10 +25,21 @@ inline std::unique_ptr<CollisionChecker> make_checker(const Args& args, const st
   args.fail("unknown backend '" + name + "' (simd, fcl)");
 }
 
-// "rrt" or "cbs"; "rrt:before" for RRT-Connect's earlier settings, and "rrt[:before]:KEY=VALUE
-// [:KEY=VALUE...]" to set its options (RrtConnect::Options::set).
+// "rrt" or "cbs"; "rrt:before" for RRT-Connect's earlier settings, "rrt[:before]:KEY=VALUE
+// [:KEY=VALUE...]" to set its options (RrtConnect::Options::set), "cbs:suboptimality=W" for
+// CBS-MP's focal search.
 inline std::unique_ptr<Planner> make_planner(const Args& args, const std::string& name) {
   if (name == "cbs") return std::make_unique<Cbs>();
+  if (name.rfind("cbs:suboptimality=", 0) == 0) {
+    const std::string text = name.substr(18);
+    char* end = nullptr;
+    const double w = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(w >= 1 && w <= 100))
+      args.fail("planner '" + name + "': suboptimality needs a number in [1, 100]");
+    Cbs::Options options;
+    options.suboptimality = w;
+    return std::make_unique<Cbs>(options);
+  }
   if (name == "rrt" || name.rfind("rrt:", 0) == 0) {
     RrtConnect::Options options;
     const auto parts = split(name, ':');
@@ -46,7 +57,8 @@ inline std::unique_ptr<Planner> make_planner(const Args& args, const std::string
     }
     return std::make_unique<RrtConnect>(options);
   }
-  args.fail("unknown planner '" + name + "' (available: rrt, rrt:before, rrt:KEY=VALUE, cbs)");
+  args.fail("unknown planner '" + name.substr(0, 64) +
+            "' (available: rrt, rrt:before, rrt:KEY=VALUE, cbs, cbs:suboptimality=W)");
 }
 
 // The motion-check options every tool that checks motions takes (and the scene's padding).

@@ -169,8 +169,9 @@ int main(int argc, char** argv) {
                 backend == "simd" ? static_cast<armada::CollisionChecker&>(simd) : fcl;
             checker.set_discrete(mode == "discrete");
             auto planner = armada::cli::make_planner(args, planner_name);
-            if (planner_name == "cbs" && backend == "fcl" && fcl_roadmaps == "ours") {
-              armada::Cbs::Options borrowed;
+            const bool is_cbs = planner_name.rfind("cbs", 0) == 0;
+            if (is_cbs && backend == "fcl" && fcl_roadmaps == "ours") {
+              armada::Cbs::Options borrowed = static_cast<armada::Cbs&>(*planner).options();
               borrowed.roadmap.builder = simd.backend_name();
               planner = std::make_unique<armada::Cbs>(borrowed);
             }
@@ -182,11 +183,10 @@ int main(int argc, char** argv) {
               request.time_budget = budget;
               request.seed = i + 1;  // the same seed for both backends
               const armada::PlanOutcome r = planner->plan(checker, request);
-              runs.push_back({scene.name(), planner_name, backend, p.name,
-                              armada::plan_status_name(r.status), set.groups[i], mode,
-                              r.planning_time, r.trajectory.makespan(),
-                              planner_name == "cbs" ? static_cast<long>(r.stats.ct_expansions) : -1,
-                              r.stats.times});
+              runs.push_back(
+                  {scene.name(), planner_name, backend, p.name, armada::plan_status_name(r.status),
+                   set.groups[i], mode, r.planning_time, r.trajectory.makespan(),
+                   is_cbs ? static_cast<long>(r.stats.ct_expansions) : -1, r.stats.times});
             }
           }
     }

@@ -256,3 +256,27 @@ TEST(CbsRequests, TinyBudgetTimesOutOrSolves) {
 
 }  // namespace
 }  // namespace armada
+
+namespace armada {
+namespace {
+
+// On 600-vertex roadmaps of panda_two_rod, twist_left -> right_push ties many constraint-tree
+// nodes on makespan: best-first (suboptimality 1) expands over 1600 nodes in 3 s without a plan.
+// The default focal search finds one within twice the least makespan in a few dozen.
+TEST(CbsFocal, ThePlanWhereBestFirstStallsIsFoundInFewExpansions) {
+  const Scene scene = load_scene("panda_two_rod");
+  SimdChecker simd(scene);
+  FclChecker fcl(scene);
+  Cbs::Options o = small_options(600);
+  ASSERT_EQ(o.suboptimality, 2.0);
+  PlanRequest req;
+  req.start = named_pose(scene, "panda_two_rod", "twist_left");
+  req.goal = named_pose(scene, "panda_two_rod", "right_push");
+  req.time_budget = 30;
+  const PlanOutcome r = Cbs(o).plan(simd, req);
+  expect_solved_with_exact_ends(r, req.start, req.goal, simd, fcl);
+  EXPECT_LE(r.stats.ct_expansions, 100u);
+}
+
+}  // namespace
+}  // namespace armada
