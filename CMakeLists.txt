@@ -142,4 +142,6 @@ if(CATKIN_ENABLE_TESTING)
   # The benchmarks' figures (test/scripts): plain Python, run by ctest.
   add_test(NAME armada_scripts_bench_plot
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/bench_plot_test.py)
+  add_test(NAME armada_scripts_planner_spec
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/scripts/planner_spec_test.py)
 endif()

@@ -19,7 +19,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: armada plan --env SCENE --start NAME|VALUES [--goal NAME|VALUES] [--planner rrt|cbs]\n"
+    "usage: armada plan --env SCENE --start NAME|VALUES [--goal NAME|VALUES] [--planner PLANNER]\n"
     "                   [--robots A,B] [--goal-link ROBOT/LINK:x,y,z[,qx,qy,qz,qw][;...]]\n"
     "                   [--tolerance MM,MRAD]\n"
     "                   [--time S] [--seed N] [--backend simd|fcl] [--poses FILE] [--out FILE]\n"
@@ -28,6 +28,10 @@ const char* kUsage =
     "                   [--tpg FILE.json [--method-tpg transit|pointwise] [--group K]]\n"
     "  NAME: a named pose of the scene's pose file (config/poses/SCENE.yaml or --poses).\n"
     "  VALUES: joint values, ',' between joints and ';' between robots, in scene order.\n"
+    "  PLANNER: rrt (default), cbs, rrt:KEY=VALUE[:KEY=VALUE..] (RRT-Connect's options: step,\n"
+    "  goal_bias, metric l1|l2, sampler uniform|halton, check_samples 0|1, dynamic_domain 0|1,\n"
+    "  domain_radius, domain_alpha, domain_min, balance 0|1, tree_ratio), rrt:before (the\n"
+    "  earlier settings), cbs:suboptimality=W (focal search, W in [1, 100], default 2).\n"
     "  --robots: only these move; the others hold their start (their part of --goal unused).\n"
     "  --goal-link: a robot's goal as its link's pose in the world frame (position alone, or\n"
     "  with a quaternion), solved by collision-free IK; other robots' goals from --goal, else\n"
