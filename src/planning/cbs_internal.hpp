@@ -150,8 +150,8 @@ class ConflictDetector {
 // the open nodes whose makespan is at most w times the least open makespan, the one with the
 // fewest conflicts (then the least makespan). Focal choices find a plan sooner where many nodes
 // tie on makespan; the best-first ones keep the search from following few-conflict nodes deep
-// into a subtree without a plan, so neither kind of instance costs more than about twice the
-// expansions the better of the two needs. Any plan found is within w times the least makespan.
+// into a subtree without a plan (on panda_two's twist_left -> twist_right, focal choices alone
+// took over twice best-first's expansions). Any plan found is within w times the least makespan.
 class FocalQueue {
  public:
   // w outside [1, 100] (or NaN) is taken as the nearest end (1 for NaN).

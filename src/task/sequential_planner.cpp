@@ -32,11 +32,15 @@ const char* activity_name(ActivityKind kind) {
 
 namespace {
 
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 // One step's planning, the arm's joints in and out of the composite configuration.
 class StepPlanner {
  public:
   StepPlanner(CollisionChecker& checker, const Task& task, const AssemblyOptions& options, int step,
-              int robot)
+              int robot, double& shortcut_seconds)
       : checker_(checker),
         task_(task),
         options_(options),
@@ -45,7 +49,8 @@ class StepPlanner {
         field_("steps[" + std::to_string(step) + "]"),
         part_(task.parts[step_.part].name),
         offset_(checker.scene().robots()[robot].offset),
-        dof_(checker.scene().robots()[robot].model->dof()) {}
+        dof_(checker.scene().robots()[robot].model->dof()),
+        shortcut_seconds_(shortcut_seconds) {}
 
   [[noreturn]] void fail(const std::string& what) const {
     throw Error(field_, "",
@@ -196,7 +201,9 @@ class StepPlanner {
       s.time_budget = options_.shortcut_time;
       s.max_velocity = options_.max_velocity;
       s.seed = seed;
+      const auto started = std::chrono::steady_clock::now();
       const ShortcutOutcome out = shortcut_trajectory(checker_, t, s);
+      shortcut_seconds_ += seconds_since(started);
       if (out.status == ShortcutStatus::kInvalidInput) fail("shortcut: " + out.message);
       t = out.trajectory;
     }
@@ -218,19 +225,17 @@ class StepPlanner {
   int robot_;
   std::string field_, part_;
   int offset_, dof_;
+  double& shortcut_seconds_;  // the plan's time in single-arm shortcutting, accumulated
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // One step by arm r, in the mode `scene` holds; `where` has every part's pose and is updated.
 StepPlan plan_step(CollisionChecker& checker, const Task& task, const AssemblyOptions& options,
-                   int i, int r, std::vector<Pose>& where, std::uint64_t& seed) {
+                   int i, int r, std::vector<Pose>& where, std::uint64_t& seed,
+                   double& shortcut_seconds) {
   Scene& scene = checker.scene();
   const TaskStep& s = task.steps[i];
   const std::string& part = task.parts[s.part].name;
-  StepPlanner plan(checker, task, options, i, r);
+  StepPlanner plan(checker, task, options, i, r, shortcut_seconds);
   const std::vector<double> home = plan.arm(task.home);
   StepPlan sp;
   sp.step = i;
@@ -317,7 +322,8 @@ AssemblyPlan plan_assembly(CollisionChecker& checker, const Task& task,
         const Scene before = scene;
         const std::vector<Pose> where_before = where;
         try {
-          out.steps.push_back(plan_step(checker, task, options, i, r, where, seed));
+          out.steps.push_back(
+              plan_step(checker, task, options, i, r, where, seed, out.shortcut_time));
           out.assignment[i] = r;
           out.motions += 3;
           planned = true;

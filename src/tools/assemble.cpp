@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
                 << s.robots()[sp.robot].name << ", " << sp.duration << " s\n";
     std::cout << std::setprecision(3) << "task_assignment_s: " << assignment_time << "\n"
               << "motion_planning_s: " << plan.planning_time << "\n"
+              << "single_arm_shortcut_s: " << plan.shortcut_time << " (of motion planning)\n"
               << "tpg_construction_s: " << tpg_stats.build_seconds << " (" << threads
               << (threads == 1 ? " thread" : " threads") << ")\n"
               << "total_s: " << assignment_time + plan.planning_time + tpg_stats.build_seconds
@@ -115,20 +116,20 @@ int main(int argc, char** argv) {
               << std::setprecision(2) << "synchronous_makespan_s: " << plan.synchronous.makespan()
               << "\n"
               << "tpg_makespan_s: " << tpg_stats.makespan << "\n"
-              << "final_makespan_s: " << shortcut.makespan_after << " ("
-              << std::setprecision(1)
+              << "final_makespan_s: " << shortcut.makespan_after << " (" << std::setprecision(1)
               << 100.0 * (1.0 - shortcut.makespan_after / plan.synchronous.makespan())
               << "% below one arm at a time)\n";
     if (!out_dir.empty()) {
       const std::string& dir = out_dir;
       std::ofstream graph(dir + "/tpg.json");
       if (!graph) args.fail(dir + "/tpg.json: cannot write");
-      graph << armada::modal_tpg_json(
-          s, s.name(), tpg,
-          {{"assignment_s", assignment_time}, {"planning_s", plan.planning_time},
-           {"tpg_build_s", tpg_stats.build_seconds}, {"tpg_shortcut_s", shortcut.seconds},
-           {"synchronous_makespan_s", plan.synchronous.makespan()},
-           {"tpg_makespan_s", tpg_stats.makespan}});
+      graph << armada::modal_tpg_json(s, s.name(), tpg,
+                                      {{"assignment_s", assignment_time},
+                                       {"planning_s", plan.planning_time},
+                                       {"tpg_build_s", tpg_stats.build_seconds},
+                                       {"tpg_shortcut_s", shortcut.seconds},
+                                       {"synchronous_makespan_s", plan.synchronous.makespan()},
+                                       {"tpg_makespan_s", tpg_stats.makespan}});
       std::ofstream traj(dir + "/synchronous.csv");
       if (!traj) args.fail(dir + "/synchronous.csv: cannot write");
       traj << armada::trajectory_csv(s, plan.synchronous);

@@ -24,7 +24,8 @@ const char* kUsage =
     "  For each task (default cliff, fish, vessel, chair: config/tasks/), the whole pipeline\n"
     "  with our checker and with FCL, the same algorithm and seeds on both, certified motion\n"
     "  checks: task assignment, motion planning (every step in its mode, RRT-Connect 5 s and DTS\n"
-    "  0.1 s per free motion), multi-modal TPG construction (--threads per side, default all\n"
+    "  0.1 s per free motion; printed also without the DTS, whose budget is the same on both\n"
+    "  sides, and the DTS alone), multi-modal TPG construction (--threads per side, default all\n"
     "  cores for both), TPG shortcutting\n"
     "  (--tpg-shortcut seconds, default 1, the same on both); both checkers warmed up on the\n"
     "  scene first. Prints seconds per stage for both and FCL / ours (total: up to the TPG;\n"
@@ -35,6 +36,9 @@ struct Row {
   std::string task, backend;
   std::size_t parts = 0, steps = 0;
   double assignment = 0, planning = 0, tpg = 0, total = 0, shortcut = 0, end_to_end = 0;
+  // Of planning: single-arm shortcutting (a time budget a motion) and the rest (RRT-Connect,
+  // the straight lines and their IK: the same work on both sides).
+  double arm_shortcut = 0, planning_work = 0;
   double synchronous = 0, makespan = 0, final_makespan = 0;
   int motions = 0;
   std::uint64_t checks = 0, shortcut_attempts = 0, shortcut_accepted = 0;
@@ -69,6 +73,8 @@ Row run(const armada::cli::Args& args, const std::string& task_name, const std::
   t = std::chrono::steady_clock::now();
   const armada::AssemblyPlan plan = armada::plan_assembly(*checker, task, assignment, options);
   row.planning = seconds_since(t);
+  row.arm_shortcut = plan.shortcut_time;
+  row.planning_work = row.planning - row.arm_shortcut;
   armada::ModalBuildStats stats;
   t = std::chrono::steady_clock::now();
   armada::ModalTpg tpg = armada::build_modal_tpg(builders, task, plan, &stats);
@@ -124,11 +130,11 @@ int main(int argc, char** argv) {
       const Row fcl = run(args, name, "fcl", seed, shortcut_budget, static_cast<int>(threads));
       rows.push_back(ours);
       rows.push_back(fcl);
-      const std::pair<const char*, double Row::*> stages[] = {{"task assignment", &Row::assignment},
-                                                              {"motion planning", &Row::planning},
-                                                              {"TPG construction", &Row::tpg},
-                                                              {"total", &Row::total},
-                                                              {"end to end", &Row::end_to_end}};
+      const std::pair<const char*, double Row::*> stages[] = {
+          {"task assignment", &Row::assignment},  {"motion planning", &Row::planning},
+          {"  without DTS", &Row::planning_work}, {"  DTS (budget)", &Row::arm_shortcut},
+          {"TPG construction", &Row::tpg},        {"total", &Row::total},
+          {"end to end", &Row::end_to_end}};
       for (const auto& [label, field] : stages)
         std::cout << std::left << std::setw(8) << ours.task << std::right << std::setw(6)
                   << ours.parts << std::setw(18) << label << std::fixed << std::setprecision(3)
@@ -138,13 +144,14 @@ int main(int argc, char** argv) {
                 << ours.parts << std::setw(18) << "makespan" << std::fixed << std::setprecision(1)
                 << "   one arm at a time " << ours.synchronous << " s, TPG " << ours.makespan
                 << " s, shortcut " << ours.final_makespan << " s ("
-                << 100.0 * (1.0 - ours.final_makespan / ours.synchronous)
-                << "% less); FCL's plan " << fcl.synchronous << " s, TPG " << fcl.makespan
-                << " s, shortcut " << fcl.final_makespan << " s\n";
+                << 100.0 * (1.0 - ours.final_makespan / ours.synchronous) << "% less); FCL's plan "
+                << fcl.synchronous << " s, TPG " << fcl.makespan << " s, shortcut "
+                << fcl.final_makespan << " s\n";
       std::cout << std::left << std::setw(8) << ours.task << std::right << std::setw(6)
-                << ours.parts << std::setw(18) << "shortcutting" << "   accepted "
-                << ours.shortcut_accepted << " of " << ours.shortcut_attempts << " attempts; FCL "
-                << fcl.shortcut_accepted << " of " << fcl.shortcut_attempts << "\n";
+                << ours.parts << std::setw(18) << "shortcutting"
+                << "   accepted " << ours.shortcut_accepted << " of " << ours.shortcut_attempts
+                << " attempts; FCL " << fcl.shortcut_accepted << " of " << fcl.shortcut_attempts
+                << "\n";
     }
   } catch (const armada::Error& e) {
     args.fail(e.what());
@@ -154,13 +161,15 @@ int main(int argc, char** argv) {
     if (!out) args.fail(args.get("--csv") + ": cannot write");
     out << "task,parts,steps,backend,assignment_s,planning_s,tpg_s,total_s,"
            "synchronous_makespan_s,tpg_makespan_s,motions,tpg_checks,tpg_edges,tpg_shortcut_s,"
-           "shortcut_attempts,shortcut_accepted,final_makespan_s,end_to_end_s\n";
+           "shortcut_attempts,shortcut_accepted,final_makespan_s,end_to_end_s,"
+           "planning_without_dts_s,planning_dts_s\n";
     for (const auto& r : rows)
       out << r.task << "," << r.parts << "," << r.steps << "," << r.backend << "," << r.assignment
           << "," << r.planning << "," << r.tpg << "," << r.total << "," << r.synchronous << ","
           << r.makespan << "," << r.motions << "," << r.checks << "," << r.edges << ","
           << r.shortcut << "," << r.shortcut_attempts << "," << r.shortcut_accepted << ","
-          << r.final_makespan << "," << r.end_to_end << "\n";
+          << r.final_makespan << "," << r.end_to_end << "," << r.planning_work << ","
+          << r.arm_shortcut << "\n";
   }
   return 0;
 }

@@ -137,6 +137,25 @@ TEST(Assembly, MotionsKeepTheRequestedSpeed) {
     }
 }
 
+// Single-arm shortcutting is timed apart (a budget a motion, reported beside the planning work)
+// and is part of the planning time; with no shortcutting there is none of it.
+TEST(Assembly, ShortcutTimeIsPartOfThePlanningTime) {
+  const Scene scene = load_scene("panda_two");
+  Task task = load_task("cliff", scene);
+  task.steps.resize(2);
+  task.dependencies.clear();
+  SimdChecker checker(scene);
+  const auto assignment = assign_steps(checker, task);
+  const AssemblyPlan with = plan_assembly(checker, task, assignment, AssemblyOptions{});
+  EXPECT_GT(with.shortcut_time, 0.0);
+  EXPECT_LT(with.shortcut_time, with.planning_time);
+  AssemblyOptions none;
+  none.shortcut_time = 0;
+  const AssemblyPlan without = plan_assembly(checker, task, assignment, none);
+  EXPECT_EQ(without.shortcut_time, 0.0);
+  EXPECT_GT(without.planning_time, 0.0);
+}
+
 TEST(Assembly, CliffPlannedInItsModes) {
   const Scene scene = load_scene("panda_two");
   const Task task = load_task("cliff", scene);

@@ -57,7 +57,11 @@ struct AssemblyPlan {
   Trajectory synchronous;
   double max_velocity = 1.0;                      // rad/s every joint, as planned
   double assignment_time = 0, planning_time = 0;  // seconds
-  int motions = 0;                                // planned free motions
+  // Of planning_time, the seconds of single-arm shortcutting (AssemblyOptions::shortcut_time a
+  // motion, less where a motion reaches its straight line sooner): a budget, the same on every
+  // backend, so it is reported apart from the planning that does a fixed amount of work.
+  double shortcut_time = 0;
+  int motions = 0;  // planned free motions
 };
 
 // Chooses an arm for every "any" step, in step order: among the arms that reach its grasp and
