@@ -29,6 +29,7 @@ inline std::unique_ptr<CollisionChecker> make_checker(const Args& args, const st
 // [:KEY=VALUE...]" to set its options (RrtConnect::Options::set), "cbs:suboptimality=W" for
 // CBS-MP's focal search.
 inline std::unique_ptr<Planner> make_planner(const Args& args, const std::string& name) {
+  if (name.size() > 256) args.fail("planner: a name of at most 256 characters");
   if (name == "cbs") return std::make_unique<Cbs>();
   if (name.rfind("cbs:suboptimality=", 0) == 0) {
     const std::string text = name.substr(18);

@@ -30,7 +30,8 @@ class PlannerSpecs(unittest.TestCase):
                             ("rrt:step", "expected KEY=VALUE"),
                             ("rrt:balance=yes", "RRT-Connect option balance"),
                             ("cbs:suboptimality=0.5", "suboptimality needs a number in [1, 100]"),
-                            ("prm", "unknown planner 'prm'")):
+                            ("prm", "unknown planner 'prm'"),
+                            ("rrt:step=1" * 100, "at most 256 characters")):
             out = plan(spec)
             self.assertNotEqual(out.returncode, 0, spec)
             self.assertIn(words, out.stderr, spec)
