@@ -85,6 +85,13 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
     w->checker.set_discrete(settings_.discrete);
     w->checker.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
     w->checker.set_resolution(settings_.resolution);
+    for (std::size_t k = 1; k < settings_.tpg_threads; ++k) {
+      auto helper = std::make_unique<armada::SimdChecker>(scene.snapshot());
+      helper->set_discrete(settings_.discrete);
+      helper->set_sweep_step(settings_.sweep_step);
+      helper->set_resolution(settings_.resolution);
+      w->tpg_helpers.push_back(std::move(helper));
+    }
     workers_.push_back(std::move(w));
   }
   plan_server_.registerGoalCallback(
@@ -347,8 +354,10 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       gh.publishFeedback(feedback);
       armada::TpgBuildOptions options;
       options.group = w.checker.lanes();
-      const armada::TpgBuildOutcome b = armada::build_tpg({&w.checker}, trajectory, options, &stop);
+      const armada::TpgBuildOutcome b =
+          armada::build_tpg(tpg_checkers(w), trajectory, options, &stop);
       result.tpg_build_time = b.stats.build_seconds;
+      result.tpg_build_threads = b.stats.threads;
       if (b.status != armada::TpgBuildStatus::kSuccess)
         return finish(gh, result, tpg_code(b.status), "tpg: " + b.message);
       result.tpg = to_msg(b.graph, w.checker.scene());
@@ -400,6 +409,15 @@ void MotionActions::run_shortcut(ShortcutServer::GoalHandle gh, const std::atomi
   }
 }
 
+std::vector<armada::CollisionChecker*> MotionActions::tpg_checkers(Worker& w) {
+  std::vector<armada::CollisionChecker*> out{&w.checker};
+  for (auto& helper : w.tpg_helpers) {
+    helper->scene() = w.checker.scene();  // the goal's scene, whatever changed since it started
+    out.push_back(helper.get());
+  }
+  return out;
+}
+
 void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atomic<bool>& stop,
                                   Worker& w) {
   armada::BuildTpgResult result;
@@ -426,8 +444,9 @@ void MotionActions::run_build_tpg(BuildTpgServer::GoalHandle gh, const std::atom
       gh.publishFeedback(f);
     };
     feedback("building");
-    const armada::TpgBuildOutcome b = armada::build_tpg({&w.checker}, input, options, &stop);
+    const armada::TpgBuildOutcome b = armada::build_tpg(tpg_checkers(w), input, options, &stop);
     result.build_time = b.stats.build_seconds;
+    result.build_threads = b.stats.threads;
     if (b.status != armada::TpgBuildStatus::kSuccess)
       return finish(gh, result, tpg_code(b.status), b.message);
     armada::Tpg graph = b.graph;
@@ -505,8 +524,10 @@ void MotionActions::run_plan_task(PlanTaskServer::GoalHandle gh, const std::atom
     if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after planning");
     feedback("tpg");
     armada::ModalBuildStats stats;
-    armada::ModalTpg tpg = armada::build_modal_tpg(w.checker, task, plan, &stats);
+    const auto builders = tpg_checkers(w);
+    armada::ModalTpg tpg = armada::build_modal_tpg(builders, task, plan, &stats);
     result.tpg_time = stats.build_seconds;
+    result.tpg_threads = static_cast<int>(builders.size());
     result.synchronous_makespan = stats.synchronous_makespan;
     result.built_makespan = result.makespan = stats.makespan;
     if (stop) return finish(gh, result, Codes::PREEMPTED, "cancelled after building the graph");

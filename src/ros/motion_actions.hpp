@@ -33,6 +33,9 @@ struct ActionSettings {
   double max_time_budget = 300;
   std::size_t max_queued_goals = 50;
   std::size_t workers = 1;  // goals run at once, on their own checkers (job_queue.hpp)
+  // Checkers a goal builds its temporal plan graph with: the worker's and tpg_threads - 1 more
+  // of its own, each on a thread (build_tpg, build_modal_tpg).
+  std::size_t tpg_threads = 1;
   // Motion checks (CollisionChecker): certified with this sweep step, or the paper's discrete
   // states `resolution` apart.
   bool discrete = false;
@@ -62,6 +65,7 @@ class MotionActions {
   struct Worker {
     explicit Worker(armada::Scene scene) : checker(std::move(scene)) {}
     armada::SimdChecker checker;
+    std::vector<std::unique_ptr<armada::SimdChecker>> tpg_helpers;  // ActionSettings::tpg_threads
     std::uint64_t seen_revision = 0;
     armada::RrtConnect rrt;
     armada::Cbs cbs;
@@ -90,6 +94,8 @@ class MotionActions {
                                 int collision_code);
   double budget(const char* action, double requested, double fallback,
                 const std::string& field) const;
+  // The worker's checker and its TPG helpers, the helpers given the checker's scene.
+  std::vector<armada::CollisionChecker*> tpg_checkers(Worker& w);
 
   SharedScene& scene_;
   std::vector<armada::NamedPose> poses_;

@@ -272,6 +272,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   settings.workers = static_cast<std::size_t>(workers);
+  // Each goal builds its temporal plan graphs on this many threads, one checker each.
+  int tpg_threads = 1;
+  private_nh.param("tpg_threads", tpg_threads, 1);
+  if (tpg_threads < 1 || tpg_threads > 64) {
+    ROS_FATAL("armada_planner: ~tpg_threads must be from 1 to 64, got %d", tpg_threads);
+    return 1;
+  }
+  settings.tpg_threads = static_cast<std::size_t>(tpg_threads);
 
   std::unique_ptr<armada_ros::PlannerNode> node;
   try {

@@ -634,6 +634,7 @@ class PlanActionTest(Asserts, unittest.TestCase):
         self.assertLess(r.makespan, 0.9 * r.synchronous_makespan)
         self.assertGreater(r.planning_time, 0.0)
         self.assertGreater(r.tpg_time, 0.0)
+        self.assertEqual(r.tpg_threads, 2)  # the node's ~tpg_threads
         stages = [fb.stage for _, fb in run.feedback]
         self.assertEqual([s for i, s in enumerate(stages) if s not in stages[:i]],
                          ['assignment', 'planning', 'tpg'])

@@ -3,8 +3,8 @@
 trajectory (nodes are the trajectory's samples, edges in range, schedule times, makespan, the
 latched ~tpg_markers), a trajectory in collision and one with wrong joints refused with their
 codes, a goal cancelled while it runs (after its "shortcutting" feedback), and Plan returning the
-graph of its trajectory. Feedback and results travel on different topics, so only the cancel test
-waits for feedback."""
+graph of its trajectory; a node with ~tpg_threads 2 builds the same graph on two checkers.
+Feedback and results travel on different topics, so only the cancel test waits for feedback."""
 import copy
 import threading
 import time
@@ -151,6 +151,18 @@ class TpgActionTest(Asserts, unittest.TestCase):
         # What it had is a valid graph.
         self.assert_graph(run.result.graph, self.trajectory, exact=False)
         self.assertLess(run.result.shortcut_time, 30.0)
+
+    def test_tpg_threads_build_the_same_graph(self):
+        threaded = actionlib.ActionClient('/planner_tpg_threads/build_tpg', BuildTpgAction)
+        self.assertTrue(threaded.wait_for_server(rospy.Duration(30.0)), 'no threaded build_tpg')
+        one = self.build(self.trajectory)
+        two = Run(threaded, BuildTpgGoal(trajectory=self.trajectory)).wait(120.0)
+        self.assert_run(one, OK, ErrorCodes.SUCCESS)
+        self.assert_run(two, OK, ErrorCodes.SUCCESS)
+        self.assertEqual(one.result.build_threads, 1)
+        self.assertEqual(two.result.build_threads, 2)
+        self.assertEqual(list(two.result.graph.edges), list(one.result.graph.edges))
+        self.assertEqual(two.result.graph.makespan, one.result.graph.makespan)
 
     def test_plan_with_build_tpg(self):
         goal = plan_goal('ready', 'coop_up', time_budget=20.0, shortcut_time=0.2)
