@@ -279,6 +279,12 @@ int main(int argc, char** argv) {
     ROS_FATAL("armada_planner: ~tpg_threads must be from 1 to 64, got %d", tpg_threads);
     return 1;
   }
+  // Every worker keeps its own helpers: bound the checkers the node holds in all.
+  if (workers * tpg_threads > 256) {
+    ROS_FATAL("armada_planner: ~workers x ~tpg_threads must be at most 256 checkers, got %d x %d",
+              workers, tpg_threads);
+    return 1;
+  }
   settings.tpg_threads = static_cast<std::size_t>(tpg_threads);
 
   std::unique_ptr<armada_ros::PlannerNode> node;
