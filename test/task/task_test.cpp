@@ -115,12 +115,18 @@ TEST_F(BadTasks, UnreachableTargetNamesTheStep) {
                                       {"steps[2]", "no arm reaches", "b2"}));
 }
 
-TEST(Assembly, MotionsKeepTheRequestedSpeed) {
-  // At half speed every arm moves at most dt * 0.5 (L1) between samples, shortcut motions too.
-  const Scene scene = load_scene("panda_two");
+// The first two steps of cliff without its dependencies: a plan of well under a second.
+Task first_two_cliff_steps(const Scene& scene) {
   Task task = load_task("cliff", scene);
   task.steps.resize(2);
   task.dependencies.clear();
+  return task;
+}
+
+TEST(Assembly, MotionsKeepTheRequestedSpeed) {
+  // At half speed every arm moves at most dt * 0.5 (L1) between samples, shortcut motions too.
+  const Scene scene = load_scene("panda_two");
+  const Task task = first_two_cliff_steps(scene);
   SimdChecker checker(scene);
   AssemblyOptions options;
   options.max_velocity = 0.5;
@@ -141,9 +147,7 @@ TEST(Assembly, MotionsKeepTheRequestedSpeed) {
 // and is part of the planning time; with no shortcutting there is none of it.
 TEST(Assembly, ShortcutTimeIsPartOfThePlanningTime) {
   const Scene scene = load_scene("panda_two");
-  Task task = load_task("cliff", scene);
-  task.steps.resize(2);
-  task.dependencies.clear();
+  const Task task = first_two_cliff_steps(scene);
   SimdChecker checker(scene);
   const auto assignment = assign_steps(checker, task);
   const AssemblyPlan with = plan_assembly(checker, task, assignment, AssemblyOptions{});
