@@ -2,7 +2,6 @@
 // A Halton sequence in [0,1)^dims: coordinate k is the radical inverse of the index in the k-th
 // prime base. Rotated by a random offset per coordinate (Cranley-Patterson), drawn from the
 // seed: the points stay evenly spread, and different seeds give different sequences.
-#include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>

@@ -79,18 +79,19 @@ MotionActions::MotionActions(ros::NodeHandle& nh, SharedScene& scene,
       tpg_markers_(nh.advertise<visualization_msgs::MarkerArray>("tpg_markers", 1, true)),
       current_(nh, scene.snapshot(), settings_.controllers, settings_.state_timeout),
       queue_(settings_.max_queued_goals, std::max<std::size_t>(settings_.workers, 1)) {
+  // Every checker the node holds checks motions the same way.
+  const auto configure = [this](armada::SimdChecker& c) {
+    c.set_discrete(settings_.discrete);
+    c.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
+    c.set_resolution(settings_.resolution);
+  };
   // One checker and planner set per worker, each synced to the shared scene at its next goal.
   for (std::size_t i = 0; i < queue_.workers(); ++i) {
     auto w = std::make_unique<Worker>(scene.snapshot());
-    w->checker.set_discrete(settings_.discrete);
-    w->checker.set_sweep_step(settings_.sweep_step);  // throws Error on a bad value
-    w->checker.set_resolution(settings_.resolution);
+    configure(w->checker);
     for (std::size_t k = 1; k < settings_.tpg_threads; ++k) {
-      auto helper = std::make_unique<armada::SimdChecker>(scene.snapshot());
-      helper->set_discrete(settings_.discrete);
-      helper->set_sweep_step(settings_.sweep_step);
-      helper->set_resolution(settings_.resolution);
-      w->tpg_helpers.push_back(std::move(helper));
+      w->tpg_helpers.push_back(std::make_unique<armada::SimdChecker>(scene.snapshot()));
+      configure(*w->tpg_helpers.back());
     }
     workers_.push_back(std::move(w));
   }
