@@ -22,6 +22,7 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
 
 add_message_files(FILES ContactPair.msg ErrorCodes.msg CollisionObject.msg AttachedObject.msg
   RobotInfo.msg TemporalPlanGraph.msg JointTolerance.msg CollisionPair.msg LinkPoseGoal.msg
@@ -52,7 +53,7 @@ target_include_directories(armada_core PUBLIC include)
 target_include_directories(armada_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 target_compile_options(armada_core PRIVATE ${ARMADA_WARNINGS} PUBLIC ${ARMADA_SIMD_FLAGS})
 target_link_libraries(armada_core PUBLIC Eigen3::Eigen ${urdfdom_LIBRARIES} tinyxml2::tinyxml2
-  yaml-cpp fcl PRIVATE ${CMAKE_DL_LIBS})
+  yaml-cpp fcl PRIVATE assimp::assimp ${CMAKE_DL_LIBS})
 target_compile_definitions(armada_core PUBLIC
   ARMADA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
@@ -76,7 +77,7 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" ARMADA_BUILD_TYPE)
 string(JOIN " " ARMADA_FLAGS_TEXT ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ARMADA_BUILD_TYPE}}
   ${ARMADA_SIMD_FLAGS})
 string(JOIN " " ARMADA_AVX512_TEXT ${ARMADA_AVX512_FLAGS})
-foreach(tool assemble check ik plan shortcut tpg execute bench_collision bench_planning
+foreach(tool assemble check ik plan spherize shortcut tpg execute bench_collision bench_planning
     bench_shortcut bench_tpg bench_execution bench_assembly)
   add_executable(armada_${tool} src/tools/${tool}.cpp)
   target_compile_options(armada_${tool} PRIVATE ${ARMADA_WARNINGS})

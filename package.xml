@@ -25,6 +25,7 @@
   <depend>urdfdom</depend>
   <depend>yaml-cpp</depend>
   <depend>fcl</depend>
+  <depend>assimp</depend>
 
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>

@@ -123,7 +123,7 @@ struct Walker {
 };
 
 void apply_srdf(const std::string& path, RobotModel& model) {
-  const std::string text = read_file(path, "SRDF");
+  const std::string text = path.empty() ? "<robot/>" : read_file(path, "SRDF");
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     throw Error(path, "XML", std::string("malformed: ") + doc.ErrorStr());

@@ -69,7 +69,8 @@ class RobotModel {
 
 // Throws armada::Error naming the file and the element on any malformed input. An optional
 // joint_limits.yaml in the URDF's folder sets joints' max_acceleration (and may lower
-// max_velocity), in MoveIt's joint_limits.yaml schema.
+// max_velocity), in MoveIt's joint_limits.yaml schema. An empty srdf_path checks every pair
+// (what the SRDF generator starts from).
 std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
                                                    const std::string& srdf_path);
 
