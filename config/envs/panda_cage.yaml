@@ -4,7 +4,7 @@
 name: panda_cage
 robots:
 - name: panda0
-  model: panda
+  model: panda_vamp
   base:
     xyz: [0.0, 0.0, 0.0]
     rpy: [0.0, 0.0, 0.0]

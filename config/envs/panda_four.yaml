@@ -3,22 +3,22 @@
 name: panda_four
 robots:
 - name: panda0
-  model: panda
+  model: panda_vamp
   base:
     xyz: [0.4, -0.4, 0.1]
     rpy: [0.0, 0.0, 2.28]
 - name: panda1
-  model: panda
+  model: panda_vamp
   base:
     xyz: [-0.4, -0.4, 0.1]
     rpy: [0.0, 0.0, 0.66]
 - name: panda2
-  model: panda
+  model: panda_vamp
   base:
     xyz: [-0.4, 0.4, 0.1]
     rpy: [0.0, 0.0, -0.66]
 - name: panda3
-  model: panda
+  model: panda_vamp
   base:
     xyz: [0.4, 0.4, 0.1]
     rpy: [0.0, 0.0, -2.28]

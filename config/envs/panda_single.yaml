@@ -3,7 +3,7 @@
 name: panda_single
 robots:
 - name: panda0
-  model: panda
+  model: panda_vamp
   base:
     xyz: [0.0, 0.0, 0.0]
     rpy: [0.0, 0.0, 0.0]

@@ -3,12 +3,12 @@
 name: panda_two_rod
 robots:
 - name: panda0
-  model: panda
+  model: panda_vamp
   base:
     xyz: [0.4, 0.0, 0.1]
     rpy: [0.0, 0.0, 3.141592654]
 - name: panda1
-  model: panda
+  model: panda_vamp
   base:
     xyz: [-0.4, 0.0, 0.1]
     rpy: [0.0, 0.0, 0.0]

@@ -1,8 +1,12 @@
-// The SRDF generator's sampling, as MoveIt's setup assistant does it: a pair of links that never
-// touch over many random configurations (or always do) need not be checked.
+// The SRDF generator's sampling, as MoveIt's setup assistant does it: a pair of links whose
+// geometry never touches over many random configurations (or always does) need not be checked.
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+
 #include <algorithm>
-#include <map>
+#include <memory>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "armada/common/error.hpp"
@@ -11,51 +15,64 @@
 namespace armada {
 
 std::vector<DisabledPair> disabled_collision_pairs(
-    const RobotModel& model, const std::vector<std::pair<std::string, std::string>>& adjacent,
-    int samples, uint64_t seed) {
+    const RobotModel& model, const std::vector<LinkSphereReport>& links,
+    const std::vector<std::pair<std::string, std::string>>& adjacent, int samples,
+    uint64_t seed) {
   if (samples < 1 || samples > 10'000'000)
     throw Error("srdf", "samples", "must be between 1 and 10,000,000");
   std::vector<DisabledPair> out;
-  std::map<std::pair<int, int>, bool> skip;
+  std::set<std::pair<std::string, std::string>> skip;
   for (const auto& [a, b] : adjacent) {
-    const int i = model.link_index(a), j = model.link_index(b);
-    if (i < 0 || j < 0) continue;
     out.push_back({a, b, "Adjacent"});
-    skip[{std::min(i, j), std::max(i, j)}] = true;
+    skip.insert({a, b});
+    skip.insert({b, a});
   }
-  std::vector<std::pair<int, int>> pairs;
-  for (const auto& [i, j] : model.self_pairs)
-    if (!skip.count({std::min(i, j), std::max(i, j)})) pairs.emplace_back(i, j);
+  // Each link's geometry once, as an FCL mesh in its link frame.
+  struct Body {
+    int link;  // in model.links
+    std::unique_ptr<fcl::CollisionObjectd> object;
+  };
+  std::vector<Body> bodies;
+  for (const LinkSphereReport& l : links) {
+    const int index = model.link_index(l.link);
+    if (index < 0 || l.surface.triangles.empty()) continue;
+    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+    bvh->beginModel(static_cast<int>(l.surface.triangles.size()),
+                    static_cast<int>(l.surface.vertices.size()));
+    for (const auto& t : l.surface.triangles)
+      bvh->addTriangle(l.surface.vertices[t[0]], l.surface.vertices[t[1]],
+                       l.surface.vertices[t[2]]);
+    bvh->endModel();
+    bodies.push_back({index, std::make_unique<fcl::CollisionObjectd>(bvh)});
+  }
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (size_t i = 0; i < bodies.size(); ++i)
+    for (size_t j = i + 1; j < bodies.size(); ++j)
+      if (!skip.count({model.links[bodies[i].link].name, model.links[bodies[j].link].name}))
+        pairs.emplace_back(i, j);
   std::vector<int> contacts(pairs.size(), 0);
   std::mt19937_64 rng(seed);
   std::vector<double> q(model.joints.size());
-  std::vector<std::vector<Sphere>> world(model.links.size());
+  const fcl::CollisionRequestd request;
   for (int s = 0; s < samples; ++s) {
     for (size_t k = 0; k < q.size(); ++k)
-      q[k] =
-          std::uniform_real_distribution<double>(model.joints[k].lower, model.joints[k].upper)(rng);
-    const std::vector<Pose> frames = model.frame_poses(q.data());
-    for (size_t l = 0; l < model.links.size(); ++l) {
-      world[l].clear();
-      for (const Sphere& sp : model.links[l].spheres)
-        world[l].push_back({frames[model.links[l].frame] * sp.center, sp.radius});
+      q[k] = std::uniform_real_distribution<double>(model.joints[k].lower,
+                                                    model.joints[k].upper)(rng);
+    const std::vector<Pose> poses = model.link_poses(q.data());
+    for (Body& b : bodies) {
+      b.object->setTransform(poses[b.link]);
+      b.object->computeAABB();
     }
     for (size_t p = 0; p < pairs.size(); ++p) {
-      bool touch = false;
-      for (const Sphere& a : world[pairs[p].first]) {
-        for (const Sphere& b : world[pairs[p].second])
-          if ((a.center - b.center).squaredNorm() < (a.radius + b.radius) * (a.radius + b.radius)) {
-            touch = true;
-            break;
-          }
-        if (touch) break;
-      }
-      contacts[p] += touch;
+      fcl::CollisionResultd result;
+      contacts[p] += fcl::collide(bodies[pairs[p].first].object.get(),
+                                  bodies[pairs[p].second].object.get(), request, result) > 0;
     }
   }
   for (size_t p = 0; p < pairs.size(); ++p)
     if (contacts[p] == 0 || contacts[p] == samples)
-      out.push_back({model.links[pairs[p].first].name, model.links[pairs[p].second].name,
+      out.push_back({model.links[bodies[pairs[p].first].link].name,
+                     model.links[bodies[pairs[p].second].link].name,
                      contacts[p] == 0 ? "Never" : "Always"});
   return out;
 }

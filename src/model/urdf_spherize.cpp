@@ -80,10 +80,75 @@ std::string resolve_mesh(const Context& at, const std::string& filename) {
           "cannot find '" + filename + "' (no folder above the URDF holds " + rest.string() + ")");
 }
 
+// Triangles appended to `into`, moved by `pose`.
+void append(TriangleMesh& into, const std::vector<Vector3d>& vertices,
+            const std::vector<std::array<int, 3>>& triangles, const Pose& pose) {
+  const int base = static_cast<int>(into.vertices.size());
+  for (const Vector3d& v : vertices) into.vertices.push_back(pose * v);
+  for (const auto& t : triangles) into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
+void append_box(TriangleMesh& into, const Vector3d& size, const Pose& pose) {
+  std::vector<Vector3d> v;
+  for (int c = 0; c < 8; ++c)
+    v.emplace_back((c & 1 ? 0.5 : -0.5) * size.x(), (c & 2 ? 0.5 : -0.5) * size.y(),
+                   (c & 4 ? 0.5 : -0.5) * size.z());
+  append(into, v,
+         {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+          {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}},
+         pose);
+}
+
+// Round shapes with 32 sides, their corners pushed out so the polygon contains the circle.
+constexpr int kSides = 32;
+void append_cylinder(TriangleMesh& into, double radius, double length, const Pose& pose) {
+  const double r = radius / std::cos(M_PI / kSides);
+  std::vector<Vector3d> v{{0, 0, -length / 2}, {0, 0, length / 2}};
+  for (int k = 0; k < kSides; ++k) {
+    const double a = 2 * M_PI * k / kSides;
+    v.emplace_back(r * std::cos(a), r * std::sin(a), -length / 2);
+    v.emplace_back(r * std::cos(a), r * std::sin(a), length / 2);
+  }
+  std::vector<std::array<int, 3>> t;
+  for (int k = 0; k < kSides; ++k) {
+    const int a0 = 2 + 2 * k, a1 = a0 + 1, b0 = 2 + 2 * ((k + 1) % kSides), b1 = b0 + 1;
+    t.push_back({0, b0, a0});
+    t.push_back({1, a1, b1});
+    t.push_back({a0, b0, a1});
+    t.push_back({a1, b0, b1});
+  }
+  append(into, v, t, pose);
+}
+
+void append_sphere(TriangleMesh& into, double radius, const Vector3d& centre) {
+  const int rings = kSides / 2;
+  const double r = radius / (std::cos(M_PI / kSides) * std::cos(M_PI / (2 * rings)));
+  std::vector<Vector3d> v{{0, 0, -r}, {0, 0, r}};
+  for (int i = 1; i < rings; ++i)
+    for (int k = 0; k < kSides; ++k) {
+      const double polar = M_PI * i / rings, a = 2 * M_PI * k / kSides;
+      v.emplace_back(r * std::sin(polar) * std::cos(a), r * std::sin(polar) * std::sin(a),
+                     -r * std::cos(polar));
+    }
+  std::vector<std::array<int, 3>> t;
+  auto at = [&](int ring, int k) { return 2 + (ring - 1) * kSides + (k % kSides); };
+  for (int k = 0; k < kSides; ++k) {
+    t.push_back({0, at(1, k + 1), at(1, k)});
+    t.push_back({1, at(rings - 1, k), at(rings - 1, k + 1)});
+    for (int i = 1; i + 1 < rings; ++i) {
+      t.push_back({at(i, k), at(i, k + 1), at(i + 1, k)});
+      t.push_back({at(i + 1, k), at(i, k + 1), at(i + 1, k + 1)});
+    }
+  }
+  Pose pose = Pose::Identity();
+  pose.translation() = centre;
+  append(into, v, t, pose);
+}
+
 // One collision element as a solid in the link frame; spheres also returned as they are.
 std::unique_ptr<Solid> solid_of(const Context& at, const tinyxml2::XMLElement* collision,
                                 std::string& kind, size_t& open_edges,
-                                std::vector<Sphere>& as_spheres) {
+                                std::vector<Sphere>& as_spheres, TriangleMesh& surface) {
   const Pose origin = origin_of(at, collision);
   const auto* geometry = collision->FirstChildElement("geometry");
   const auto* shape = geometry ? geometry->FirstChildElement() : nullptr;
@@ -102,6 +167,7 @@ std::unique_ptr<Solid> solid_of(const Context& at, const tinyxml2::XMLElement* c
       at.fail(element, e.what());
     }
     open_edges += mesh.open_edges;
+    append(surface, mesh.vertices, mesh.triangles, Pose::Identity());
     kind = "mesh";
     return make_mesh_solid(std::move(mesh));
   }
@@ -109,16 +175,20 @@ std::unique_ptr<Solid> solid_of(const Context& at, const tinyxml2::XMLElement* c
     const Vector3d size = numbers(at, shape, "size", Vector3d::Zero(), element);
     if ((size.array() <= 0).any()) at.fail(element + " size", "must be three positive numbers");
     kind = "box";
+    append_box(surface, size, origin);
     return make_box_solid(size, origin);
   }
   if (name == "cylinder") {
     kind = "cylinder";
-    return make_cylinder_solid(positive(at, shape, "radius", element),
-                               positive(at, shape, "length", element), origin);
+    const double radius = positive(at, shape, "radius", element);
+    const double length = positive(at, shape, "length", element);
+    append_cylinder(surface, radius, length, origin);
+    return make_cylinder_solid(radius, length, origin);
   }
   if (name == "sphere") {
     const double r = positive(at, shape, "radius", element);
     as_spheres.push_back({origin.translation(), r});
+    append_sphere(surface, r, origin.translation());
     kind = "sphere";
     return make_sphere_solid(r, origin.translation());
   }
@@ -196,7 +266,7 @@ SpherizedUrdf spherize_urdf(const std::string& urdf_path, const std::string& out
     for (const auto* c = link->FirstChildElement("collision"); c;
          c = c->NextSiblingElement("collision"), ++elements) {
       std::string kind;
-      parts.push_back(solid_of(at, c, kind, report.open_edges, given_spheres));
+      parts.push_back(solid_of(at, c, kind, report.open_edges, given_spheres, report.surface));
       report.geometry = report.geometry.empty() || report.geometry == kind ? kind : "mixed";
     }
     has_geometry[name] = !parts.empty();
@@ -240,7 +310,10 @@ SpherizedUrdf spherize_urdf(const std::string& urdf_path, const std::string& out
                 " Collision spheres by armada spherize (tolerance %.1f mm) from %s; change that "
                 "file and run it again rather than editing these spheres. ",
                 options.tolerance * 1e3, fs::path(urdf_path).filename().string().c_str());
-  doc.InsertFirstChild(doc.NewComment(note));
+  if (auto* first = doc.FirstChild(); first && first->ToDeclaration())
+    doc.InsertAfterChild(first, doc.NewComment(note));
+  else
+    doc.InsertFirstChild(doc.NewComment(note));
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   out.xml = printer.CStr();

@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     if (args.has("--srdf")) {
       const auto model = armada::load_robot_model(out, "");
       const auto pairs =
-          armada::disabled_collision_pairs(*model, result.adjacent, static_cast<int>(samples), 1);
+          armada::disabled_collision_pairs(*model, result.links, result.adjacent,
+                                           static_cast<int>(samples), 1);
       std::ofstream file(args.get("--srdf"));
       if (!(file << armada::srdf_text(model->name, pairs, static_cast<int>(samples))))
         args.fail(args.get("--srdf") + ": cannot write");

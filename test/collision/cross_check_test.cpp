@@ -845,6 +845,32 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheck,
                            return info.param;
                          });
 
+// The scenes of other sphere models and larger teams: Kinova Gen3s, a mixed team, eight arms and
+// the containing Panda. Their robots carry up to 3.4x VAMP's Panda's spheres, so on a fifth of
+// the budget.
+class CrossCheckModels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CrossCheckModels, ValidMotionQueriesAndContacts) {
+  Budget b;
+  b.configs = 20000;
+  b.fcl_configs = 5000;
+  b.motions = 600;
+  b.fcl_motions = 100;
+  b.queries = 1000;
+  b = budget_from_env(b);
+  const Scene scene = load_scene(GetParam());
+  check_full(scene, GetParam(), b);
+  check_queries(scene, GetParam(), b);
+  check_contacts(scene, GetParam(), b);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheckModels,
+                         ::testing::Values("gen3_three", "mixed_four", "panda_eight",
+                                           "panda_four_contained"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
 class CrossCheckEdited : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CrossCheckEdited, AllShapesAndFilters) {

@@ -28,8 +28,8 @@ using armada_test::replace_once;
 using armada_test::TempDir;
 using armada_test::throws_error_mentioning;
 
-const std::string kPandaUrdf = "config/robots/panda/panda.urdf";
-const std::string kPandaSrdf = "config/robots/panda/panda.srdf";
+const std::string kPandaUrdf = "config/robots/panda_vamp/panda_vamp.urdf";
+const std::string kPandaSrdf = "config/robots/panda_vamp/panda_vamp.srdf";
 
 std::shared_ptr<const RobotModel> panda() {
   static const auto model = load_robot_model(kPandaUrdf, kPandaSrdf);
@@ -136,7 +136,7 @@ TEST(PandaModel, JointsInOrderWithUrdfLimits) {
       {"panda_joint3", -2.9671, 2.9671, 2.3925}, {"panda_joint4", -3.1416, 0.0873, 2.3925},
       {"panda_joint5", -2.9671, 2.9671, 2.8710}, {"panda_joint6", -0.0873, 3.8223, 2.8710},
       {"panda_joint7", -2.9671, 2.9671, 2.8710}};
-  EXPECT_EQ(m->name, "panda");
+  EXPECT_EQ(m->name, "panda_vamp");
   EXPECT_EQ(m->source, kPandaUrdf);
   ASSERT_EQ(m->dof(), 7);
   ASSERT_EQ(m->joints.size(), expected.size());

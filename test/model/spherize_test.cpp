@@ -211,7 +211,8 @@ TEST(ShippedSphereModels, Gen3SpheresContainItsMeshes) {
 
 TEST(Spherize, AUrdfSphereIsKeptAndOtherElementsSurvive) {
   TempDir dir;
-  const std::string in = dir.write("in/r.urdf", R"(<robot name="r">
+  const std::string in = dir.write("in/r.urdf", R"(<?xml version="1.0"?>
+<robot name="r">
   <link name="base"><visual><geometry><mesh filename="meshes/b.stl"/></geometry></visual>
     <collision><origin xyz="0.1 0 0"/><geometry><sphere radius="0.05"/></geometry></collision>
   </link>
@@ -243,8 +244,8 @@ TEST(Spherize, AUrdfSphereIsKeptAndOtherElementsSurvive) {
 
 TEST(Spherize, SrdfDisablesEveryAdjacentPairAndFindsNeverAndAlways) {
   // A chain a -j1- b -fixed- gap -j2- c -j3- d, and e on c by j4. j1 swings c down onto a; d is
-  // too far from a and b ever to touch them; e's sphere sits where b's does, on the axes of j2
-  // and j4, so b and e always touch.
+  // too far from a and b ever to touch them; e's sphere, as large as b's, sits 2 cm from it on
+  // the axis of j4, so whatever j2 and j4 do their surfaces cross.
   TempDir dir;
   const std::string in = dir.write("r.urdf", R"(<robot name="r">
   <link name="a"><collision><geometry><sphere radius="0.05"/></geometry></collision></link>
@@ -254,7 +255,8 @@ TEST(Spherize, SrdfDisablesEveryAdjacentPairAndFindsNeverAndAlways) {
     </geometry></collision></link>
   <link name="d"><collision><origin xyz="0.5 0 0"/><geometry><sphere radius="0.05"/>
     </geometry></collision></link>
-  <link name="e"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>
+  <link name="e"><collision><origin xyz="0 0.02 0"/><geometry><sphere radius="0.05"/>
+    </geometry></collision></link>
   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.3"/>
     <axis xyz="1 0 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
   <joint name="f" type="fixed"><parent link="b"/><child link="gap"/></joint>
@@ -272,7 +274,7 @@ TEST(Spherize, SrdfDisablesEveryAdjacentPairAndFindsNeverAndAlways) {
   EXPECT_EQ(adjacent, (std::set<Pair>{{"a", "b"}, {"b", "c"}, {"c", "d"}, {"c", "e"}}));
   const auto model = load_robot_model(in, "");
   ASSERT_EQ(model->self_pairs.size(), 10u);
-  const auto pairs = disabled_collision_pairs(*model, out.adjacent, 1000, 1);
+  const auto pairs = disabled_collision_pairs(*model, out.links, out.adjacent, 1000, 1);
   std::map<Pair, std::string> reason;
   for (const auto& p : pairs) reason[{p.link1, p.link2}] = p.reason;
   EXPECT_EQ(reason, (std::map<Pair, std::string>{{{"a", "b"}, "Adjacent"},

@@ -138,7 +138,7 @@ class SceneServicesTest(Asserts, unittest.TestCase):
         self.assertEqual(s.name, 'panda_two')
         self.assertEqual([r.name for r in s.robots], ['panda0', 'panda1'])
         for r, x in zip(s.robots, (0.4, -0.4)):
-            self.assertEqual(r.model, 'panda')
+            self.assertEqual(r.model, 'panda_vamp')
             self.assertEqual(len(r.joint_names), 7)
             self.assertEqual([j.split('/')[-1] for j in r.joint_names],
                              ['panda_joint%d' % i for i in range(1, 8)])

@@ -24,7 +24,7 @@ const double kInf = std::numeric_limits<double>::infinity();
 
 std::shared_ptr<const RobotModel> panda() {
   static const auto model =
-      load_robot_model("config/robots/panda/panda.urdf", "config/robots/panda/panda.srdf");
+      load_robot_model("config/robots/panda_vamp/panda_vamp.urdf", "config/robots/panda_vamp/panda_vamp.srdf");
   return model;
 }
 

@@ -117,7 +117,7 @@ TEST(ShippedScenes, FieldsMatchTheYaml) {
   EXPECT_TRUE(poses_near(s.robots()[1].base, pose_from_xyz_rpy({-0.4, 0, 0.1}, {0, 0, 0}), 1e-12));
   // Both robots share one model, read from the shipped config folder.
   EXPECT_EQ(s.robots()[0].model, s.robots()[1].model);
-  EXPECT_TRUE(same_file(s.robots()[0].model->source, config_dir() + "/robots/panda/panda.urdf"));
+  EXPECT_TRUE(same_file(s.robots()[0].model->source, config_dir() + "/robots/panda_vamp/panda_vamp.urdf"));
 
   const int t3 = s.obstacle_index("table_segment_3");
   ASSERT_GE(t3, 0);
@@ -221,8 +221,8 @@ TEST(SceneResolution, NamesGoToTheConfigFolderPathsStayAsGiven) {
 
 TEST(SceneResolution, ConfigDirOverrideFromEnvironment) {
   TempDir dir;
-  dir.write("robots/panda/panda.urdf", read_text("config/robots/panda/panda.urdf"));
-  dir.write("robots/panda/panda.srdf", read_text("config/robots/panda/panda.srdf"));
+  dir.write("robots/panda/panda.urdf", read_text("config/robots/panda_vamp/panda_vamp.urdf"));
+  dir.write("robots/panda/panda.srdf", read_text("config/robots/panda_vamp/panda_vamp.srdf"));
   dir.write("envs/alt.yaml", "robots:\n- name: solo\n  model: panda\n");
   EnvGuard env("ARMADA_CONFIG_DIR", dir.path());
   EXPECT_EQ(config_dir(), dir.path());
@@ -236,12 +236,12 @@ TEST(SceneResolution, ModelBesideTheSceneWins) {
   TempDir dir;
   // A local "panda" with a narrower joint 1, and a second model under another name.
   const std::string narrowed =
-      replace_once(read_text("config/robots/panda/panda.urdf"),
+      replace_once(read_text("config/robots/panda_vamp/panda_vamp.urdf"),
                    "lower=\"-2.9671\" upper=\"2.9671\"", "lower=\"-1.0\" upper=\"1.0\"");
-  const std::string srdf = read_text("config/robots/panda/panda.srdf");
+  const std::string srdf = read_text("config/robots/panda_vamp/panda_vamp.srdf");
   dir.write("robots/panda/panda.urdf", narrowed);
   dir.write("robots/panda/panda.srdf", srdf);
-  dir.write("robots/mybot/mybot.urdf", read_text("config/robots/panda/panda.urdf"));
+  dir.write("robots/mybot/mybot.urdf", read_text("config/robots/panda_vamp/panda_vamp.urdf"));
   dir.write("robots/mybot/mybot.srdf", srdf);
   const std::string scene =
       dir.write("envs/local.yaml",

@@ -17,6 +17,9 @@ struct LinkSphereReport {
   double tolerance = 0;         // used
   CoverQuality quality;
   size_t open_edges = 0;  // of its meshes: 0 when closed (the distance's sign is exact)
+  // The collision geometry itself as triangles in the link's frame (primitives tessellated,
+  // round ones circumscribed), for the SRDF's contact sampling.
+  TriangleMesh surface;
 };
 
 struct SpherizedUrdf {
@@ -38,11 +41,15 @@ struct DisabledPair {
   std::string reason;  // "Adjacent", "Never" (no contact in any sample) or "Always"
 };
 
-// The self-collision pairs a checker may skip: adjacent links, and sphere-carrying link pairs
-// never (or always) in contact over `samples` uniform configurations within the joint limits.
+// The self-collision pairs a checker may skip: adjacent links, and link pairs whose collision
+// geometry (the links' `surface`, as MoveIt's setup assistant uses the meshes, not the spheres)
+// is never (or always) in contact over `samples` uniform configurations within the joint limits.
+// A cover's spheres overlap where the links they contain never meet; judged on the spheres,
+// those pairs would stay checked and refuse states the robot can take.
 std::vector<DisabledPair> disabled_collision_pairs(
-    const RobotModel& model, const std::vector<std::pair<std::string, std::string>>& adjacent,
-    int samples, uint64_t seed);
+    const RobotModel& model, const std::vector<LinkSphereReport>& links,
+    const std::vector<std::pair<std::string, std::string>>& adjacent, int samples,
+    uint64_t seed);
 std::string srdf_text(const std::string& robot, const std::vector<DisabledPair>& pairs,
                       int samples);
 

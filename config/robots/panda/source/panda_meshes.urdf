@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- The Panda of ../panda.urdf with its collision meshes as collision geometry: the input
-     of armada spherize for the containing sphere model. -->
+<!-- The Panda of ../../panda_vamp/panda_vamp.urdf with its collision meshes (the visual ones)
+     as collision geometry: the input of armada spherize for ../panda.urdf. -->
 <robot name="panda" xmlns:xacro="http://www.ros.org/wiki/xacro">
 	<link name="panda_link0">
 		<inertial>
