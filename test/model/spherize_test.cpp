@@ -209,6 +209,10 @@ TEST(ShippedSphereModels, Gen3SpheresContainItsMeshes) {
   expect_model_contains_meshes("gen3", "config/robots/gen3/source/gen3_meshes.urdf", 0.02);
 }
 
+TEST(ShippedSphereModels, PandaSpheresContainItsMeshes) {
+  expect_model_contains_meshes("panda", "config/robots/panda/source/panda_meshes.urdf", 0.02);
+}
+
 TEST(Spherize, AUrdfSphereIsKeptAndOtherElementsSurvive) {
   TempDir dir;
   const std::string in = dir.write("in/r.urdf", R"(<?xml version="1.0"?>
