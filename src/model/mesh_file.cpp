@@ -42,6 +42,26 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
 
 }  // namespace
 
+std::string resolve_mesh_path(const std::string& urdf_path, const std::string& filename,
+                              const std::string& field) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(urdf_path).parent_path();
+  if (filename.rfind("file://", 0) == 0) return filename.substr(7);
+  if (filename.rfind("package://", 0) != 0)
+    return fs::path(filename).is_absolute() ? filename : (dir / filename).string();
+  const std::string rest_of = filename.substr(10);
+  const size_t slash = rest_of.find('/');
+  if (slash == std::string::npos) throw Error(urdf_path, field, "package:// needs PKG/path");
+  const fs::path rest = rest_of.substr(slash + 1);
+  for (fs::path d = dir;; d = d.parent_path()) {
+    if (fs::exists(d / rest)) return (d / rest).string();
+    if (d == d.parent_path()) break;
+  }
+  throw Error(urdf_path, field,
+              "cannot find '" + filename + "' (no folder above the URDF holds " + rest.string() +
+                  ")");
+}
+
 TriangleMesh read_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
                             const Pose& pose) {
   std::error_code ec;

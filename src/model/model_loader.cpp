@@ -49,7 +49,8 @@ struct Walker {
       if (!c || !c->geometry) continue;
       if (c->geometry->type != urdf::Geometry::SPHERE)
         throw Error(path, "link '" + link.name + "' <collision>",
-                    "only sphere collision geometry is supported");
+                    "only sphere collision geometry is supported (armada spherize makes spheres "
+                    "from meshes and shapes)");
       const double r = static_cast<const urdf::Sphere&>(*c->geometry).radius;
       const Eigen::Vector3d centre = frame_to_link * to_pose(c->origin).translation();
       if (!std::isfinite(r) || r <= 0 || !centre.allFinite())
@@ -57,8 +58,13 @@ struct Walker {
                     "sphere radius must be positive and finite");
       info.spheres.push_back({centre, r});
     }
-    if (link.visual && link.visual->geometry && link.visual->geometry->type == urdf::Geometry::MESH)
-      info.mesh = static_cast<const urdf::Mesh&>(*link.visual->geometry).filename;
+    if (link.visual && link.visual->geometry &&
+        link.visual->geometry->type == urdf::Geometry::MESH) {
+      const auto& mesh = static_cast<const urdf::Mesh&>(*link.visual->geometry);
+      info.mesh = mesh.filename;
+      info.mesh_origin = to_pose(link.visual->origin);
+      info.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+    }
     model.links.push_back(std::move(info));
 
     for (const auto& joint : link.child_joints) {
@@ -235,7 +241,8 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
       const auto* shape = g ? g->FirstChildElement() : nullptr;
       if (!shape || std::string(shape->Name()) != "sphere")
         throw Error(urdf_path, "link '" + name_of(link) + "' <collision>",
-                    "only sphere collision geometry is supported");
+                    "only sphere collision geometry is supported (armada spherize makes spheres "
+                    "from meshes and shapes)");
     }
   for (const auto* joint = robot->FirstChildElement("joint"); joint;
        joint = joint->NextSiblingElement("joint")) {

@@ -61,23 +61,8 @@ Pose origin_of(const Context& at, const tinyxml2::XMLElement* collision) {
                            numbers(at, o, "rpy", Vector3d::Zero(), "<origin>"));
 }
 
-// package://PKG/rest: the nearest folder above the URDF that holds rest (no ROS package
-// lookup in the core library; a catkin package's root is such a folder).
 std::string resolve_mesh(const Context& at, const std::string& filename) {
-  const fs::path dir = fs::absolute(at.path).parent_path();
-  if (filename.rfind("file://", 0) == 0) return filename.substr(7);
-  if (filename.rfind("package://", 0) != 0)
-    return fs::path(filename).is_absolute() ? filename : (dir / filename).string();
-  const std::string rest_of = filename.substr(10);
-  const size_t slash = rest_of.find('/');
-  if (slash == std::string::npos) at.fail("<mesh> filename", "package:// needs PKG/path");
-  const fs::path rest = rest_of.substr(slash + 1);
-  for (fs::path d = dir;; d = d.parent_path()) {
-    if (fs::exists(d / rest)) return (d / rest).string();
-    if (d == d.parent_path()) break;
-  }
-  at.fail("<mesh> filename",
-          "cannot find '" + filename + "' (no folder above the URDF holds " + rest.string() + ")");
+  return resolve_mesh_path(at.path, filename, "link '" + at.link + "' <mesh> filename");
 }
 
 // Triangles appended to `into`, moved by `pose`.
@@ -240,7 +225,8 @@ void rebase_visual_meshes(tinyxml2::XMLElement* link, const fs::path& from, cons
 }  // namespace
 
 SpherizedUrdf spherize_urdf(const std::string& urdf_path, const std::string& out_path,
-                            const SpherizeOptions& options, size_t check_points) {
+                            const SpherizeOptions& options, size_t check_points,
+                            const RobotModel* existing) {
   const std::string xml = read_text(urdf_path);
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
@@ -272,7 +258,14 @@ SpherizedUrdf spherize_urdf(const std::string& urdf_path, const std::string& out
     has_geometry[name] = !parts.empty();
     if (parts.empty()) continue;
     const auto solid = make_union_solid(std::move(parts));
-    if (given_spheres.size() == elements) {
+    if (existing) {
+      // Another sphere model's spheres for this link, moved from its FK frame to the link's.
+      const int index = existing->link_index(name);
+      if (index < 0) at.fail("", "is not in the sphere model " + existing->source);
+      const LinkInfo& info = existing->links[index];
+      for (const Sphere& sp : info.spheres)
+        report.spheres.push_back({info.frame_to_link.inverse() * sp.center, sp.radius});
+    } else if (given_spheres.size() == elements) {
       report.geometry = "spheres";  // already what the loader reads: kept exactly
       report.spheres = given_spheres;
     } else {

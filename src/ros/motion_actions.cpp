@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "armada/baseline/mesh_check.hpp"
 #include "armada/planning/pose_goal.hpp"
 #include "armada/shortcut/shortcutter.hpp"
 #include "armada/task/assembly_plan.hpp"
@@ -342,6 +343,30 @@ void MotionActions::run_plan(PlanServer::GoalHandle gh, const std::atomic<bool>&
       trajectory = shortcut.trajectory;
       result.shortcut_time = shortcut.log.back().time;
       message += "; shortcut for " + std::to_string(result.shortcut_time) + " s";
+    }
+    if (goal.mesh_check && !stop) {
+      armada::PlanFeedback feedback;
+      feedback.stage = "mesh_check";
+      feedback.iterations = result.iterations;
+      feedback.makespan = trajectory.makespan();
+      gh.publishFeedback(feedback);
+      armada::MeshChecker meshes(w.checker.scene());
+      const armada::MeshCheckResult m =
+          meshes.check(trajectory.points, trajectory.dt, w.checker.resolution());
+      result.mesh_clearance = m.min_clearance;
+      result.mesh_states = m.states;
+      const std::string pair = std::string(armada::contact_kind_name(m.nearest.kind)) + " " +
+                               m.nearest.first + " - " + m.nearest.second;
+      char at[64];
+      std::snprintf(at, sizeof at, " at t = %.2f s", m.contact_time);
+      if (!m.collision_free)
+        return finish(gh, result, Codes::INVALID_MOTION_PLAN,
+                      "mesh check: the links' meshes touch (" + pair + at +
+                          "); the spheres let the trajectory pass");
+      char clearance[96];
+      std::snprintf(clearance, sizeof clearance, "; mesh check: min clearance %.2f mm (",
+                    m.min_clearance * 1e3);
+      message += clearance + pair + at + ")";
     }
     result.trajectory = to_msg(trajectory, w.checker.scene());
     result.makespan = trajectory.makespan();

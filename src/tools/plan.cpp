@@ -7,12 +7,14 @@
 
 #include "armada/common/error.hpp"
 #include "armada/scene/scene_loader.hpp"
+#include "armada/baseline/mesh_check.hpp"
 #include "armada/shortcut/shortcutter.hpp"
 #include "armada/tpg/tpg_file.hpp"
 #include "backends.hpp"
 #include "cli.hpp"
 #include "configuration_args.hpp"
 #include "pose_args.hpp"
+#include "mesh_check_report.hpp"
 #include "shortcut_report.hpp"
 #include "tpg_common.hpp"
 
@@ -40,7 +42,10 @@ const char* kUsage =
     "  --shortcut S: then shortcut the trajectory for S seconds (written instead to --out).\n"
     "  Motions are collision-free along their whole length (certified, sweep step M metres,\n"
     "  default 0.04); --discrete checks only states R rad apart (the paper's; default 0.1).\n"
-    "  --tpg: also builds the temporal plan graph of the (shortcut) trajectory (armada tpg).\n";
+    "  --tpg: also builds the temporal plan graph of the (shortcut) trajectory (armada tpg).\n"
+    "  --mesh-check: the final trajectory re-checked with FCL against the links' meshes (their\n"
+    "  URDF visuals) at every sample and between samples at the checker's resolution; prints\n"
+    "  the smallest clearance, or the contact and exit 1 (nothing written) when one touches.\n";
 
 }  // namespace
 
@@ -50,7 +55,7 @@ int main(int argc, char** argv) {
                              {"--env", "--start", "--goal", "--planner", "--time", "--seed",
                               "--backend", "--poses", "--out", "--shortcut", "--method", "--tpg",
                               "--method-tpg", "--group", "--robots", "--goal-link", "--tolerance"}),
-                         armada::cli::kMotionFlags);
+                         armada::cli::with_motion_flags({"--mesh-check"}));
   if (args.help()) {
     std::cout << kUsage;
     return 0;
@@ -120,6 +125,13 @@ int main(int argc, char** argv) {
         args.fail("shortcut: " + s.message);  // a planner bug: its trajectories are valid
       armada::cli::print_shortcut_report(result.trajectory, s);
       trajectory = s.trajectory;
+    }
+    if (args.has("--mesh-check")) {
+      armada::MeshChecker meshes(checker->scene());
+      const armada::MeshCheckResult m =
+          meshes.check(trajectory.points, trajectory.dt, checker->resolution());
+      armada::cli::print_mesh_check(m);
+      if (!m.collision_free) return 1;
     }
     if (args.has("--out")) {
       std::ofstream out(args.get("--out"));

@@ -13,6 +13,7 @@ namespace {
 const char* kUsage =
     "usage: armada spherize --urdf IN.urdf --out OUT.urdf [--srdf OUT.srdf] [--tolerance MM]\n"
     "                       [--max-spheres N] [--samples N] [--check-points N]\n"
+    "       armada spherize --urdf IN.urdf --check SPHERES.urdf [--check-points N]\n"
     "  Replaces every link's collision geometry (meshes: STL, OBJ, DAE...; boxes, cylinders,\n"
     "  spheres) by spheres that contain its surface, none sticking out by more than\n"
     "  --tolerance (default 10 mm). --max-spheres: per link; the tolerance grows until the\n"
@@ -20,7 +21,9 @@ const char* kUsage =
     "  spheres reach outside the geometry (largest and median over spheres) and the coverage\n"
     "  check: --check-points random surface points (default 20000) that must all lie in a\n"
     "  sphere. --srdf: adjacent links and pairs never or always in contact over --samples\n"
-    "  random configurations (default 10000). Exit 1 when a check point is uncovered.\n";
+    "  random configurations (default 10000). Exit 1 when a check point is uncovered.\n"
+    "  --check: no output; the same report for an existing sphere model (its links matched\n"
+    "  by name) against IN's geometry, e.g. how much of the Panda VAMP's spheres hold.\n";
 
 double millimetres(const armada::cli::Args& args, const std::string& flag, double fallback) {
   if (!args.has(flag)) return fallback;
@@ -37,13 +40,18 @@ double millimetres(const armada::cli::Args& args, const std::string& flag, doubl
 int main(int argc, char** argv) {
   armada::cli::Args args(
       argc, argv, "spherize",
-      {"--urdf", "--out", "--srdf", "--tolerance", "--max-spheres", "--samples", "--check-points"},
+      {"--urdf", "--out", "--srdf", "--tolerance", "--max-spheres", "--samples", "--check-points",
+       "--check"},
       {});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
   }
-  const std::string in = args.require("--urdf"), out = args.require("--out");
+  const std::string in = args.require("--urdf");
+  const bool check = args.has("--check");
+  if (check && (args.has("--out") || args.has("--srdf")))
+    args.fail("--check writes nothing: drop --out and --srdf");
+  const std::string out = check ? in : args.require("--out");
   armada::SpherizeOptions options;
   options.tolerance = millimetres(args, "--tolerance", 0.01);
   const long max_spheres = args.integer("--max-spheres", 0);
@@ -54,9 +62,11 @@ int main(int argc, char** argv) {
   const long check_points = args.integer("--check-points", 20000);
   if (check_points > 10'000'000) args.fail("--check-points must be at most 10000000");
   try {
-    const armada::SpherizedUrdf result =
-        armada::spherize_urdf(in, out, options, static_cast<size_t>(check_points));
-    {
+    std::shared_ptr<const armada::RobotModel> existing;
+    if (check) existing = armada::load_robot_model(args.get("--check"), "");
+    const armada::SpherizedUrdf result = armada::spherize_urdf(
+        in, out, options, static_cast<size_t>(check_points), existing.get());
+    if (!check) {
       std::ofstream file(out);
       if (!(file << result.xml)) args.fail(out + ": cannot write");
     }
@@ -74,7 +84,11 @@ int main(int argc, char** argv) {
       uncovered += l.quality.uncovered_points;
       total += l.spheres.size();
     }
-    std::printf("%zu spheres on %zu links; wrote %s\n", total, result.links.size(), out.c_str());
+    if (check)
+      std::printf("%zu spheres on %zu links of %s\n", total, result.links.size(),
+                  args.get("--check").c_str());
+    else
+      std::printf("%zu spheres on %zu links; wrote %s\n", total, result.links.size(), out.c_str());
     if (args.has("--srdf")) {
       const auto model = armada::load_robot_model(out, "");
       const auto pairs =

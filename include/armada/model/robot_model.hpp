@@ -47,6 +47,8 @@ struct LinkInfo {
   Pose frame_to_link = Pose::Identity();  // the link's URDF origin in that frame
   std::vector<Sphere> spheres;            // collision spheres, centres in the FK frame
   std::string mesh;  // display mesh (URDF visual or collision mesh), may be empty
+  Pose mesh_origin = Pose::Identity();  // the visual's <origin>, in the link's frame
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
 };
 
 class RobotModel {

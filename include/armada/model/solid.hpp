@@ -46,6 +46,12 @@ struct TriangleMesh {
 // armada::Error naming the file on a missing, unreadable, empty or oversized mesh.
 TriangleMesh read_mesh_file(const std::string& path, const Eigen::Vector3d& scale,
                             const Pose& pose);
+// A URDF's mesh file name as a path: relative to the URDF, absolute, file://, or
+// package://PKG/rest found in the nearest folder above the URDF that holds rest (the core has
+// no ROS package lookup; a catkin package's root is such a folder). Throws armada::Error
+// naming `field` when it names no file.
+std::string resolve_mesh_path(const std::string& urdf_path, const std::string& filename,
+                              const std::string& field);
 // Welds, drops degenerate triangles and counts open edges.
 TriangleMesh clean_mesh(std::vector<Eigen::Vector3d> vertices,
                         const std::vector<std::array<int, 3>>& triangles);

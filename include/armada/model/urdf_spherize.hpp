@@ -32,9 +32,11 @@ struct SpherizedUrdf {
 // `out_path` only rebases relative mesh file names of visuals, so they still resolve from the
 // written file. Mesh collision file names: relative to the URDF, absolute, file://, or
 // package://PKG/... (looked up in a folder PKG above the URDF, then beside it). Throws
-// armada::Error naming the link and element on bad input.
+// armada::Error naming the link and element on bad input. With `existing`, its spheres are
+// checked against the URDF's geometry instead of new ones made (links matched by name).
 SpherizedUrdf spherize_urdf(const std::string& urdf_path, const std::string& out_path,
-                            const SpherizeOptions& options, size_t check_points);
+                            const SpherizeOptions& options, size_t check_points,
+                            const RobotModel* existing = nullptr);
 
 struct DisabledPair {
   std::string link1, link2;
