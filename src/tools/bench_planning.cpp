@@ -32,7 +32,9 @@ const char* kUsage =
     "  the whole line (certified, default; --sweep-step M) and/or the paper's discrete states\n"
     "  (--resolution R), in one run; discrete rows are labelled planner/d.\n"
     "  --fcl-roadmaps ours|own: CBS on FCL searches the roadmaps our checker built (default:\n"
-    "  the same graphs; ours run first, or are cached) or builds its own (minutes per arm).\n";
+    "  the same graphs; ours run first, or are cached) or builds its own (minutes per arm).\n"
+    "  --fcl-recheck: every trajectory our checker plans is validated again by FCL (densely,\n"
+    "  in its mode; not timed); the summary says how many pass.\n";
 
 using armada::cli::paper_instances;
 using armada::cli::Problem;
@@ -50,6 +52,7 @@ struct Run {
   double time = 0, makespan = 0;
   long ct_expansions = -1;  // cbs only
   armada::PlanTimes parts;
+  int fcl_free = -1;  // --fcl-recheck, our solved runs: 1 when FCL passes the trajectory too
 };
 
 std::vector<double> problem_configuration(const YAML::Node& node, const armada::Scene& scene,
@@ -112,12 +115,13 @@ int main(int argc, char** argv) {
   armada::cli::Args args(argc, argv, "bench planning",
                          {"--env", "--planner", "--backend", "--time", "--limit", "--problems",
                           "--csv", "--mode", "--sweep-step", "--resolution", "--fcl-roadmaps"},
-                         {"--quick"});
+                         {"--quick", "--fcl-recheck"});
   if (args.help()) {
     std::cout << kUsage;
     return 0;
   }
   const bool quick = args.has("--quick");
+  const bool fcl_recheck = args.has("--fcl-recheck");
   const double budget = armada::cli::seconds(args, "--time", quick ? "5" : "60");
   const long limit = args.integer("--limit", quick ? 3 : 1000000);
   const auto planners = armada::cli::split(args.get("--planner", "rrt,cbs"), ',');
@@ -187,6 +191,11 @@ int main(int argc, char** argv) {
                   {scene.name(), planner_name, backend, p.name, armada::plan_status_name(r.status),
                    set.groups[i], mode, r.planning_time, r.trajectory.makespan(),
                    is_cbs ? static_cast<long>(r.stats.ct_expansions) : -1, r.stats.times});
+              // Our trajectory through the other backend, in the same mode, after the timing.
+              if (fcl_recheck && backend == "simd" && r.status == armada::PlanStatus::kSuccess) {
+                fcl.set_discrete(mode == "discrete");
+                runs.back().fcl_free = armada::trajectory_valid(fcl, r.trajectory) ? 1 : 0;
+              }
             }
           }
     }
@@ -197,6 +206,8 @@ int main(int argc, char** argv) {
   // Summary per scene and planner: each backend, then the ratio of median times.
   int pw = 8;  // the planner column fits the longest label (rrt:KEY=VALUE..., planner/d)
   for (const auto& r : runs) pw = std::max<int>(pw, static_cast<int>(r.planner.size()) + 4);
+  int sw = 18;  // and the scene column the longest scene name
+  for (const auto& r : runs) sw = std::max<int>(sw, static_cast<int>(r.scene.size()) + 2);
   std::cout << "\nPlanning, budget " << budget << " s (same instances and seeds per backend)\n"
             << "motion checks: " << sweep_mode << "; planner/d: " << discrete_mode << "\n"
             << "CBS roadmaps on FCL: "
@@ -204,7 +215,7 @@ int main(int argc, char** argv) {
                                        : "built by FCL")
             << "; roadmap loads and builds are not planning time\n"
             << armada::cli::build_flags() << "\n"
-            << std::left << std::setw(18) << "scene" << std::setw(pw) << "planner" << std::setw(8)
+            << std::left << std::setw(sw) << "scene" << std::setw(pw) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(10) << "solved" << std::setw(14) << "median_s"
             << std::setw(14) << "mean_s" << std::setw(12) << "fcl/ours"
             << "\n";
@@ -225,7 +236,7 @@ int main(int argc, char** argv) {
         solved += r->status == "success";
       }
       medians[backend] = armada::cli::median(times);
-      std::cout << std::left << std::setw(18) << key.first << std::setw(pw) << key.second
+      std::cout << std::left << std::setw(sw) << key.first << std::setw(pw) << key.second
                 << std::setw(8) << backend << std::right << std::setw(5) << solved << "/"
                 << std::setw(4) << list.size() << std::fixed << std::setprecision(6)
                 << std::setw(14) << medians[backend] << std::setw(14) << sum / list.size();
@@ -236,12 +247,21 @@ int main(int argc, char** argv) {
       for (const Run* r : list)
         if (r->status != "success")
           std::cout << "  unsolved: " << r->instance << " (" << r->status << ")\n";
+      if (fcl_recheck && backend == "simd") {
+        int passed = 0, rechecked = 0;
+        for (const Run* r : list)
+          if (r->fcl_free >= 0) ++rechecked, passed += r->fcl_free;
+        std::cout << "  FCL re-check of these trajectories: " << passed << "/" << rechecked
+                  << " free\n";
+        for (const Run* r : list)
+          if (r->fcl_free == 0) std::cout << "  FCL refuses: " << r->instance << "\n";
+      }
     }
   }
   // Where the time goes, for the solved runs: the search alone compares with planners that
   // return only a path.
   std::cout << "\nParts of the planning time, mean over solved runs, ms\n"
-            << std::left << std::setw(18) << "scene" << std::setw(pw) << "planner" << std::setw(8)
+            << std::left << std::setw(sw) << "scene" << std::setw(pw) << "planner" << std::setw(8)
             << "backend" << std::right << std::setw(12) << "validation" << std::setw(13)
             << "preparation" << std::setw(12) << "search" << std::setw(12) << "param"
             << std::setw(12) << "recheck" << std::setw(12) << "total"
@@ -263,7 +283,7 @@ int main(int argc, char** argv) {
       }
       if (solved == 0) continue;
       const double k = 1e3 / solved;
-      std::cout << std::left << std::setw(18) << key.first << std::setw(pw) << key.second
+      std::cout << std::left << std::setw(sw) << key.first << std::setw(pw) << key.second
                 << std::setw(8) << backend << std::right << std::fixed << std::setprecision(3)
                 << std::setw(12) << k * sum.validation << std::setw(13) << k * sum.preparation
                 << std::setw(12) << k * sum.search << std::setw(12) << k * sum.parametrization
