@@ -72,8 +72,10 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
     if (out.found) {
       out.joints = q;
       for (int j = 0; j < dof; ++j)
-        out.joints[j] =
-            std::clamp(seed ? seed[j] : 0.0, model.joints[j].lower, model.joints[j].upper);
+        out.joints[j] = model.joints[j].continuous
+                            ? (seed ? seed[j] : 0.0)
+                            : std::clamp(seed ? seed[j] : 0.0, model.joints[j].lower,
+                                         model.joints[j].upper);
     }
     return out;
   }
@@ -85,7 +87,8 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
     for (int j = 0; j < dof; ++j) {
       const auto& info = model.joints[j];
       q[j] = attempt == 0 && seed
-                 ? std::clamp(seed[j], info.lower, info.upper)
+                 ? (info.continuous ? std::remainder(seed[j], 2 * M_PI)
+                                    : std::clamp(seed[j], info.lower, info.upper))
                  : std::uniform_real_distribution<double>(info.lower, info.upper)(rng);
     }
     Residual r;
@@ -122,6 +125,7 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
         for (int c = 0; c < n; ++c) {
           const auto& info = model.joints[chain[c]];
           const double v = q[chain[c]];
+          if (info.continuous) continue;  // no limit to stop at
           if ((v <= info.lower && step[c] < 0) || (v >= info.upper && step[c] > 0)) {
             jacobian.col(c).setZero();
             step[c] = 0;
@@ -135,7 +139,9 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
       if (largest > 0.4) step *= 0.4 / largest;
       for (int c = 0; c < n; ++c) {
         const auto& info = model.joints[chain[c]];
-        q[chain[c]] = std::clamp(q[chain[c]] + step[c], info.lower, info.upper);
+        // A continuous joint turns on through +-pi, its value kept in [-pi, pi].
+        q[chain[c]] = info.continuous ? std::remainder(q[chain[c]] + step[c], 2 * M_PI)
+                                      : std::clamp(q[chain[c]] + step[c], info.lower, info.upper);
       }
       // Near a solution the damping only slows convergence.
       damping = r.position + r.orientation < 1e-2 ? 1e-4 : 1e-2;

@@ -98,6 +98,7 @@ struct Walker {
       if (joint->type == urdf::Joint::CONTINUOUS) {
         j.lower = -M_PI;
         j.upper = M_PI;
+        j.continuous = true;
       } else {
         if (!joint->limits) throw Error(path, "joint '" + joint->name + "' <limit>", "missing");
         j.lower = joint->limits->lower;

@@ -43,6 +43,29 @@ class Space {
       for (int j = 0; j < sr.model->dof(); ++j)
         coordinates_.push_back({first + j, sr.model->joints[j].lower, sr.model->joints[j].upper});
     }
+    joints_.resize(size_);
+    for (int r = 0; r < scene.robot_count(); ++r) {
+      if (robot != kComposite && r != robot) continue;
+      const auto& sr = scene.robots()[r];
+      const int first = robot == kComposite ? sr.offset : 0;
+      for (int j = 0; j < sr.model->dof(); ++j) joints_[first + j] = &sr.model->joints[j];
+    }
+  }
+
+  // Coordinate i's step from `from` to `to`: the shortest way round on a continuous joint.
+  double difference(int i, double from, double to) const {
+    return joints_[i] ? joint_difference(*joints_[i], from, to) : to - from;
+  }
+  // `to` as the value nearest to `from` that is the same pose (to itself unless continuous).
+  double nearest_equivalent(int i, double from, double to) const {
+    return joints_[i] && joints_[i]->continuous ? from + difference(i, from, to) : to;
+  }
+  // Consecutive waypoints made to differ by the shortest way round, as every motion between
+  // them was checked: continuous joints then run on past +-pi instead of jumping back.
+  void unwrap(std::vector<std::vector<double>>& path) const {
+    for (std::size_t k = 1; k < path.size(); ++k)
+      for (int i = 0; i < size_; ++i)
+        path[k][i] = nearest_equivalent(i, path[k - 1][i], path[k][i]);
   }
 
   int dof() const { return size_; }  // values in a configuration
@@ -51,10 +74,14 @@ class Space {
   // The largest distance of any one robot.
   double distance(const double* a, const double* b) const {
     double worst = 0;
-    for (const auto& [first, n] : ranges_)
-      worst =
-          std::max(worst, metric_ == Options::Metric::kL1 ? l1_distance(a + first, b + first, n)
-                                                          : l2_distance(a + first, b + first, n));
+    for (const auto& [first, n] : ranges_) {
+      double sum = 0;
+      for (int i = first; i < first + n; ++i) {
+        const double d = difference(i, a[i], b[i]);
+        sum += metric_ == Options::Metric::kL1 ? std::abs(d) : d * d;
+      }
+      worst = std::max(worst, metric_ == Options::Metric::kL1 ? sum : std::sqrt(sum));
+    }
     return worst;
   }
   bool valid(const double* q) {
@@ -66,18 +93,13 @@ class Space {
   }
 
  private:
-  static double l2_distance(const double* a, const double* b, int n) {
-    double sum = 0;
-    for (int i = 0; i < n; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-    return std::sqrt(sum);
-  }
-
   CollisionChecker& checker_;
   int robot_;
   Options::Metric metric_;
   int size_ = 0;
   std::vector<std::pair<int, int>> ranges_;  // first coordinate and count, per robot
   std::vector<Coordinate> coordinates_;      // in sampling order
+  std::vector<const JointInfo*> joints_;     // per configuration index of the space
 };
 
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
@@ -134,7 +156,8 @@ class Search {
     const double* from = tree.at(near);
     const bool reaches = d <= opt_.step;
     for (int j = 0; j < space_.dof(); ++j)
-      scratch_[j] = reaches ? q[j] : from[j] + (q[j] - from[j]) * (opt_.step / d);
+      scratch_[j] = reaches ? space_.nearest_equivalent(j, from[j], q[j])
+                            : from[j] + space_.difference(j, from[j], q[j]) * (opt_.step / d);
     ++stats_.motion_checks;
     if (!space_.motion_valid(from, scratch_.data())) return Extend::kTrapped;
     added = tree.add(scratch_.data(), near);
@@ -213,8 +236,10 @@ std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, c
   Tree* b = &from_start;
   int meet_a = -1, meet_b = -1;
   // The straight motion first: many requests need nothing more.
+  std::vector<double> goal_near(goal, goal + dof);  // the goal the shortest way round
+  for (int j = 0; j < dof; ++j) goal_near[j] = space.nearest_equivalent(j, start[j], goal[j]);
   ++stats.motion_checks;
-  if (space.motion_valid(start, goal)) {
+  if (space.motion_valid(start, goal_near.data())) {
     a = &from_start;
     b = &from_goal;
     meet_a = 0;
@@ -255,6 +280,7 @@ std::vector<std::vector<double>> connect(CollisionChecker& checker, int robot, c
   std::reverse(path.begin(), path.end());
   const auto rest = path_to_root(goal_tree, goal_node);
   path.insert(path.end(), rest.begin() + 1, rest.end());  // the meeting node once
+  space.unwrap(path);
   return path;
 }
 

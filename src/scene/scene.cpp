@@ -321,6 +321,17 @@ void Scene::check_config(const double* q, int size, const std::string& source) c
       const auto& info = r.model->joints[j];
       const std::string field = r.name + "/" + info.name;
       if (!std::isfinite(v)) throw Error(source, field, "not a finite number");
+      // A continuous joint takes any value (a trajectory that turns it past +-pi goes on past
+      // it), within a bound that refuses nonsense cheaply.
+      if (info.continuous) {
+        if (std::abs(v) > kMaxContinuousTurn) {
+          char text[128];
+          std::snprintf(text, sizeof text, "%g beyond +-%g rad (a continuous joint)", v,
+                        kMaxContinuousTurn);
+          throw Error(source, field, text);
+        }
+        continue;
+      }
       if (v < info.lower - 1e-9 || v > info.upper + 1e-9) {
         char text[128];  // %g: 1e308 stays short
         std::snprintf(text, sizeof text, "%g outside limits [%g, %g]", v, info.lower, info.upper);

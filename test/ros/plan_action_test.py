@@ -164,6 +164,32 @@ class PlanActionTest(Asserts, unittest.TestCase):
                 self.assertLessEqual(fb.makespan, shortcutting[i - 1].makespan + 1e-9)
             self.assertLessEqual(fb.makespan, r.makespan_before_shortcut + 1e-9)
 
+    def test_mesh_check(self):
+        """mesh_check: the final trajectory re-checked on the links' meshes. A free one reports its
+        smallest clearance; one that VAMP's spheres let through but the arm's meshes touch
+        (panda_single, pose_00 to pose_05, seed 1: link 6 through a ball) is refused."""
+        p = self.planners['panda_two']
+        plain = self.plan_ok('panda_two', 'ready', 'twist_left', seed=3).result
+        self.assertEqual(plain.mesh_states, 0)
+        g = plan_goal('ready', 'twist_left', seed=3)
+        g.mesh_check = True
+        run = p.run_plan(g, timeout=60.0)
+        self.assert_run(run, OK, ErrorCodes.SUCCESS, 'mesh check: min clearance')
+        r = run.result
+        print('[plan_action] mesh check: %d states, min clearance %.2f mm'
+              % (r.mesh_states, r.mesh_clearance * 1e3))
+        self.assertGreater(r.mesh_clearance, 0.0)
+        self.assertLess(r.mesh_clearance, 1.0)
+        self.assertGreaterEqual(r.mesh_states, len(r.trajectory.points))
+        self.assertEqual(len(r.trajectory.points), len(plain.trajectory.points))
+        g = plan_goal('pose_00', 'pose_05', seed=1)
+        g.mesh_check = True
+        run = self.planners['panda_single'].run_plan(g, timeout=60.0)
+        self.assert_run(run, ABORTED, ErrorCodes.INVALID_MOTION_PLAN, 'mesh check',
+                        'panda0/panda_link')
+        self.assertEqual(run.result.mesh_clearance, 0.0)
+        self.assertEqual(len(run.result.trajectory.points), 0)
+
     def shortcut_ok(self, p, traj, start, goal, **kw):
         run = p.run_shortcut(ShortcutGoal(trajectory=traj, **kw), timeout=40.0)
         self.assert_run(run, OK, ErrorCodes.SUCCESS)

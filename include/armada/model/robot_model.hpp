@@ -2,6 +2,7 @@
 // A robot arm as the checker sees it: movable joints in configuration order, each link's
 // collision spheres, and the link pairs that self-collision must check. Loaded at run time from
 // a URDF whose <collision> elements are spheres and an SRDF with disable_collisions pairs.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,11 +16,20 @@ enum class JointType { kRevolute, kPrismatic };
 struct JointInfo {
   std::string name;
   JointType type = JointType::kRevolute;
-  double lower = 0, upper = 0;  // position limits (rad or m)
+  double lower = 0, upper = 0;  // position limits (rad or m); continuous: -pi, pi for sampling
+  // A URDF continuous joint: no limits; every value and that value +- 2 pi are the same pose,
+  // and motions take the shortest way round (joint_difference).
+  bool continuous = false;
   double max_velocity = 0;  // URDF <limit velocity>; 0: none given
   // From joint_limits.yaml beside the URDF (MoveIt's format), else kDefaultMaxAcceleration.
   double max_acceleration = 0;
 };
+
+// How far `to` lies from `from` along the joint: to - from, or for a continuous joint the same
+// wrapped into [-pi, pi] (the shortest way round).
+inline double joint_difference(const JointInfo& joint, double from, double to) {
+  return joint.continuous ? std::remainder(to - from, 2 * M_PI) : to - from;
+}
 
 // Joint acceleration where a robot's config gives none (rad/s^2, m/s^2 for prismatic joints):
 // slow enough for any industrial arm's drives, so a missing file errs on the safe side.

@@ -3,6 +3,7 @@
 // filters (which pairs are checked). Every change goes through this class, which validates it
 // and bumps a version counter; checkers compare versions to refresh only their stale caches.
 #include <cstdint>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -120,6 +121,8 @@ class Scene {
   bool attachment_may_touch(int attachment, int link) const;  // own-robot link allowed?
   std::vector<FilterOverride> filter_overrides() const;       // robot, link, then obstacle pairs
 
+  // Continuous joints accept values within this many radians of 0 (a thousand turns).
+  static constexpr double kMaxContinuousTurn = 2000 * M_PI;
   // Validation helpers shared by loaders and services.
   void check_config(const double* q, int size, const std::string& source) const;
 
