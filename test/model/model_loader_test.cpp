@@ -351,6 +351,9 @@ TEST(ToyModel, JointKindsAxesAndBranches) {
   EXPECT_EQ(joints.at("c_wrist").type, JointType::kRevolute);
   EXPECT_DOUBLE_EQ(joints.at("c_wrist").lower, -M_PI);
   EXPECT_DOUBLE_EQ(joints.at("c_wrist").upper, M_PI);
+  EXPECT_TRUE(joints.at("c_wrist").continuous);
+  EXPECT_FALSE(joints.at("a_shoulder").continuous);
+  EXPECT_FALSE(joints.at("b_slide").continuous);
   EXPECT_EQ(joints.at("e_side").type, JointType::kRevolute);
   for (size_t j = 0; j < m->joints.size(); ++j) EXPECT_EQ(m->steps[j].type, m->joints[j].type);
   EXPECT_EQ(m->links.size(), 6u);
