@@ -818,6 +818,13 @@ Scene edited_scene(const std::string& name) {
   return s;
 }
 
+// Configurations and motions, robot queries and contacts, on one budget.
+void check_all(const Scene& scene, const std::string& label, const Budget& b) {
+  check_full(scene, label, b);
+  check_queries(scene, label, b);
+  check_contacts(scene, label, b);
+}
+
 class CrossCheck : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CrossCheck, ValidAndMotionValid) {
@@ -851,17 +858,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheck,
 class CrossCheckModels : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CrossCheckModels, ValidMotionQueriesAndContacts) {
-  Budget b;
-  b.configs = 20000;
-  b.fcl_configs = 5000;
-  b.motions = 600;
-  b.fcl_motions = 100;
-  b.queries = 1000;
-  b = budget_from_env(b);
-  const Scene scene = load_scene(GetParam());
-  check_full(scene, GetParam(), b);
-  check_queries(scene, GetParam(), b);
-  check_contacts(scene, GetParam(), b);
+  check_all(load_scene(GetParam()), GetParam(), budget_from_env({20000, 5000, 600, 100, 1000}));
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheckModels,
@@ -874,18 +871,8 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheckModels,
 class CrossCheckEdited : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CrossCheckEdited, AllShapesAndFilters) {
-  Budget b;
-  b.configs = 30000;
-  b.fcl_configs = 10000;
-  b.motions = 1000;
-  b.fcl_motions = 200;
-  b.queries = 2000;
-  b = budget_from_env(b);
-  const Scene scene = edited_scene(GetParam());
-  const std::string label = GetParam() + "+edits";
-  check_full(scene, label, b);
-  check_queries(scene, label, b);
-  check_contacts(scene, label, b);
+  check_all(edited_scene(GetParam()), GetParam() + "+edits",
+            budget_from_env({30000, 10000, 1000, 200, 2000}));
 }
 
 INSTANTIATE_TEST_SUITE_P(EditedScenes, CrossCheckEdited,
