@@ -68,16 +68,24 @@ class PointGrid {
   std::vector<int> members_;
 };
 
-std::vector<SurfacePoint> deduplicated(std::vector<SurfacePoint> points, double lattice) {
-  std::unordered_set<long long> seen;
+// Grid points that coincide to within `lattice` (shared triangle corners and edges) kept once.
+std::vector<SurfacePoint> deduplicated(const std::vector<SurfacePoint>& points, double lattice) {
+  struct Cell {
+    long long x, y, z;
+    bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct CellHash {
+    size_t operator()(const Cell& c) const {
+      return std::hash<long long>()(c.x * 73856093LL ^ c.y * 19349663LL ^ c.z * 83492791LL);
+    }
+  };
+  std::unordered_set<Cell, CellHash> seen;
   std::vector<SurfacePoint> out;
-  for (const auto& p : points) {
-    const long long x = std::llround(p.position.x() / lattice),
-                    y = std::llround(p.position.y() / lattice),
-                    z = std::llround(p.position.z() / lattice);
-    if (seen.insert((x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL)).second)
+  for (const auto& p : points)
+    if (seen.insert({std::llround(p.position.x() / lattice), std::llround(p.position.y() / lattice),
+                     std::llround(p.position.z() / lattice)})
+            .second)
       out.push_back(p);
-  }
   return out;
 }
 
@@ -125,6 +133,7 @@ std::vector<Candidate> candidates(const Solid& solid, const std::vector<SurfaceP
 // Greedy set cover at one tolerance. Lazy: a candidate's count only falls as points get
 // covered, so a popped count that is still current is the best. Points the candidates leave
 // uncovered get their own rays and the greedy goes on, so every grid point ends covered.
+// Each grid point is covered with `gap` to spare.
 std::vector<Sphere> greedy_cover(const Solid& solid, const std::vector<SurfacePoint>& grid_points,
                                  const std::vector<Vector3d>& points, const PointGrid& grid,
                                  std::vector<Candidate> cands, double tolerance, double gap) {
@@ -208,14 +217,18 @@ SphereCover cover_with_spheres(const Solid& solid, const SpherizeOptions& option
     if (!(area_cells <= 5e7))
       throw Error("spherize", "geometry",
                   "too large a surface for this tolerance (raise --tolerance)");
-    const std::vector<SurfacePoint> grid = deduplicated(solid.surface_grid(gap), gap / 8);
+    // A dropped duplicate lies within lattice * sqrt(3) of the point kept for it: covering the
+    // kept points with that much more to spare still covers every surface point.
+    const double lattice = gap / 64;
+    const std::vector<SurfacePoint> grid = deduplicated(solid.surface_grid(gap), lattice);
+    const double spare = gap + lattice * std::sqrt(3.0);
     std::vector<Vector3d> points(grid.size());
     for (size_t i = 0; i < grid.size(); ++i) points[i] = grid[i].position;
     Eigen::AlignedBox3d extent = box;
     extent.extend(box.min() - Vector3d::Constant(gap)).extend(box.max() + Vector3d::Constant(gap));
     const PointGrid index(points, extent, std::max(extent.sizes().maxCoeff() / 48, 4 * gap));
     const std::vector<Candidate> cands = candidates(solid, grid, tolerance);
-    cover.spheres = greedy_cover(solid, grid, points, index, cands, tolerance, gap);
+    cover.spheres = greedy_cover(solid, grid, points, index, cands, tolerance, spare);
     cover.tolerance = tolerance;
     cover.grid_points = points.size();
     cover.candidates = cands.size();

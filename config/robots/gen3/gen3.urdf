@@ -18,141 +18,153 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.001207 -0.000590 0.074050"/>
+            <origin xyz="0.000090 -0.001696 0.080000"/>
             <geometry>
-                <sphere radius="0.058938"/>
+                <sphere radius="0.061453"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.001999 0.002052 0.112120"/>
+            <origin xyz="0.000090 -0.001696 0.040000"/>
             <geometry>
-                <sphere radius="0.061337"/>
+                <sphere radius="0.056078"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.004136 0.001775 0.040000"/>
+            <origin xyz="0.001999 0.002052 0.112120"/>
             <geometry>
-                <sphere radius="0.059469"/>
+                <sphere radius="0.060354"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="0.005647 -0.002475 0.039169"/>
+            <origin xyz="-0.019357 0.002052 0.026695"/>
             <geometry>
-                <sphere radius="0.058852"/>
+                <sphere radius="0.045656"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="-0.020827 -0.014368 0.134050"/>
+            <origin xyz="-0.015105 -0.019123 0.134050"/>
             <geometry>
-                <sphere radius="0.039297"/>
+                <sphere radius="0.038519"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.015197 -0.020849 0.136165"/>
+            <origin xyz="0.002002 0.005771 0.038800"/>
             <geometry>
-                <sphere radius="0.037665"/>
+                <sphere radius="0.058661"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.044712 0.002052 0.165511"/>
+            <origin xyz="0.016726 -0.041445 0.160850"/>
             <geometry>
-                <sphere radius="0.020288"/>
+                <sphere radius="0.019774"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.038676 0.023098 0.160850"/>
+            <origin xyz="0.042849 -0.012900 0.160850"/>
             <geometry>
-                <sphere radius="0.020013"/>
+                <sphere radius="0.018441"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.019357 -0.019305 0.016017"/>
+            <origin xyz="-0.032888 0.014312 0.144050"/>
             <geometry>
-                <sphere radius="0.035979"/>
+                <sphere radius="0.026310"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.001524 0.043742 0.163383"/>
+            <origin xyz="-0.006074 0.043277 0.164050"/>
             <geometry>
-                <sphere radius="0.019736"/>
+                <sphere radius="0.018943"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.009452 -0.044760 0.170490"/>
+            <origin xyz="-0.019357 -0.019305 0.016017"/>
             <geometry>
-                <sphere radius="0.018969"/>
+                <sphere radius="0.036013"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.032205 0.032619 0.166164"/>
+            <origin xyz="0.038688 0.024667 0.160036"/>
             <geometry>
-                <sphere radius="0.019598"/>
+                <sphere radius="0.018362"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.041725 -0.013405 0.164890"/>
+            <origin xyz="-0.040504 -0.016503 0.162903"/>
             <geometry>
-                <sphere radius="0.018303"/>
+                <sphere radius="0.017958"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="0.034657 -0.028750 0.170850"/>
+            <origin xyz="-0.020044 -0.038952 0.170850"/>
             <geometry>
-                <sphere radius="0.019311"/>
+                <sphere radius="0.017739"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="-0.019992 0.018454 0.020000"/>
+            <origin xyz="0.004423 -0.003891 0.038800"/>
             <geometry>
-                <sphere radius="0.038467"/>
+                <sphere radius="0.057579"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="0.012677 0.023408 0.016017"/>
+            <origin xyz="0.016696 0.037241 0.164050"/>
             <geometry>
-                <sphere radius="0.033110"/>
+                <sphere radius="0.016260"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="-0.024744 0.032302 0.164050"/>
+            <origin xyz="-0.038244 0.024296 0.170730"/>
             <geometry>
-                <sphere radius="0.016971"/>
+                <sphere radius="0.011606"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="0.017360 -0.038865 0.164050"/>
+            <origin xyz="-0.019357 0.023408 0.016017"/>
             <geometry>
-                <sphere radius="0.015974"/>
+                <sphere radius="0.032740"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="-0.030164 -0.025819 0.164050"/>
+            <origin xyz="0.029817 -0.031269 0.164050"/>
             <geometry>
-                <sphere radius="0.015056"/>
+                <sphere radius="0.017534"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="0.012677 -0.019305 0.016017"/>
+            <origin xyz="0.044712 0.002052 0.165511"/>
             <geometry>
-                <sphere radius="0.035891"/>
+                <sphere radius="0.017171"/>
             </geometry>
         </collision>
         <collision name="sphere_20">
-            <origin xyz="-0.038354 0.002825 0.148367"/>
+            <origin xyz="-0.040890 0.009905 0.164050"/>
             <geometry>
-                <sphere radius="0.024915"/>
+                <sphere radius="0.015869"/>
             </geometry>
         </collision>
         <collision name="sphere_21">
-            <origin xyz="0.012677 0.034086 0.144155"/>
+            <origin xyz="-0.023534 0.035629 0.164050"/>
             <geometry>
-                <sphere radius="0.029405"/>
+                <sphere radius="0.016384"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="0.044712 0.002052 0.154833"/>
+            <origin xyz="-0.010030 -0.039163 0.164050"/>
             <geometry>
-                <sphere radius="0.019421"/>
+                <sphere radius="0.015439"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_23">
+            <origin xyz="0.044712 0.002052 0.016017"/>
+            <geometry>
+                <sphere radius="0.021132"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_24">
+            <origin xyz="0.012677 -0.019305 0.016017"/>
+            <geometry>
+                <sphere radius="0.035925"/>
             </geometry>
         </collision>
     </link>
@@ -172,201 +184,195 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.001969 -0.002991 -0.030377"/>
+            <origin xyz="0.002017 -0.021776 -0.115250"/>
             <geometry>
-                <sphere radius="0.036654"/>
+                <sphere radius="0.041180"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="-0.001113 -0.022428 -0.126136"/>
+            <origin xyz="0.002017 -0.021776 -0.136750"/>
             <geometry>
-                <sphere radius="0.033155"/>
+                <sphere radius="0.044432"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.008733 -0.021776 -0.115250"/>
+            <origin xyz="-0.003355 -0.019760 -0.049599"/>
             <geometry>
-                <sphere radius="0.044271"/>
+                <sphere radius="0.039510"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="0.012767 -0.021776 -0.136750"/>
+            <origin xyz="0.012767 -0.000276 -0.029250"/>
             <geometry>
-                <sphere radius="0.044530"/>
+                <sphere radius="0.046065"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.001415 -0.019712 -0.050198"/>
+            <origin xyz="-0.018798 -0.017000 -0.125943"/>
             <geometry>
-                <sphere radius="0.039036"/>
+                <sphere radius="0.039757"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
             <origin xyz="-0.008733 -0.000276 -0.029250"/>
             <geometry>
-                <sphere radius="0.046483"/>
+                <sphere radius="0.046517"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.011994 -0.017141 -0.144372"/>
+            <origin xyz="0.036089 -0.029880 -0.079642"/>
             <geometry>
-                <sphere radius="0.038989"/>
+                <sphere radius="0.025749"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.034261 -0.028732 -0.078051"/>
+            <origin xyz="-0.036021 -0.029186 -0.075785"/>
             <geometry>
-                <sphere radius="0.027668"/>
+                <sphere radius="0.026883"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.013319 0.016287 -0.022475"/>
+            <origin xyz="0.019497 -0.016912 -0.123413"/>
             <geometry>
-                <sphere radius="0.037272"/>
+                <sphere radius="0.039428"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.036303 -0.030225 -0.072185"/>
+            <origin xyz="-0.003559 0.019724 -0.023949"/>
             <geometry>
-                <sphere radius="0.027120"/>
+                <sphere radius="0.034144"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="0.022487 -0.007031 -0.108710"/>
+            <origin xyz="-0.019323 0.010592 -0.168870"/>
             <geometry>
-                <sphere radius="0.029801"/>
+                <sphere radius="0.019627"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.012767 -0.011026 -0.029250"/>
+            <origin xyz="0.031425 0.012519 -0.160401"/>
             <geometry>
-                <sphere radius="0.042583"/>
+                <sphere radius="0.019626"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.044846 0.010592 -0.125231"/>
+            <origin xyz="-0.024289 0.016373 -0.090675"/>
             <geometry>
-                <sphere radius="0.019271"/>
+                <sphere radius="0.019210"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="0.012306 0.017157 -0.172549"/>
+            <origin xyz="0.015659 0.012519 -0.086273"/>
             <geometry>
-                <sphere radius="0.019669"/>
+                <sphere radius="0.018866"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.000000 0.019350 -0.082525"/>
+            <origin xyz="-0.041576 0.009800 -0.146612"/>
             <geometry>
-                <sphere radius="0.018214"/>
+                <sphere radius="0.019479"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="0.043437 0.014446 -0.139963"/>
+            <origin xyz="0.045843 0.019200 -0.126747"/>
             <geometry>
-                <sphere radius="0.019063"/>
+                <sphere radius="0.018455"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="-0.031004 0.016373 -0.095961"/>
+            <origin xyz="0.002017 -0.011026 -0.029250"/>
             <geometry>
-                <sphere radius="0.019110"/>
+                <sphere radius="0.046214"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="-0.023811 0.018300 -0.166388"/>
+            <origin xyz="0.008515 0.014446 -0.172481"/>
             <geometry>
-                <sphere radius="0.019103"/>
+                <sphere radius="0.019619"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="-0.008733 -0.011026 -0.029250"/>
+            <origin xyz="-0.042830 0.019200 -0.111950"/>
             <geometry>
-                <sphere radius="0.045438"/>
+                <sphere radius="0.019117"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="0.038510 0.017157 -0.103215"/>
+            <origin xyz="0.033843 0.013071 -0.097220"/>
             <geometry>
-                <sphere radius="0.017577"/>
+                <sphere radius="0.018135"/>
             </geometry>
         </collision>
         <collision name="sphere_20">
-            <origin xyz="-0.008733 0.021224 -0.018500"/>
+            <origin xyz="0.019178 -0.023082 -0.058479"/>
             <geometry>
-                <sphere radius="0.035772"/>
+                <sphere radius="0.029909"/>
             </geometry>
         </collision>
         <collision name="sphere_21">
-            <origin xyz="0.010669 -0.024560 -0.113396"/>
+            <origin xyz="-0.005324 0.001000 -0.086828"/>
             <geometry>
-                <sphere radius="0.040449"/>
+                <sphere radius="0.020755"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="-0.040192 0.019350 -0.150112"/>
+            <origin xyz="-0.015551 -0.012607 -0.029912"/>
             <geometry>
-                <sphere radius="0.018082"/>
+                <sphere radius="0.039258"/>
             </geometry>
         </collision>
         <collision name="sphere_23">
-            <origin xyz="0.029071 0.018675 -0.162687"/>
+            <origin xyz="-0.009327 -0.027499 -0.105675"/>
             <geometry>
-                <sphere radius="0.016841"/>
+                <sphere radius="0.037624"/>
             </geometry>
         </collision>
         <collision name="sphere_24">
-            <origin xyz="0.012832 0.019200 -0.084335"/>
+            <origin xyz="-0.008733 -0.011026 -0.147500"/>
             <geometry>
-                <sphere radius="0.018161"/>
+                <sphere radius="0.032055"/>
             </geometry>
         </collision>
         <collision name="sphere_25">
-            <origin xyz="0.002017 -0.032526 -0.072250"/>
+            <origin xyz="0.041978 0.019050 -0.144751"/>
             <geometry>
-                <sphere radius="0.024800"/>
+                <sphere radius="0.017871"/>
             </geometry>
         </collision>
         <collision name="sphere_26">
-            <origin xyz="0.037791 0.012591 -0.122081"/>
+            <origin xyz="0.023517 -0.043276 -0.083000"/>
             <geometry>
-                <sphere radius="0.012663"/>
+                <sphere radius="0.020066"/>
             </geometry>
         </collision>
         <collision name="sphere_27">
-            <origin xyz="0.045017 -0.021776 -0.050750"/>
+            <origin xyz="0.023517 0.031974 -0.007750"/>
             <geometry>
-                <sphere radius="0.020288"/>
+                <sphere radius="0.016963"/>
             </geometry>
         </collision>
         <collision name="sphere_28">
-            <origin xyz="-0.008733 -0.000276 -0.169000"/>
+            <origin xyz="-0.008733 -0.021776 -0.115250"/>
             <geometry>
-                <sphere radius="0.021445"/>
+                <sphere radius="0.043038"/>
             </geometry>
         </collision>
         <collision name="sphere_29">
-            <origin xyz="0.017656 -0.013274 -0.019413"/>
+            <origin xyz="-0.008733 0.021224 -0.018500"/>
             <geometry>
-                <sphere radius="0.032974"/>
+                <sphere radius="0.035806"/>
             </geometry>
         </collision>
         <collision name="sphere_30">
-            <origin xyz="-0.008733 -0.000276 -0.093750"/>
+            <origin xyz="-0.019483 -0.011026 -0.040000"/>
             <geometry>
-                <sphere radius="0.021395"/>
+                <sphere radius="0.034978"/>
             </geometry>
         </collision>
         <collision name="sphere_31">
-            <origin xyz="0.045017 -0.000276 -0.018500"/>
+            <origin xyz="-0.044099 0.002500 -0.126183"/>
             <geometry>
-                <sphere radius="0.019851"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_32">
-            <origin xyz="0.012767 -0.021776 -0.007750"/>
-            <geometry>
-                <sphere radius="0.024758"/>
+                <sphere radius="0.019094"/>
             </geometry>
         </collision>
     </link>
@@ -393,171 +399,183 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.000515 -0.170041 -0.009140"/>
+            <origin xyz="-0.002206 -0.170623 -0.009008"/>
             <geometry>
-                <sphere radius="0.057388"/>
+                <sphere radius="0.056715"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.001718 0.004180 -0.028068"/>
+            <origin xyz="0.000621 0.002942 -0.027670"/>
             <geometry>
-                <sphere radius="0.043830"/>
+                <sphere radius="0.043933"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.007343 -0.018498 -0.027375"/>
+            <origin xyz="-0.008613 -0.018045 -0.026460"/>
             <geometry>
-                <sphere radius="0.042521"/>
+                <sphere radius="0.042922"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.003688 -0.097863 -0.029990"/>
+            <origin xyz="-0.001202 -0.102087 -0.029110"/>
             <geometry>
-                <sphere radius="0.038100"/>
+                <sphere radius="0.039569"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.025351 -0.055802 -0.035513"/>
+            <origin xyz="0.016356 -0.059284 -0.037800"/>
             <geometry>
-                <sphere radius="0.028547"/>
+                <sphere radius="0.030562"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.018757 -0.058564 -0.039719"/>
+            <origin xyz="0.018301 -0.007764 -0.025375"/>
             <geometry>
-                <sphere radius="0.027711"/>
+                <sphere radius="0.042884"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.022279 -0.005663 -0.022022"/>
+            <origin xyz="-0.022348 -0.061999 -0.034657"/>
             <geometry>
-                <sphere radius="0.037641"/>
+                <sphere radius="0.029870"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.001078 -0.133673 -0.021810"/>
+            <origin xyz="-0.006996 0.018800 -0.026460"/>
             <geometry>
-                <sphere radius="0.046425"/>
+                <sphere radius="0.042636"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.013065 0.015136 -0.024452"/>
+            <origin xyz="0.001821 -0.128557 -0.024972"/>
             <geometry>
-                <sphere radius="0.041694"/>
+                <sphere radius="0.042661"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="0.003301 -0.186552 0.016355"/>
+            <origin xyz="0.014903 -0.187900 0.011353"/>
             <geometry>
-                <sphere radius="0.040340"/>
+                <sphere radius="0.038991"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.024216 -0.188898 -0.005605"/>
+            <origin xyz="0.032026 -0.200177 -0.020111"/>
             <geometry>
-                <sphere radius="0.038867"/>
+                <sphere radius="0.024513"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.043193 -0.215059 0.006181"/>
+            <origin xyz="-0.020613 -0.199413 0.020785"/>
             <geometry>
-                <sphere radius="0.015649"/>
+                <sphere radius="0.028148"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="0.034830 -0.216029 -0.036226"/>
+            <origin xyz="0.007663 -0.213665 -0.050563"/>
             <geometry>
-                <sphere radius="0.019482"/>
+                <sphere radius="0.017965"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="-0.020016 -0.215059 -0.046657"/>
+            <origin xyz="-0.044670 -0.215059 -0.011651"/>
             <geometry>
-                <sphere radius="0.019281"/>
+                <sphere radius="0.019388"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.014744 -0.085128 -0.033446"/>
+            <origin xyz="-0.028673 -0.213665 -0.040887"/>
             <geometry>
-                <sphere radius="0.032964"/>
+                <sphere radius="0.019501"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="-0.024110 -0.221373 0.031570"/>
+            <origin xyz="0.005635 -0.224350 0.039010"/>
             <geometry>
-                <sphere radius="0.019457"/>
+                <sphere radius="0.019776"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="0.011047 -0.215592 -0.049998"/>
+            <origin xyz="0.042727 -0.224050 0.008293"/>
             <geometry>
-                <sphere radius="0.019461"/>
+                <sphere radius="0.014539"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="-0.043123 -0.223300 -0.018770"/>
+            <origin xyz="-0.038081 -0.218071 0.019153"/>
             <geometry>
-                <sphere radius="0.015488"/>
+                <sphere radius="0.018570"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="0.016454 -0.219446 0.035392"/>
+            <origin xyz="0.037856 -0.224800 -0.031110"/>
             <geometry>
-                <sphere radius="0.019110"/>
+                <sphere radius="0.014421"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="0.044906 -0.215592 -0.007515"/>
+            <origin xyz="-0.020613 0.003687 -0.013065"/>
             <geometry>
-                <sphere radius="0.019514"/>
+                <sphere radius="0.030561"/>
             </geometry>
         </collision>
         <collision name="sphere_20">
-            <origin xyz="-0.043082 -0.224650 0.008415"/>
+            <origin xyz="0.030162 -0.097863 -0.029990"/>
             <geometry>
-                <sphere radius="0.018425"/>
+                <sphere radius="0.021767"/>
             </geometry>
         </collision>
         <collision name="sphere_21">
-            <origin xyz="0.013237 0.020612 -0.013065"/>
+            <origin xyz="0.030162 0.020612 -0.013065"/>
             <geometry>
-                <sphere radius="0.028700"/>
+                <sphere radius="0.025679"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="0.041110 -0.216029 0.014028"/>
+            <origin xyz="0.030727 -0.216029 0.027802"/>
             <geometry>
-                <sphere radius="0.018904"/>
+                <sphere radius="0.015177"/>
             </geometry>
         </collision>
         <collision name="sphere_23">
-            <origin xyz="-0.003688 -0.216338 0.037710"/>
+            <origin xyz="-0.012319 -0.222157 -0.050615"/>
             <geometry>
-                <sphere radius="0.012524"/>
+                <sphere radius="0.018339"/>
             </geometry>
         </collision>
         <collision name="sphere_24">
-            <origin xyz="-0.020613 -0.013238 -0.013065"/>
+            <origin xyz="-0.014562 -0.223300 0.036041"/>
             <geometry>
-                <sphere radius="0.030157"/>
+                <sphere radius="0.016272"/>
             </geometry>
         </collision>
         <collision name="sphere_25">
-            <origin xyz="-0.031736 -0.223300 -0.038116"/>
+            <origin xyz="0.020864 -0.216029 -0.047209"/>
             <geometry>
-                <sphere radius="0.018815"/>
+                <sphere radius="0.016578"/>
             </geometry>
         </collision>
         <collision name="sphere_26">
-            <origin xyz="-0.020613 -0.064013 -0.029990"/>
+            <origin xyz="0.045910 -0.216029 -0.007457"/>
             <geometry>
-                <sphere radius="0.025466"/>
+                <sphere radius="0.016111"/>
             </geometry>
         </collision>
         <collision name="sphere_27">
-            <origin xyz="0.005248 -0.019200 -0.030475"/>
+            <origin xyz="-0.020613 -0.114788 -0.029990"/>
             <geometry>
-                <sphere radius="0.040927"/>
+                <sphere radius="0.031226"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_28">
+            <origin xyz="-0.043270 -0.224425 -0.019257"/>
+            <geometry>
+                <sphere radius="0.017016"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_29">
+            <origin xyz="-0.020613 -0.182488 0.003860"/>
+            <geometry>
+                <sphere radius="0.036882"/>
             </geometry>
         </collision>
     </link>
@@ -584,189 +602,189 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.000180 -0.003204 -0.040357"/>
+            <origin xyz="0.000926 -0.003299 -0.040364"/>
             <geometry>
-                <sphere radius="0.057718"/>
+                <sphere radius="0.057950"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="-0.000674 -0.021369 -0.216435"/>
+            <origin xyz="-0.002010 -0.021321 -0.216069"/>
             <geometry>
-                <sphere radius="0.042708"/>
+                <sphere radius="0.044189"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.005559 -0.019139 -0.191220"/>
+            <origin xyz="0.009831 -0.018077 -0.192890"/>
             <geometry>
-                <sphere radius="0.039176"/>
+                <sphere radius="0.039227"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.001202 -0.023327 -0.109479"/>
+            <origin xyz="0.000365 -0.022369 -0.105657"/>
             <geometry>
-                <sphere radius="0.037723"/>
+                <sphere radius="0.039733"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="-0.024286 -0.030741 -0.165658"/>
+            <origin xyz="-0.021018 -0.031619 -0.162057"/>
             <geometry>
-                <sphere radius="0.028271"/>
+                <sphere radius="0.029804"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.024626 -0.029172 -0.150310"/>
+            <origin xyz="0.021765 -0.028099 -0.148352"/>
             <geometry>
-                <sphere radius="0.029393"/>
+                <sphere radius="0.029972"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.019360 -0.016772 -0.205789"/>
+            <origin xyz="-0.017283 -0.016069 -0.200503"/>
             <geometry>
-                <sphere radius="0.039514"/>
+                <sphere radius="0.039987"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.017797 -0.016100 -0.216955"/>
+            <origin xyz="0.015691 -0.016904 -0.222329"/>
             <geometry>
-                <sphere radius="0.039904"/>
+                <sphere radius="0.038459"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.001326 -0.017026 -0.078386"/>
+            <origin xyz="0.000386 -0.013858 -0.071898"/>
             <geometry>
-                <sphere radius="0.043491"/>
+                <sphere radius="0.045440"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.017793 -0.028801 -0.148875"/>
+            <origin xyz="-0.030394 0.011592 -0.243433"/>
             <geometry>
-                <sphere radius="0.030554"/>
+                <sphere radius="0.019101"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.006695 -0.011118 -0.234208"/>
+            <origin xyz="-0.018481 -0.030110 -0.129945"/>
             <geometry>
-                <sphere radius="0.034753"/>
+                <sphere radius="0.029858"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.038973 0.015446 -0.188507"/>
+            <origin xyz="0.006627 0.013519 -0.254570"/>
             <geometry>
-                <sphere radius="0.019131"/>
+                <sphere radius="0.017970"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.020132 0.019300 -0.170234"/>
+            <origin xyz="0.044249 0.016387 -0.199088"/>
             <geometry>
-                <sphere radius="0.019363"/>
+                <sphere radius="0.019303"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="-0.038544 0.018293 -0.235197"/>
+            <origin xyz="-0.013890 0.017373 -0.167866"/>
+            <geometry>
+                <sphere radius="0.019666"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_14">
+            <origin xyz="-0.011344 0.020233 -0.022475"/>
+            <geometry>
+                <sphere radius="0.039508"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_15">
+            <origin xyz="-0.044073 0.011592 -0.218230"/>
+            <geometry>
+                <sphere radius="0.017823"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_16">
+            <origin xyz="0.019995 0.016387 -0.169120"/>
+            <geometry>
+                <sphere radius="0.018593"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_17">
+            <origin xyz="0.039919 0.014480 -0.232578"/>
+            <geometry>
+                <sphere radius="0.018596"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_18">
+            <origin xyz="-0.040137 0.015446 -0.190723"/>
+            <geometry>
+                <sphere radius="0.019579"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_19">
+            <origin xyz="0.009562 0.006560 -0.026187"/>
+            <geometry>
+                <sphere radius="0.043801"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_20">
+            <origin xyz="-0.003567 0.010059 -0.256216"/>
             <geometry>
                 <sphere radius="0.018664"/>
             </geometry>
         </collision>
-        <collision name="sphere_14">
-            <origin xyz="0.027462 0.016387 -0.246906"/>
-            <geometry>
-                <sphere radius="0.019374"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_15">
-            <origin xyz="-0.012490 0.019314 -0.022314"/>
-            <geometry>
-                <sphere radius="0.039087"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_16">
-            <origin xyz="0.012391 0.018293 -0.166236"/>
-            <geometry>
-                <sphere radius="0.019744"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_17">
-            <origin xyz="-0.044072 0.014480 -0.198370"/>
-            <geometry>
-                <sphere radius="0.019717"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_18">
-            <origin xyz="0.042941 0.019300 -0.222821"/>
-            <geometry>
-                <sphere radius="0.019470"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_19">
-            <origin xyz="-0.001795 0.019800 -0.255274"/>
-            <geometry>
-                <sphere radius="0.019243"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_20">
-            <origin xyz="0.009225 0.005086 -0.031611"/>
-            <geometry>
-                <sphere radius="0.048545"/>
-            </geometry>
-        </collision>
         <collision name="sphere_21">
-            <origin xyz="0.025437 -0.025190 -0.105563"/>
+            <origin xyz="-0.018558 -0.007443 -0.018429"/>
             <geometry>
-                <sphere radius="0.025050"/>
+                <sphere radius="0.035396"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="0.017572 -0.036100 -0.179211"/>
+            <origin xyz="0.019394 -0.028931 -0.163149"/>
             <geometry>
-                <sphere radius="0.027598"/>
+                <sphere radius="0.028306"/>
             </geometry>
         </collision>
         <collision name="sphere_23">
-            <origin xyz="-0.015451 0.017373 -0.252292"/>
+            <origin xyz="0.032607 0.011592 -0.240935"/>
             <geometry>
-                <sphere radius="0.016676"/>
+                <sphere radius="0.018078"/>
             </geometry>
         </collision>
         <collision name="sphere_24">
-            <origin xyz="-0.038063 -0.009315 -0.010312"/>
+            <origin xyz="0.025437 -0.025190 -0.105563"/>
             <geometry>
-                <sphere radius="0.024430"/>
+                <sphere radius="0.024042"/>
             </geometry>
         </collision>
         <collision name="sphere_25">
-            <origin xyz="-0.029154 0.003885 -0.176218"/>
+            <origin xyz="0.025720 0.013519 -0.173848"/>
             <geometry>
-                <sphere radius="0.019998"/>
+                <sphere radius="0.019239"/>
             </geometry>
         </collision>
         <collision name="sphere_26">
-            <origin xyz="-0.022188 -0.025190 -0.105563"/>
+            <origin xyz="-0.022188 -0.009315 -0.232563"/>
             <geometry>
-                <sphere radius="0.027485"/>
+                <sphere radius="0.026546"/>
             </geometry>
         </collision>
         <collision name="sphere_27">
-            <origin xyz="-0.044272 0.013519 -0.217420"/>
+            <origin xyz="0.041312 0.006560 -0.010312"/>
             <geometry>
-                <sphere radius="0.016782"/>
+                <sphere radius="0.021435"/>
             </geometry>
         </collision>
         <collision name="sphere_28">
-            <origin xyz="0.025437 -0.009315 -0.200813"/>
+            <origin xyz="0.041312 -0.009315 -0.216688"/>
             <geometry>
-                <sphere radius="0.032421"/>
+                <sphere radius="0.020322"/>
             </geometry>
         </collision>
         <collision name="sphere_29">
-            <origin xyz="0.009562 -0.009315 -0.184938"/>
+            <origin xyz="-0.006313 -0.009315 -0.073813"/>
             <geometry>
-                <sphere radius="0.032218"/>
+                <sphere radius="0.043944"/>
             </geometry>
         </collision>
         <collision name="sphere_30">
-            <origin xyz="0.041312 -0.009315 -0.010312"/>
+            <origin xyz="0.009562 -0.009315 -0.184938"/>
             <geometry>
-                <sphere radius="0.020394"/>
+                <sphere radius="0.030709"/>
             </geometry>
         </collision>
     </link>
@@ -793,165 +811,171 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.004044 -0.165925 -0.007050"/>
+            <origin xyz="0.004073 -0.176626 -0.010960"/>
             <geometry>
-                <sphere radius="0.044149"/>
+                <sphere radius="0.041646"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.001643 0.002265 -0.028467"/>
+            <origin xyz="-0.000678 -0.003236 -0.028467"/>
             <geometry>
-                <sphere radius="0.042234"/>
+                <sphere radius="0.033322"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.001581 -0.104996 -0.028900"/>
+            <origin xyz="-0.000983 -0.117787 -0.023756"/>
             <geometry>
-                <sphere radius="0.036441"/>
+                <sphere radius="0.036460"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.004297 -0.012384 -0.030919"/>
+            <origin xyz="0.003006 0.005725 -0.027610"/>
             <geometry>
-                <sphere radius="0.042302"/>
+                <sphere radius="0.042411"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.007620 -0.183925 -0.009348"/>
+            <origin xyz="0.008449 -0.059148 -0.040270"/>
             <geometry>
-                <sphere radius="0.041767"/>
+                <sphere radius="0.026465"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.008921 -0.060452 -0.037263"/>
+            <origin xyz="-0.007401 -0.185925 0.000668"/>
             <geometry>
-                <sphere radius="0.029706"/>
+                <sphere radius="0.039667"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.013092 0.010630 -0.022475"/>
+            <origin xyz="-0.018476 -0.060667 -0.038864"/>
             <geometry>
-                <sphere radius="0.039842"/>
+                <sphere radius="0.028483"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.015608 -0.012348 -0.023375"/>
+            <origin xyz="-0.019817 -0.001387 -0.024452"/>
             <geometry>
-                <sphere radius="0.039834"/>
+                <sphere radius="0.039764"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.008459 -0.185925 -0.000646"/>
+            <origin xyz="0.015074 -0.013110 -0.027375"/>
             <geometry>
-                <sphere radius="0.039249"/>
+                <sphere radius="0.039651"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.021962 -0.063222 -0.039492"/>
+            <origin xyz="-0.004297 -0.145834 -0.014238"/>
             <geometry>
-                <sphere radius="0.026705"/>
+                <sphere radius="0.041170"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.004297 -0.145834 -0.014238"/>
+            <origin xyz="0.003690 -0.093361 -0.028837"/>
             <geometry>
-                <sphere radius="0.044612"/>
+                <sphere radius="0.030609"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.020664 -0.214125 -0.034492"/>
+            <origin xyz="0.029991 -0.214125 0.011493"/>
             <geometry>
-                <sphere radius="0.019417"/>
+                <sphere radius="0.019504"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="0.016351 -0.218818 0.023303"/>
+            <origin xyz="-0.017249 -0.214655 -0.035568"/>
             <geometry>
-                <sphere radius="0.019944"/>
+                <sphere radius="0.019870"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="0.011911 0.016186 -0.023375"/>
+            <origin xyz="0.028506 -0.218818 -0.024694"/>
             <geometry>
-                <sphere radius="0.038986"/>
+                <sphere radius="0.018052"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.011243 -0.214655 -0.038340"/>
+            <origin xyz="-0.006921 -0.018694 -0.027375"/>
             <geometry>
-                <sphere radius="0.018913"/>
+                <sphere radius="0.038192"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="0.033916 -0.216736 -0.007392"/>
+            <origin xyz="-0.000255 -0.218818 0.027509"/>
             <geometry>
-                <sphere radius="0.019989"/>
+                <sphere radius="0.019725"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="-0.033789 -0.216736 -0.003831"/>
+            <origin xyz="-0.034761 -0.214125 -0.003495"/>
             <geometry>
-                <sphere radius="0.019217"/>
+                <sphere radius="0.019268"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="-0.017368 -0.220500 0.023660"/>
+            <origin xyz="-0.003807 0.020695 -0.022375"/>
             <geometry>
-                <sphere radius="0.018446"/>
+                <sphere radius="0.038820"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="-0.016768 -0.010652 -0.028467"/>
+            <origin xyz="0.008647 -0.205925 -0.033647"/>
             <geometry>
-                <sphere radius="0.039956"/>
+                <sphere radius="0.019919"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="0.022226 -0.059543 -0.039396"/>
+            <origin xyz="-0.004297 -0.095791 -0.030919"/>
             <geometry>
-                <sphere radius="0.026932"/>
+                <sphere radius="0.031354"/>
             </geometry>
         </collision>
         <collision name="sphere_20">
-            <origin xyz="-0.004297 -0.095791 -0.030919"/>
+            <origin xyz="0.027814 0.009916 -0.012375"/>
             <geometry>
-                <sphere radius="0.031075"/>
+                <sphere radius="0.029879"/>
             </geometry>
         </collision>
         <collision name="sphere_21">
-            <origin xyz="0.017782 -0.205925 -0.026190"/>
+            <origin xyz="-0.025291 -0.206700 0.014046"/>
             <geometry>
-                <sphere radius="0.019624"/>
+                <sphere radius="0.019211"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="-0.004297 -0.029066 -0.014238"/>
+            <origin xyz="0.018200 -0.062494 -0.037855"/>
             <geometry>
-                <sphere radius="0.026395"/>
+                <sphere radius="0.028249"/>
             </geometry>
         </collision>
         <collision name="sphere_23">
-            <origin xyz="0.012384 -0.079109 -0.030919"/>
+            <origin xyz="0.022146 -0.201775 0.005217"/>
             <geometry>
-                <sphere radius="0.022864"/>
+                <sphere radius="0.023668"/>
             </geometry>
         </collision>
         <collision name="sphere_24">
-            <origin xyz="-0.004297 0.020978 -0.030919"/>
+            <origin xyz="-0.021216 -0.205925 -0.022460"/>
             <geometry>
-                <sphere radius="0.037742"/>
+                <sphere radius="0.019341"/>
             </geometry>
         </collision>
         <collision name="sphere_25">
-            <origin xyz="0.009128 -0.195925 0.011915"/>
+            <origin xyz="0.030331 -0.205925 -0.001314"/>
             <geometry>
-                <sphere radius="0.029149"/>
+                <sphere radius="0.018251"/>
             </geometry>
         </collision>
         <collision name="sphere_26">
-            <origin xyz="0.029066 0.004297 -0.014238"/>
+            <origin xyz="-0.020978 -0.012384 -0.030919"/>
             <geometry>
-                <sphere radius="0.023908"/>
+                <sphere radius="0.034595"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_27">
+            <origin xyz="0.012384 -0.029066 -0.014238"/>
+            <geometry>
+                <sphere radius="0.023785"/>
             </geometry>
         </collision>
     </link>
@@ -978,129 +1002,99 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.000503 -0.024325 -0.103938"/>
+            <origin xyz="-0.000673 -0.024325 -0.101895"/>
             <geometry>
-                <sphere radius="0.041911"/>
+                <sphere radius="0.041914"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="-0.001135 -0.006804 -0.027063"/>
+            <origin xyz="0.002022 -0.000337 -0.024500"/>
             <geometry>
-                <sphere radius="0.043269"/>
+                <sphere radius="0.041665"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.008344 -0.029289 -0.065050"/>
+            <origin xyz="-0.008434 -0.027628 -0.059703"/>
             <geometry>
-                <sphere radius="0.030650"/>
+                <sphere radius="0.030843"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.009820 -0.029012 -0.064966"/>
+            <origin xyz="0.001707 -0.023658 -0.115125"/>
             <geometry>
-                <sphere radius="0.031349"/>
+                <sphere radius="0.040838"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.003198 -0.023658 -0.114718"/>
+            <origin xyz="0.014803 -0.027225 -0.062902"/>
             <geometry>
-                <sphere radius="0.034222"/>
+                <sphere radius="0.029378"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.002539 0.009355 -0.023833"/>
+            <origin xyz="-0.032907 0.004323 -0.114021"/>
             <geometry>
-                <sphere radius="0.040393"/>
+                <sphere radius="0.019415"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.023802 -0.008081 -0.104969"/>
+            <origin xyz="0.033265 0.010568 -0.099794"/>
             <geometry>
-                <sphere radius="0.022366"/>
+                <sphere radius="0.019879"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.013298 -0.009346 -0.087092"/>
+            <origin xyz="-0.022287 0.010568 -0.080453"/>
             <geometry>
-                <sphere radius="0.016408"/>
+                <sphere radius="0.019968"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.034492 0.012200 -0.109706"/>
+            <origin xyz="0.011121 0.007933 -0.072919"/>
             <geometry>
-                <sphere radius="0.018169"/>
+                <sphere radius="0.019806"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.020920 0.009992 -0.077885"/>
+            <origin xyz="-0.009023 0.009992 -0.139584"/>
             <geometry>
-                <sphere radius="0.019732"/>
+                <sphere radius="0.019931"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.015861 0.012650 -0.135830"/>
+            <origin xyz="0.024654 0.012650 -0.129264"/>
             <geometry>
-                <sphere radius="0.017977"/>
+                <sphere radius="0.019924"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.012396 0.006405 -0.137493"/>
+            <origin xyz="-0.004701 0.003221 -0.024141"/>
             <geometry>
-                <sphere radius="0.018377"/>
+                <sphere radius="0.041290"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="0.014109 0.007933 -0.073926"/>
+            <origin xyz="-0.010262 -0.022325 -0.099221"/>
             <geometry>
-                <sphere radius="0.019743"/>
+                <sphere radius="0.037950"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="-0.034505 0.007933 -0.111582"/>
+            <origin xyz="0.029925 -0.005436 -0.093393"/>
             <geometry>
-                <sphere radius="0.018702"/>
+                <sphere radius="0.018544"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.003956 -0.022749 -0.093393"/>
+            <origin xyz="-0.033153 0.012650 -0.113234"/>
             <geometry>
-                <sphere radius="0.036777"/>
+                <sphere radius="0.019755"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="0.021269 -0.005436 -0.093393"/>
-            <geometry>
-                <sphere radius="0.021911"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_16">
-            <origin xyz="-0.022014 -0.005436 -0.093393"/>
-            <geometry>
-                <sphere radius="0.021824"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_17">
-            <origin xyz="-0.004701 0.011877 -0.015485"/>
-            <geometry>
-                <sphere radius="0.031957"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_18">
-            <origin xyz="0.021269 -0.005436 -0.119362"/>
-            <geometry>
-                <sphere radius="0.021887"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_19">
-            <origin xyz="0.029925 -0.005436 -0.041454"/>
-            <geometry>
-                <sphere radius="0.020561"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_20">
             <origin xyz="-0.004701 -0.014092 -0.119362"/>
             <geometry>
-                <sphere radius="0.030413"/>
+                <sphere radius="0.030483"/>
             </geometry>
         </collision>
     </link>
@@ -1127,99 +1121,111 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.005829 -0.080199 -0.002173"/>
+            <origin xyz="-0.000503 -0.081425 0.001812"/>
             <geometry>
-                <sphere radius="0.041313"/>
+                <sphere radius="0.041930"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.000371 -0.006561 -0.025944"/>
+            <origin xyz="-0.000000 -0.004086 -0.024500"/>
             <geometry>
-                <sphere radius="0.043175"/>
+                <sphere radius="0.041802"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.007500 -0.080570 0.000039"/>
+            <origin xyz="0.005449 -0.047285 -0.027321"/>
             <geometry>
-                <sphere radius="0.041611"/>
+                <sphere radius="0.030983"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.007795 -0.044450 -0.028581"/>
+            <origin xyz="-0.020611 -0.046457 -0.029346"/>
             <geometry>
-                <sphere radius="0.029558"/>
+                <sphere radius="0.025166"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.027351 -0.046457 -0.029346"/>
+            <origin xyz="0.005308 -0.083425 -0.008917"/>
             <geometry>
-                <sphere radius="0.019930"/>
+                <sphere radius="0.039593"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.001647 0.003755 -0.024500"/>
+            <origin xyz="-0.032938 -0.112675 -0.008340"/>
             <geometry>
-                <sphere radius="0.041780"/>
+                <sphere radius="0.019828"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.007788 -0.113683 0.033947"/>
+            <origin xyz="0.025055 -0.109567 0.023956"/>
             <geometry>
-                <sphere radius="0.019778"/>
+                <sphere radius="0.018944"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.002596 -0.113683 -0.034883"/>
+            <origin xyz="-0.017975 -0.112675 0.028433"/>
             <geometry>
-                <sphere radius="0.019150"/>
+                <sphere radius="0.019233"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.025885 -0.117950 0.022915"/>
+            <origin xyz="-0.012720 -0.113683 -0.032572"/>
             <geometry>
-                <sphere radius="0.019400"/>
+                <sphere radius="0.017366"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="0.033044 -0.117800 0.010696"/>
+            <origin xyz="0.032100 -0.110767 -0.010735"/>
             <geometry>
-                <sphere radius="0.019349"/>
+                <sphere radius="0.019260"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.031262 -0.108858 -0.013131"/>
+            <origin xyz="-0.000677 0.008172 -0.022500"/>
             <geometry>
-                <sphere radius="0.019518"/>
+                <sphere radius="0.039791"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.026920 -0.108858 -0.020836"/>
+            <origin xyz="0.027351 -0.017680 -0.029346"/>
             <geometry>
-                <sphere radius="0.019735"/>
+                <sphere radius="0.021632"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.025289 -0.113425 0.008150"/>
+            <origin xyz="0.003541 -0.103425 0.030303"/>
             <geometry>
-                <sphere radius="0.012753"/>
+                <sphere radius="0.018241"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="-0.018050 -0.113425 -0.019782"/>
+            <origin xyz="0.011159 -0.106950 -0.032065"/>
             <geometry>
-                <sphere radius="0.012484"/>
+                <sphere radius="0.019219"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.001858 -0.093425 0.018156"/>
+            <origin xyz="-0.020611 -0.094419 0.009023"/>
             <geometry>
-                <sphere radius="0.029569"/>
+                <sphere radius="0.028037"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="-0.011019 -0.008088 -0.019754"/>
+            <origin xyz="0.020220 -0.093425 0.003199"/>
             <geometry>
-                <sphere radius="0.036482"/>
+                <sphere radius="0.029951"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_16">
+            <origin xyz="-0.001427 -0.008088 -0.029346"/>
+            <geometry>
+                <sphere radius="0.038951"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_17">
+            <origin xyz="-0.001427 -0.084827 -0.010161"/>
+            <geometry>
+                <sphere radius="0.037721"/>
             </geometry>
         </collision>
     </link>
@@ -1246,129 +1252,123 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.010742 0.000490 -0.017067"/>
+            <origin xyz="0.008323 -0.006892 -0.017067"/>
             <geometry>
-                <sphere radius="0.034265"/>
+                <sphere radius="0.032672"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.010281 -0.002887 -0.017067"/>
+            <origin xyz="-0.008491 0.006598 -0.014933"/>
             <geometry>
-                <sphere radius="0.034583"/>
+                <sphere radius="0.027056"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.029743 0.002404 -0.055650"/>
+            <origin xyz="0.027496 -0.000147 -0.056061"/>
             <geometry>
-                <sphere radius="0.016414"/>
+                <sphere radius="0.019662"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.025366 -0.003735 -0.060425"/>
+            <origin xyz="-0.024719 -0.014134 -0.053900"/>
             <geometry>
-                <sphere radius="0.019945"/>
+                <sphere radius="0.020754"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.015420 -0.033069 -0.054425"/>
+            <origin xyz="-0.023313 0.017371 -0.053681"/>
             <geometry>
-                <sphere radius="0.020639"/>
+                <sphere radius="0.019742"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.026509 0.022161 -0.051733"/>
+            <origin xyz="0.014606 -0.032277 -0.055037"/>
             <geometry>
-                <sphere radius="0.021523"/>
+                <sphere radius="0.019915"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
             <origin xyz="0.016701 0.031877 -0.047679"/>
             <geometry>
-                <sphere radius="0.020339"/>
+                <sphere radius="0.020373"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.019288 -0.029736 -0.050893"/>
+            <origin xyz="0.006182 0.001700 -0.059810"/>
             <geometry>
-                <sphere radius="0.018283"/>
+                <sphere radius="0.019950"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.005363 0.002373 -0.059793"/>
+            <origin xyz="-0.010220 -0.033895 -0.046749"/>
             <geometry>
-                <sphere radius="0.019732"/>
+                <sphere radius="0.018100"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="0.002347 0.022307 -0.023756"/>
+            <origin xyz="-0.002438 0.017523 -0.018971"/>
             <geometry>
-                <sphere radius="0.027489"/>
+                <sphere radius="0.032775"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="0.007132 -0.015969 -0.018971"/>
+            <origin xyz="-0.016791 -0.001616 -0.018971"/>
             <geometry>
-                <sphere radius="0.030260"/>
+                <sphere radius="0.032804"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.031055 -0.015969 -0.047679"/>
+            <origin xyz="-0.004846 0.036639 -0.054425"/>
             <geometry>
-                <sphere radius="0.021158"/>
+                <sphere radius="0.019652"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.002438 0.036661 -0.052464"/>
+            <origin xyz="0.031055 0.017523 -0.047679"/>
             <geometry>
-                <sphere radius="0.019394"/>
+                <sphere radius="0.021656"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="-0.035930 -0.006400 -0.033325"/>
+            <origin xyz="0.031474 -0.014635 -0.045862"/>
             <geometry>
-                <sphere radius="0.019869"/>
+                <sphere radius="0.020326"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="-0.003064 -0.026899 -0.059793"/>
+            <origin xyz="-0.028286 0.004643 -0.058793"/>
             <geometry>
-                <sphere radius="0.019018"/>
+                <sphere radius="0.019952"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="0.031055 0.017523 -0.047679"/>
+            <origin xyz="-0.013223 -0.023563 -0.060668"/>
             <geometry>
-                <sphere radius="0.021602"/>
+                <sphere radius="0.020004"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="-0.007222 -0.020754 -0.023756"/>
+            <origin xyz="-0.005026 -0.020030 -0.023467"/>
             <geometry>
-                <sphere radius="0.028045"/>
+                <sphere radius="0.028391"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="-0.026361 0.012738 -0.057248"/>
+            <origin xyz="0.021485 0.007954 -0.018971"/>
             <geometry>
-                <sphere radius="0.020203"/>
+                <sphere radius="0.025636"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="0.002347 0.017523 -0.018971"/>
+            <origin xyz="-0.031145 0.017523 -0.047679"/>
             <geometry>
-                <sphere radius="0.032646"/>
+                <sphere radius="0.021390"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="0.031055 -0.015969 -0.052464"/>
+            <origin xyz="0.026270 -0.025539 -0.047679"/>
             <geometry>
-                <sphere radius="0.021213"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_20">
-            <origin xyz="-0.021576 -0.030323 -0.052464"/>
-            <geometry>
-                <sphere radius="0.019349"/>
+                <sphere radius="0.020115"/>
             </geometry>
         </collision>
     </link>

@@ -18,165 +18,165 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.009847 0.000116 0.070352"/>
+            <origin xyz="-0.010312 0.001344 0.070399"/>
             <geometry>
-                <sphere radius="0.088185"/>
+                <sphere radius="0.088450"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="-0.087903 0.013749 0.039580"/>
+            <origin xyz="-0.087843 0.014116 0.039565"/>
             <geometry>
-                <sphere radius="0.057017"/>
+                <sphere radius="0.057610"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.077944 -0.028273 0.039079"/>
+            <origin xyz="-0.075578 -0.030383 0.038367"/>
             <geometry>
-                <sphere radius="0.056494"/>
+                <sphere radius="0.054792"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="0.046512 -0.015760 0.020300"/>
+            <origin xyz="0.045272 -0.017106 0.020854"/>
             <geometry>
-                <sphere radius="0.037725"/>
+                <sphere radius="0.038589"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.008104 -0.059357 0.021122"/>
+            <origin xyz="-0.000912 -0.069563 0.020622"/>
             <geometry>
-                <sphere radius="0.039176"/>
+                <sphere radius="0.036648"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.037119 0.032204 0.020038"/>
+            <origin xyz="0.037022 0.031915 0.022176"/>
             <geometry>
-                <sphere radius="0.037635"/>
+                <sphere radius="0.038447"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
             <origin xyz="-0.005999 0.067569 0.021122"/>
             <geometry>
-                <sphere radius="0.039528"/>
+                <sphere radius="0.039562"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.120231 -0.028563 0.019934"/>
+            <origin xyz="-0.119881 -0.030115 0.019899"/>
             <geometry>
-                <sphere radius="0.035828"/>
+                <sphere radius="0.036015"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.111056 0.046739 0.018979"/>
+            <origin xyz="-0.108958 0.047305 0.020119"/>
             <geometry>
-                <sphere radius="0.038260"/>
+                <sphere radius="0.037691"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="0.019198 0.003013 0.101169"/>
+            <origin xyz="0.018494 0.006066 0.101182"/>
             <geometry>
-                <sphere radius="0.058670"/>
+                <sphere radius="0.058655"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.062410 0.053466 0.021122"/>
+            <origin xyz="-0.052881 0.058336 0.019994"/>
             <geometry>
-                <sphere radius="0.039728"/>
+                <sphere radius="0.038436"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.040825 -0.064101 0.025175"/>
+            <origin xyz="-0.140187 0.014358 0.009997"/>
             <geometry>
-                <sphere radius="0.038873"/>
+                <sphere radius="0.029456"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.141121 0.009687 0.008683"/>
+            <origin xyz="0.005597 -0.021058 0.104355"/>
             <geometry>
-                <sphere radius="0.026061"/>
+                <sphere radius="0.055404"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="-0.111842 -0.050858 0.015463"/>
+            <origin xyz="-0.048307 -0.059357 0.021122"/>
             <geometry>
-                <sphere radius="0.032875"/>
+                <sphere radius="0.039467"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.002958 -0.014212 0.092420"/>
+            <origin xyz="-0.113264 -0.047037 0.017200"/>
             <geometry>
-                <sphere radius="0.067389"/>
+                <sphere radius="0.036756"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="-0.132925 0.039364 0.007019"/>
+            <origin xyz="0.022207 -0.045254 0.021122"/>
             <geometry>
-                <sphere radius="0.026176"/>
+                <sphere radius="0.038403"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="0.008104 0.039364 0.119842"/>
+            <origin xyz="-0.132925 0.053466 0.007019"/>
             <geometry>
-                <sphere radius="0.038394"/>
+                <sphere radius="0.024592"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="0.050413 -0.045254 0.007019"/>
+            <origin xyz="0.064516 0.011158 0.007019"/>
             <geometry>
-                <sphere radius="0.020683"/>
+                <sphere radius="0.019671"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="-0.034205 0.081672 0.007019"/>
+            <origin xyz="0.036310 0.053466 0.007019"/>
             <geometry>
-                <sphere radius="0.021834"/>
+                <sphere radius="0.025364"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="-0.005999 -0.073459 0.021122"/>
+            <origin xyz="0.008104 0.053466 0.133945"/>
             <geometry>
-                <sphere radius="0.035266"/>
+                <sphere radius="0.022287"/>
             </geometry>
         </collision>
         <collision name="sphere_20">
-            <origin xyz="0.036310 0.053466 0.007019"/>
+            <origin xyz="-0.034205 -0.002945 0.063430"/>
             <geometry>
-                <sphere radius="0.025330"/>
+                <sphere radius="0.081548"/>
             </geometry>
         </collision>
         <collision name="sphere_21">
-            <origin xyz="0.064516 0.011158 0.007019"/>
+            <origin xyz="-0.076513 0.067569 0.007019"/>
             <geometry>
-                <sphere radius="0.019644"/>
+                <sphere radius="0.023892"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="-0.076513 -0.059357 0.021122"/>
+            <origin xyz="-0.137501 -0.029419 0.009999"/>
             <geometry>
-                <sphere radius="0.035805"/>
+                <sphere radius="0.029462"/>
             </geometry>
         </collision>
         <collision name="sphere_23">
-            <origin xyz="-0.076513 0.067569 0.007019"/>
+            <origin xyz="-0.076513 -0.059357 0.021122"/>
             <geometry>
-                <sphere radius="0.025014"/>
+                <sphere radius="0.036422"/>
             </geometry>
         </collision>
         <collision name="sphere_24">
-            <origin xyz="-0.137732 -0.028367 0.009999"/>
+            <origin xyz="0.050413 -0.017048 0.133945"/>
             <geometry>
-                <sphere radius="0.027316"/>
+                <sphere radius="0.020139"/>
             </geometry>
         </collision>
         <collision name="sphere_25">
-            <origin xyz="-0.034205 -0.002945 0.063430"/>
+            <origin xyz="-0.020102 0.081672 0.007019"/>
             <geometry>
-                <sphere radius="0.080882"/>
+                <sphere radius="0.023404"/>
             </geometry>
         </collision>
         <collision name="sphere_26">
-            <origin xyz="-0.132925 -0.045254 0.007019"/>
+            <origin xyz="-0.020102 -0.059357 0.021122"/>
             <geometry>
-                <sphere radius="0.024453"/>
+                <sphere radius="0.039418"/>
             </geometry>
         </collision>
     </link>
@@ -195,91 +195,91 @@
         <collision name="sphere_0">
             <origin xyz="-0.000961 -0.013602 -0.137978"/>
             <geometry>
-                <sphere radius="0.073524"/>
+                <sphere radius="0.073558"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="-0.000961 -0.029039 -0.076233"/>
+            <origin xyz="-0.000961 -0.059911 -0.045361"/>
             <geometry>
-                <sphere radius="0.072788"/>
+                <sphere radius="0.067375"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.000331 -0.062507 -0.014452"/>
+            <origin xyz="-0.001331 -0.022338 -0.060556"/>
             <geometry>
-                <sphere radius="0.056987"/>
+                <sphere radius="0.073082"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.000961 -0.029039 -0.014489"/>
+            <origin xyz="-0.000190 -0.045926 -0.003308"/>
             <geometry>
-                <sphere radius="0.067204"/>
+                <sphere radius="0.074326"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
             <origin xyz="-0.000961 0.001834 -0.137978"/>
             <geometry>
-                <sphere radius="0.068013"/>
+                <sphere radius="0.072653"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.000961 -0.044475 0.000947"/>
+            <origin xyz="-0.000961 -0.059911 0.000947"/>
             <geometry>
-                <sphere radius="0.072442"/>
+                <sphere radius="0.070993"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.014591 0.004044 -0.153287"/>
+            <origin xyz="-0.000961 -0.029039 -0.091670"/>
             <geometry>
-                <sphere radius="0.058585"/>
+                <sphere radius="0.073671"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.009150 0.011892 -0.151512"/>
+            <origin xyz="0.014061 0.005100 -0.154263"/>
             <geometry>
-                <sphere radius="0.059388"/>
+                <sphere radius="0.057397"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.001874 -0.018329 -0.070255"/>
+            <origin xyz="-0.011235 0.010034 -0.151314"/>
             <geometry>
-                <sphere radius="0.072566"/>
+                <sphere radius="0.059190"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.000961 -0.075347 -0.014489"/>
+            <origin xyz="0.008374 0.033997 -0.175175"/>
             <geometry>
-                <sphere radius="0.068398"/>
+                <sphere radius="0.036409"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.016397 0.001834 -0.153414"/>
+            <origin xyz="-0.000961 -0.029039 -0.014489"/>
             <geometry>
-                <sphere radius="0.058011"/>
+                <sphere radius="0.066278"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.000961 -0.044475 -0.045361"/>
+            <origin xyz="-0.016397 0.001834 -0.153414"/>
             <geometry>
-                <sphere radius="0.069166"/>
+                <sphere radius="0.058045"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="0.011653 0.043394 -0.181421"/>
+            <origin xyz="0.045347 -0.013602 -0.184286"/>
             <geometry>
-                <sphere radius="0.029824"/>
+                <sphere radius="0.026206"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="0.014475 -0.090783 0.016383"/>
+            <origin xyz="-0.000961 -0.029039 0.016383"/>
             <geometry>
-                <sphere radius="0.047336"/>
+                <sphere radius="0.057761"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.045347 -0.013602 -0.184286"/>
+            <origin xyz="-0.000961 0.048142 -0.184286"/>
             <geometry>
-                <sphere radius="0.026172"/>
+                <sphere radius="0.026190"/>
             </geometry>
         </collision>
     </link>
@@ -298,97 +298,79 @@
         <collision name="sphere_0">
             <origin xyz="-0.000634 -0.139491 0.014999"/>
             <geometry>
-                <sphere radius="0.074343"/>
+                <sphere radius="0.074142"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
             <origin xyz="-0.000634 -0.061607 0.030576"/>
             <geometry>
-                <sphere radius="0.073859"/>
+                <sphere radius="0.073741"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="-0.000634 0.000701 0.046153"/>
+            <origin xyz="-0.000199 -0.005642 0.065527"/>
             <geometry>
-                <sphere radius="0.073077"/>
+                <sphere radius="0.068144"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.000634 -0.014876 0.077307"/>
+            <origin xyz="-0.000634 0.000701 0.030576"/>
             <geometry>
-                <sphere radius="0.066577"/>
+                <sphere radius="0.064364"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="-0.000634 -0.139491 -0.000578"/>
+            <origin xyz="-0.000634 -0.108337 0.014999"/>
             <geometry>
-                <sphere radius="0.067358"/>
+                <sphere radius="0.073238"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.000634 -0.077183 0.030576"/>
+            <origin xyz="-0.000634 -0.061607 0.061730"/>
             <geometry>
-                <sphere radius="0.074191"/>
+                <sphere radius="0.062418"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.000634 -0.014876 0.030576"/>
+            <origin xyz="-0.000634 -0.155068 -0.016154"/>
             <geometry>
-                <sphere radius="0.068621"/>
+                <sphere radius="0.058581"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.014784 -0.154000 -0.004308"/>
+            <origin xyz="-0.000634 -0.014876 0.030576"/>
             <geometry>
-                <sphere radius="0.058594"/>
+                <sphere radius="0.068714"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.012178 -0.153732 -0.008867"/>
+            <origin xyz="0.030519 -0.170645 -0.000578"/>
             <geometry>
-                <sphere radius="0.059283"/>
+                <sphere radius="0.043062"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="0.010414 -0.175121 -0.033544"/>
+            <origin xyz="-0.033526 -0.177082 -0.009678"/>
             <geometry>
-                <sphere radius="0.037841"/>
+                <sphere radius="0.036309"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.000634 0.016278 0.092884"/>
+            <origin xyz="0.030519 -0.170645 -0.031731"/>
             <geometry>
-                <sphere radius="0.044861"/>
+                <sphere radius="0.030211"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.016211 -0.155068 -0.000578"/>
+            <origin xyz="-0.016211 -0.155068 0.014999"/>
             <geometry>
-                <sphere radius="0.058555"/>
+                <sphere radius="0.054645"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.000634 -0.077183 0.014999"/>
+            <origin xyz="-0.016211 -0.155068 -0.016154"/>
             <geometry>
-                <sphere radius="0.068170"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_13">
-            <origin xyz="0.046096 -0.186222 0.014999"/>
-            <geometry>
-                <sphere radius="0.024766"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_14">
-            <origin xyz="0.030519 -0.061607 0.092884"/>
-            <geometry>
-                <sphere radius="0.024958"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_15">
-            <origin xyz="-0.000634 -0.155068 -0.016154"/>
-            <geometry>
-                <sphere radius="0.058109"/>
+                <sphere radius="0.051922"/>
             </geometry>
         </collision>
     </link>
@@ -407,75 +389,75 @@
             </material>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.063851 0.035369 -0.018859"/>
+            <origin xyz="0.042158 0.024841 -0.041000"/>
             <geometry>
-                <sphere radius="0.076064"/>
+                <sphere radius="0.077490"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.023438 0.011154 -0.066960"/>
+            <origin xyz="0.074938 0.033209 -0.006707"/>
             <geometry>
-                <sphere radius="0.073626"/>
+                <sphere radius="0.070451"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.083503 0.035180 0.005118"/>
+            <origin xyz="0.011425 0.011154 -0.066960"/>
             <geometry>
-                <sphere radius="0.068102"/>
+                <sphere radius="0.069137"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.011613 -0.004111 -0.080998"/>
+            <origin xyz="0.083503 0.059206 0.005118"/>
             <geometry>
-                <sphere radius="0.059160"/>
+                <sphere radius="0.066957"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.023438 0.011154 -0.042934"/>
+            <origin xyz="-0.003075 -0.012077 -0.081750"/>
             <geometry>
-                <sphere radius="0.069384"/>
+                <sphere radius="0.058866"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.083503 0.071219 0.005118"/>
+            <origin xyz="0.023438 -0.012872 -0.090986"/>
             <geometry>
-                <sphere radius="0.055360"/>
+                <sphere radius="0.048923"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.008137 -0.033502 -0.101270"/>
+            <origin xyz="-0.025525 0.023098 -0.101830"/>
             <geometry>
-                <sphere radius="0.039145"/>
+                <sphere radius="0.038864"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.017863 0.029713 -0.103378"/>
+            <origin xyz="0.083503 0.035180 0.005118"/>
             <geometry>
-                <sphere radius="0.037479"/>
+                <sphere radius="0.067157"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.028717 -0.018490 -0.098849"/>
+            <origin xyz="-0.027740 -0.019732 -0.100281"/>
             <geometry>
-                <sphere radius="0.039074"/>
+                <sphere radius="0.039596"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.024613 0.011154 -0.090986"/>
+            <origin xyz="0.015872 0.021578 -0.081000"/>
             <geometry>
-                <sphere radius="0.045426"/>
+                <sphere radius="0.059782"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="0.031991 0.008325 -0.073582"/>
+            <origin xyz="0.011425 -0.036898 -0.102999"/>
             <geometry>
-                <sphere radius="0.067155"/>
+                <sphere radius="0.034992"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.000588 -0.024885 -0.090986"/>
+            <origin xyz="-0.024613 0.011154 -0.090986"/>
             <geometry>
-                <sphere radius="0.047213"/>
+                <sphere radius="0.045602"/>
             </geometry>
         </collision>
     </link>
@@ -492,81 +474,81 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.023164 0.023154 0.035143"/>
+            <origin xyz="-0.041610 0.044000 0.023442"/>
             <geometry>
-                <sphere radius="0.075790"/>
+                <sphere radius="0.077352"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="-0.071350 0.071340 0.011050"/>
+            <origin xyz="-0.011117 0.011107 0.035143"/>
             <geometry>
-                <sphere radius="0.059019"/>
+                <sphere radius="0.072783"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.000930 -0.000940 0.047190"/>
+            <origin xyz="-0.071350 0.071340 0.011050"/>
             <geometry>
-                <sphere radius="0.066773"/>
+                <sphere radius="0.064709"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.059304 0.059294 0.011050"/>
+            <origin xyz="-0.089737 0.084521 -0.010353"/>
             <geometry>
-                <sphere radius="0.070863"/>
+                <sphere radius="0.056835"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="-0.091364 0.084122 -0.008609"/>
+            <origin xyz="0.000930 -0.000940 0.047190"/>
             <geometry>
-                <sphere radius="0.059762"/>
+                <sphere radius="0.068159"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.061429 0.092203 -0.016903"/>
+            <origin xyz="-0.062205 0.094770 -0.017393"/>
             <geometry>
-                <sphere radius="0.048950"/>
+                <sphere radius="0.048869"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.000930 -0.000940 0.035143"/>
+            <origin xyz="-0.102659 0.103978 0.025923"/>
             <geometry>
-                <sphere radius="0.067088"/>
+                <sphere radius="0.039741"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="-0.104018 0.103977 0.027266"/>
+            <origin xyz="-0.071350 0.059294 0.011050"/>
             <geometry>
-                <sphere radius="0.038617"/>
+                <sphere radius="0.065695"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.107490 0.095433 -0.000997"/>
+            <origin xyz="0.000930 -0.000940 0.035143"/>
             <geometry>
-                <sphere radius="0.048221"/>
+                <sphere radius="0.066059"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.083397 0.095433 -0.025090"/>
+            <origin xyz="-0.125852 0.113998 -0.008835"/>
             <geometry>
-                <sphere radius="0.048147"/>
+                <sphere radius="0.029648"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.047257 0.047247 0.023097"/>
+            <origin xyz="-0.095444 0.107480 -0.037137"/>
             <geometry>
-                <sphere radius="0.073796"/>
+                <sphere radius="0.034636"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.071350 0.059294 0.011050"/>
+            <origin xyz="-0.059531 0.078619 0.017768"/>
             <geometry>
-                <sphere radius="0.065233"/>
+                <sphere radius="0.065339"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.059304 0.083387 0.023097"/>
+            <origin xyz="-0.107490 0.107480 0.023097"/>
             <geometry>
-                <sphere radius="0.059763"/>
+                <sphere radius="0.034282"/>
             </geometry>
         </collision>
     </link>
@@ -583,105 +565,99 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.001361 0.014341 -0.181673"/>
+            <origin xyz="-0.000774 0.011943 -0.166353"/>
             <geometry>
-                <sphere radius="0.069940"/>
+                <sphere radius="0.065512"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.002573 0.028081 -0.099583"/>
+            <origin xyz="0.002163 0.030684 -0.086769"/>
             <geometry>
-                <sphere radius="0.067463"/>
+                <sphere radius="0.066288"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.000513 0.047348 -0.006949"/>
+            <origin xyz="-0.005529 0.014155 -0.215066"/>
             <geometry>
-                <sphere radius="0.063307"/>
+                <sphere radius="0.066814"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="0.000270 0.064110 -0.075219"/>
+            <origin xyz="0.000388 0.047326 -0.006963"/>
             <geometry>
-                <sphere radius="0.068495"/>
+                <sphere radius="0.063423"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="-0.005529 0.014155 -0.215066"/>
+            <origin xyz="0.001111 0.059746 -0.091870"/>
             <geometry>
-                <sphere radius="0.066781"/>
+                <sphere radius="0.066896"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.000624 0.084692 -0.005807"/>
+            <origin xyz="-0.000579 0.084124 -0.007810"/>
             <geometry>
-                <sphere radius="0.063276"/>
+                <sphere radius="0.062938"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.000661 0.045118 -0.158873"/>
+            <origin xyz="0.011639 -0.007179 -0.221174"/>
             <geometry>
-                <sphere radius="0.066231"/>
+                <sphere radius="0.058545"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.010521 -0.008084 -0.221393"/>
+            <origin xyz="0.000315 0.044748 -0.161753"/>
             <geometry>
-                <sphere radius="0.059211"/>
+                <sphere radius="0.065588"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="-0.000723 0.036720 -0.054713"/>
+            <origin xyz="0.004341 0.040095 -0.046076"/>
             <geometry>
-                <sphere radius="0.064460"/>
+                <sphere radius="0.065194"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
-            <origin xyz="-0.010333 -0.008842 -0.222684"/>
+            <origin xyz="-0.005529 0.073541 -0.036910"/>
             <geometry>
-                <sphere radius="0.059327"/>
+                <sphere radius="0.062221"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="-0.002853 0.022558 -0.117992"/>
+            <origin xyz="-0.010316 -0.008664 -0.223190"/>
             <geometry>
-                <sphere radius="0.065562"/>
+                <sphere radius="0.059115"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="0.034062 0.014155 -0.234861"/>
+            <origin xyz="-0.005529 0.014155 -0.135886"/>
             <geometry>
-                <sphere radius="0.039455"/>
+                <sphere radius="0.061455"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.005529 0.073541 -0.116090"/>
+            <origin xyz="0.034062 0.014155 -0.234861"/>
             <geometry>
-                <sphere radius="0.048463"/>
+                <sphere radius="0.039489"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
             <origin xyz="-0.005529 0.053745 0.002680"/>
             <geometry>
-                <sphere radius="0.062291"/>
+                <sphere radius="0.062324"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
             <origin xyz="0.014267 -0.025435 -0.234861"/>
             <geometry>
-                <sphere radius="0.045071"/>
+                <sphere radius="0.045506"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
             <origin xyz="-0.025324 0.014155 -0.234861"/>
             <geometry>
-                <sphere radius="0.044875"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_16">
-            <origin xyz="0.014267 0.073541 -0.195271"/>
-            <geometry>
-                <sphere radius="0.028046"/>
+                <sphere radius="0.044909"/>
             </geometry>
         </collision>
     </link>
@@ -698,153 +674,153 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.088367 -0.010302 0.001427"/>
+            <origin xyz="0.087113 -0.010722 0.002100"/>
             <geometry>
-                <sphere radius="0.055637"/>
+                <sphere radius="0.057515"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.080048 0.034793 0.004601"/>
+            <origin xyz="0.077637 0.034678 0.000501"/>
             <geometry>
-                <sphere radius="0.056082"/>
+                <sphere radius="0.055343"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
             <origin xyz="0.014032 -0.000519 0.028977"/>
             <geometry>
-                <sphere radius="0.044689"/>
+                <sphere radius="0.034063"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="-0.023062 0.001153 0.023385"/>
+            <origin xyz="-0.021893 0.000562 0.024634"/>
             <geometry>
-                <sphere radius="0.038513"/>
+                <sphere radius="0.039135"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.010900 -0.033267 -0.004800"/>
+            <origin xyz="0.013054 -0.029176 -0.004800"/>
             <geometry>
-                <sphere radius="0.028076"/>
+                <sphere radius="0.028121"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.002768 0.033274 -0.004816"/>
+            <origin xyz="0.002720 0.037372 -0.004984"/>
             <geometry>
-                <sphere radius="0.027732"/>
+                <sphere radius="0.028456"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="-0.029064 -0.010234 -0.006200"/>
+            <origin xyz="-0.023578 -0.015136 -0.005610"/>
             <geometry>
-                <sphere radius="0.028177"/>
+                <sphere radius="0.027880"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.009595 0.022701 0.025196"/>
+            <origin xyz="0.095401 -0.020869 -0.003907"/>
             <geometry>
-                <sphere radius="0.036878"/>
+                <sphere radius="0.047482"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.089758 -0.011200 -0.001716"/>
+            <origin xyz="0.006046 0.024598 0.023271"/>
             <geometry>
-                <sphere radius="0.058487"/>
+                <sphere radius="0.037941"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
             <origin xyz="0.014032 -0.011783 0.028977"/>
             <geometry>
-                <sphere radius="0.042523"/>
+                <sphere radius="0.043735"/>
             </geometry>
         </collision>
         <collision name="sphere_10">
-            <origin xyz="0.012963 0.002514 -0.006200"/>
+            <origin xyz="-0.027999 0.016546 -0.004800"/>
             <geometry>
-                <sphere radius="0.028558"/>
+                <sphere radius="0.028162"/>
             </geometry>
         </collision>
         <collision name="sphere_11">
-            <origin xyz="-0.026644 0.022478 -0.004800"/>
+            <origin xyz="0.069769 -0.041200 -0.024151"/>
             <geometry>
-                <sphere radius="0.028063"/>
+                <sphere radius="0.029113"/>
             </geometry>
         </collision>
         <collision name="sphere_12">
-            <origin xyz="-0.016417 -0.033240 0.013800"/>
+            <origin xyz="0.018882 0.002022 -0.004800"/>
             <geometry>
-                <sphere radius="0.028155"/>
+                <sphere radius="0.027395"/>
             </geometry>
         </collision>
         <collision name="sphere_13">
-            <origin xyz="0.050121 -0.039115 -0.007843"/>
+            <origin xyz="0.095836 -0.030975 0.018777"/>
             <geometry>
-                <sphere radius="0.026213"/>
+                <sphere radius="0.039069"/>
             </geometry>
         </collision>
         <collision name="sphere_14">
-            <origin xyz="0.046330 0.044107 0.002594"/>
+            <origin xyz="-0.019761 -0.034312 -0.004816"/>
             <geometry>
-                <sphere radius="0.034645"/>
+                <sphere radius="0.027688"/>
             </geometry>
         </collision>
         <collision name="sphere_15">
-            <origin xyz="0.090630 -0.031200 0.020245"/>
+            <origin xyz="0.036561 0.010745 0.028977"/>
             <geometry>
-                <sphere radius="0.039006"/>
+                <sphere radius="0.042620"/>
             </geometry>
         </collision>
         <collision name="sphere_16">
-            <origin xyz="0.045254 -0.018106 0.023383"/>
+            <origin xyz="0.059249 -0.030707 0.014878"/>
             <geometry>
-                <sphere radius="0.039319"/>
+                <sphere radius="0.036030"/>
             </geometry>
         </collision>
         <collision name="sphere_17">
-            <origin xyz="0.082122 -0.041200 -0.029555"/>
+            <origin xyz="0.059090 0.044539 0.006448"/>
             <geometry>
-                <sphere radius="0.029244"/>
+                <sphere radius="0.044479"/>
             </geometry>
         </collision>
         <collision name="sphere_18">
-            <origin xyz="-0.008496 -0.023048 -0.004816"/>
+            <origin xyz="0.002768 -0.011783 0.028977"/>
             <geometry>
-                <sphere radius="0.028470"/>
+                <sphere radius="0.042884"/>
             </geometry>
         </collision>
         <collision name="sphere_19">
-            <origin xyz="0.059090 0.022010 0.017712"/>
+            <origin xyz="0.059090 -0.023048 -0.004816"/>
             <geometry>
-                <sphere radius="0.041334"/>
+                <sphere radius="0.033257"/>
             </geometry>
         </collision>
         <collision name="sphere_20">
-            <origin xyz="0.111327 -0.031200 -0.000242"/>
+            <origin xyz="0.104148 -0.045577 -0.027345"/>
             <geometry>
-                <sphere radius="0.036290"/>
+                <sphere radius="0.025095"/>
             </geometry>
         </collision>
         <collision name="sphere_21">
-            <origin xyz="0.092883 0.067068 -0.027345"/>
+            <origin xyz="-0.031025 0.010745 -0.004816"/>
             <geometry>
-                <sphere radius="0.023808"/>
+                <sphere radius="0.026808"/>
             </geometry>
         </collision>
         <collision name="sphere_22">
-            <origin xyz="0.059090 -0.011783 -0.004816"/>
+            <origin xyz="-0.008496 0.033274 0.017712"/>
             <geometry>
-                <sphere radius="0.031679"/>
+                <sphere radius="0.029263"/>
             </geometry>
         </collision>
         <collision name="sphere_23">
-            <origin xyz="0.002768 0.033274 0.017712"/>
+            <origin xyz="0.126677 -0.045577 0.006448"/>
             <geometry>
-                <sphere radius="0.032999"/>
+                <sphere radius="0.019314"/>
             </geometry>
         </collision>
         <collision name="sphere_24">
-            <origin xyz="0.115412 -0.034312 -0.016081"/>
+            <origin xyz="0.115412 0.044539 0.006448"/>
             <geometry>
-                <sphere radius="0.027143"/>
+                <sphere radius="0.032457"/>
             </geometry>
         </collision>
     </link>
@@ -861,51 +837,45 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.008802 -0.005709 0.079493"/>
+            <origin xyz="-0.007559 -0.007175 0.079487"/>
             <geometry>
-                <sphere radius="0.046796"/>
+                <sphere radius="0.047010"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.022553 0.022558 0.079409"/>
+            <origin xyz="0.023198 0.025335 0.078469"/>
             <geometry>
-                <sphere radius="0.046226"/>
+                <sphere radius="0.046086"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.053313 0.044340 0.082871"/>
+            <origin xyz="0.046831 0.038730 0.083605"/>
             <geometry>
-                <sphere radius="0.030988"/>
+                <sphere radius="0.036042"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="0.006885 -0.008778 0.079409"/>
+            <origin xyz="0.017799 -0.016222 0.074893"/>
             <geometry>
-                <sphere radius="0.047068"/>
+                <sphere radius="0.039185"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="0.038220 0.069560 0.087243"/>
+            <origin xyz="-0.008783 0.006890 0.079409"/>
             <geometry>
-                <sphere radius="0.028873"/>
+                <sphere radius="0.047057"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="-0.008783 0.014724 0.079409"/>
+            <origin xyz="0.038220 0.069560 0.087243"/>
             <geometry>
-                <sphere radius="0.046344"/>
+                <sphere radius="0.025969"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.046054 0.014724 0.079409"/>
+            <origin xyz="0.014719 -0.016611 0.071575"/>
             <geometry>
-                <sphere radius="0.034983"/>
-            </geometry>
-        </collision>
-        <collision name="sphere_7">
-            <origin xyz="0.006885 -0.016611 0.079409"/>
-            <geometry>
-                <sphere radius="0.044084"/>
+                <sphere radius="0.039271"/>
             </geometry>
         </collision>
     </link>
@@ -929,63 +899,81 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.000019 0.032892 0.023036"/>
+            <origin xyz="0.001226 -0.065754 0.044878"/>
             <geometry>
-                <sphere radius="0.046350"/>
+                <sphere radius="0.038513"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.000304 -0.072050 0.031567"/>
+            <origin xyz="0.000108 0.051762 0.025946"/>
             <geometry>
-                <sphere radius="0.037820"/>
+                <sphere radius="0.044694"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.000304 -0.020946 0.006015"/>
+            <origin xyz="0.000304 -0.008170 0.006015"/>
             <geometry>
-                <sphere radius="0.045532"/>
+                <sphere radius="0.044375"/>
             </geometry>
         </collision>
         <collision name="sphere_3">
-            <origin xyz="0.000304 0.068486 0.031567"/>
+            <origin xyz="-0.000218 -0.002218 0.045956"/>
             <geometry>
-                <sphere radius="0.042196"/>
+                <sphere radius="0.036204"/>
             </geometry>
         </collision>
         <collision name="sphere_4">
-            <origin xyz="-0.000593 -0.019508 0.045958"/>
+            <origin xyz="0.000304 -0.072050 0.006015"/>
             <geometry>
-                <sphere radius="0.039652"/>
+                <sphere radius="0.039144"/>
             </geometry>
         </collision>
         <collision name="sphere_5">
-            <origin xyz="0.000304 -0.072050 0.006015"/>
+            <origin xyz="0.002870 0.074220 0.034278"/>
             <geometry>
-                <sphere radius="0.039003"/>
+                <sphere radius="0.039549"/>
             </geometry>
         </collision>
         <collision name="sphere_6">
-            <origin xyz="0.000304 0.068486 0.018791"/>
+            <origin xyz="0.000088 0.028027 0.025958"/>
             <geometry>
-                <sphere radius="0.042084"/>
+                <sphere radius="0.045188"/>
             </geometry>
         </collision>
         <collision name="sphere_7">
-            <origin xyz="0.000304 0.030158 0.057119"/>
+            <origin xyz="0.002503 0.064157 0.010560"/>
             <geometry>
-                <sphere radius="0.028493"/>
+                <sphere radius="0.039988"/>
             </geometry>
         </collision>
         <collision name="sphere_8">
-            <origin xyz="0.000304 -0.072050 0.044343"/>
+            <origin xyz="0.000304 -0.020946 0.031567"/>
             <geometry>
-                <sphere radius="0.036957"/>
+                <sphere radius="0.042527"/>
             </geometry>
         </collision>
         <collision name="sphere_9">
+            <origin xyz="0.000304 -0.020946 0.006015"/>
+            <geometry>
+                <sphere radius="0.044994"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_10">
+            <origin xyz="0.000304 -0.072050 0.044343"/>
+            <geometry>
+                <sphere radius="0.037115"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_11">
             <origin xyz="0.000304 0.094038 0.057119"/>
             <geometry>
-                <sphere radius="0.021921"/>
+                <sphere radius="0.022355"/>
+            </geometry>
+        </collision>
+        <collision name="sphere_12">
+            <origin xyz="0.000304 0.055710 0.018791"/>
+            <geometry>
+                <sphere radius="0.043721"/>
             </geometry>
         </collision>
     </link>
@@ -1009,21 +997,21 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="0.000048 0.011337 0.027205"/>
+            <origin xyz="0.000062 0.011802 0.026045"/>
             <geometry>
-                <sphere radius="0.029660"/>
+                <sphere radius="0.028633"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.004628 0.018333 0.008525"/>
+            <origin xyz="0.007986 0.008261 0.048813"/>
             <geometry>
-                <sphere radius="0.024608"/>
+                <sphere radius="0.019983"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.007986 0.011618 0.048813"/>
+            <origin xyz="0.004628 0.018333 0.008525"/>
             <geometry>
-                <sphere radius="0.020489"/>
+                <sphere radius="0.024642"/>
             </geometry>
         </collision>
     </link>
@@ -1048,21 +1036,21 @@
             <material name="panda_white"/>
         </visual>
         <collision name="sphere_0">
-            <origin xyz="-0.000048 -0.011337 0.027205"/>
+            <origin xyz="-0.000062 -0.011802 0.026045"/>
             <geometry>
-                <sphere radius="0.028631"/>
+                <sphere radius="0.029746"/>
             </geometry>
         </collision>
         <collision name="sphere_1">
-            <origin xyz="0.004613 -0.011295 0.011882"/>
+            <origin xyz="0.007971 -0.001223 0.048813"/>
             <geometry>
-                <sphere radius="0.025541"/>
+                <sphere radius="0.019932"/>
             </geometry>
         </collision>
         <collision name="sphere_2">
-            <origin xyz="0.007971 -0.001223 0.048813"/>
+            <origin xyz="0.004613 -0.011295 0.011882"/>
             <geometry>
-                <sphere radius="0.018507"/>
+                <sphere radius="0.025575"/>
             </geometry>
         </collision>
     </link>
