@@ -229,13 +229,15 @@ int main(int argc, char** argv) {
             << " random samples, the same for both, timed in alternating blocks; our kernels: "
             << isa << ")\nmotion: " << sweep << "; motion_d: " << resolution << "\n"
             << armada::cli::build_flags() << "\n";
-  std::cout << std::left << std::setw(18) << "scene" << std::setw(13) << "check" << std::right
+  int sw = 18;  // the scene column fits the longest name
+  for (const auto& r : rows) sw = std::max<int>(sw, static_cast<int>(r.scene.size()) + 2);
+  std::cout << std::left << std::setw(sw) << "scene" << std::setw(13) << "check" << std::right
             << std::setw(12) << "fcl_us" << std::setw(12) << "ours_us" << std::setw(10) << "speedup"
             << std::setw(11) << "valid_fcl" << std::setw(12) << "valid_ours" << std::setw(9)
             << "count"
             << "\n";
   for (const auto& r : rows)
-    std::cout << std::left << std::setw(18) << r.scene << std::setw(13) << r.check << std::right
+    std::cout << std::left << std::setw(sw) << r.scene << std::setw(13) << r.check << std::right
               << std::fixed << std::setprecision(3) << std::setw(12) << r.fcl.us << std::setw(12)
               << r.ours.us << std::setprecision(1) << std::setw(10) << speedup_text(r)
               << std::setw(11) << r.fcl.valid << std::setw(12) << r.ours.valid << std::setw(9)
