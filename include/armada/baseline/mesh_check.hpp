@@ -31,7 +31,7 @@ struct MeshCheckResult {
 class MeshChecker {
  public:
   // Loads every link's mesh once. Throws armada::Error naming the model and link when a mesh
-  // cannot be read.
+  // cannot be read. Keeps a reference to `scene`, which must outlive it.
   explicit MeshChecker(const Scene& scene);
   ~MeshChecker();
   MeshChecker(const MeshChecker&) = delete;
