@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "armada/baseline/fcl_geometry.hpp"
 #include "armada/collision/motion.hpp"
@@ -19,10 +21,8 @@ namespace armada {
 namespace {
 
 struct Body {
-  int robot = 0, link = 0;  // link: index in the model's links
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  std::unique_ptr<fcl::CollisionObjectd> object;
-  Pose link_to_mesh = Pose::Identity();
+  int robot = 0, link = 0;                        // link: index in the model's links
+  std::unique_ptr<fcl::CollisionObjectd> object;  // the mesh in the link's frame
 };
 
 double aabb_distance(const fcl::AABBd& a, const fcl::AABBd& b) {
@@ -63,6 +63,8 @@ struct MeshChecker::Impl {
 
 MeshChecker::MeshChecker(const Scene& scene) : impl_(std::make_unique<Impl>()) {
   impl_->scene = &scene;
+  // Robots of one model share its meshes: each file is read once.
+  std::map<std::pair<const RobotModel*, int>, std::shared_ptr<fcl::CollisionGeometryd>> read;
   for (int r = 0; r < static_cast<int>(scene.robots().size()); ++r) {
     const RobotModel& model = *scene.robots()[r].model;
     for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
@@ -71,20 +73,23 @@ MeshChecker::MeshChecker(const Scene& scene) : impl_(std::make_unique<Impl>()) {
         impl_->links_without_mesh += !link.spheres.empty();
         continue;
       }
-      const std::string path =
-          resolve_mesh_path(model.source, link.mesh, "link '" + link.name + "' <visual> mesh");
-      const TriangleMesh mesh = read_mesh_file(path, link.mesh_scale, link.mesh_origin);
-      auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      bvh->beginModel(static_cast<int>(mesh.triangles.size()),
-                      static_cast<int>(mesh.vertices.size()));
-      for (const auto& t : mesh.triangles)
-        bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
-      bvh->endModel();
+      std::shared_ptr<fcl::CollisionGeometryd>& geometry = read[{&model, l}];
+      if (!geometry) {
+        const std::string path =
+            resolve_mesh_path(model.source, link.mesh, "link '" + link.name + "' <visual> mesh");
+        const TriangleMesh mesh = read_mesh_file(path, link.mesh_scale, link.mesh_origin);
+        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        bvh->beginModel(static_cast<int>(mesh.triangles.size()),
+                        static_cast<int>(mesh.vertices.size()));
+        for (const auto& t : mesh.triangles)
+          bvh->addTriangle(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+        bvh->endModel();
+        geometry = bvh;
+      }
       Body body;
       body.robot = r;
       body.link = l;
-      body.geometry = bvh;
-      body.object = std::make_unique<fcl::CollisionObjectd>(bvh);
+      body.object = std::make_unique<fcl::CollisionObjectd>(geometry);
       impl_->links.push_back(std::move(body));
     }
   }
@@ -167,19 +172,20 @@ MeshCheckResult MeshChecker::check(const std::vector<std::vector<double>>& state
     }
     return d > 0;
   };
+  std::vector<double> between(states.empty() ? 0 : states.front().size());
   for (size_t k = 0; k < states.size(); ++k) {
     if (!visit(states[k], k * dt)) {
       result.collision_free = false;
       return result;
     }
     if (k + 1 == states.size()) break;
-    const int n = motion_state_count(*impl_->scene, states[k].data(), states[k + 1].data(),
-                                     resolution);
+    const int n =
+        motion_state_count(*impl_->scene, states[k].data(), states[k + 1].data(), resolution);
     for (int s = 1; s < n; ++s) {
       const double f = static_cast<double>(s) / n;
-      std::vector<double> q(states[k].size());
-      for (size_t j = 0; j < q.size(); ++j) q[j] = states[k][j] + f * (states[k + 1][j] - states[k][j]);
-      if (!visit(q, (k + f) * dt)) {
+      for (size_t j = 0; j < between.size(); ++j)
+        between[j] = states[k][j] + f * (states[k + 1][j] - states[k][j]);
+      if (!visit(between, (k + f) * dt)) {
         result.collision_free = false;
         return result;
       }

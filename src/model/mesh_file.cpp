@@ -9,6 +9,7 @@
 
 #include "armada/common/error.hpp"
 #include "armada/model/solid.hpp"
+#include "lattice_cell.hpp"
 
 namespace armada {
 namespace {
@@ -94,21 +95,12 @@ TriangleMesh read_mesh_file(const std::string& path, const Eigen::Vector3d& scal
 TriangleMesh clean_mesh(std::vector<Eigen::Vector3d> vertices,
                         const std::vector<std::array<int, 3>>& triangles) {
   // Weld on a 1 nm lattice: files that repeat each corner per face (STL) become one surface.
-  struct Key {
-    long long x, y, z;
-    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-    }
-  };
-  std::unordered_map<Key, int, KeyHash> index;
+  std::unordered_map<LatticeCell, int, LatticeCellHash> index;
   TriangleMesh mesh;
   std::vector<int> remap(vertices.size());
   for (size_t i = 0; i < vertices.size(); ++i) {
     const Eigen::Vector3d& v = vertices[i];
-    const Key k{std::llround(v.x() * 1e9), std::llround(v.y() * 1e9), std::llround(v.z() * 1e9)};
+    const LatticeCell k{std::llround(v.x() * 1e9), std::llround(v.y() * 1e9), std::llround(v.z() * 1e9)};
     auto [it, fresh] = index.emplace(k, static_cast<int>(mesh.vertices.size()));
     if (fresh) mesh.vertices.push_back(v);
     remap[i] = it->second;

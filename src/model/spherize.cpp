@@ -10,6 +10,7 @@
 
 #include "armada/common/error.hpp"
 #include "armada/model/spherize.hpp"
+#include "lattice_cell.hpp"
 
 namespace armada {
 namespace {
@@ -70,16 +71,7 @@ class PointGrid {
 
 // Grid points that coincide to within `lattice` (shared triangle corners and edges) kept once.
 std::vector<SurfacePoint> deduplicated(const std::vector<SurfacePoint>& points, double lattice) {
-  struct Cell {
-    long long x, y, z;
-    bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
-  };
-  struct CellHash {
-    size_t operator()(const Cell& c) const {
-      return std::hash<long long>()(c.x * 73856093LL ^ c.y * 19349663LL ^ c.z * 83492791LL);
-    }
-  };
-  std::unordered_set<Cell, CellHash> seen;
+  std::unordered_set<LatticeCell, LatticeCellHash> seen;
   std::vector<SurfacePoint> out;
   for (const auto& p : points)
     if (seen.insert({std::llround(p.position.x() / lattice), std::llround(p.position.y() / lattice),

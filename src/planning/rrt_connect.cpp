@@ -34,21 +34,16 @@ class Space {
       : checker_(checker), robot_(robot), metric_(metric) {
     const Scene& scene = checker.scene();
     size_ = robot == kComposite ? scene.dof() : scene.robots()[robot].model->dof();
-    for (int r = 0; r < scene.robot_count(); ++r) {
-      if (robot != kComposite && r != robot) continue;
-      if (robot == kComposite && !moving.empty() && !moving[r]) continue;
-      const auto& sr = scene.robots()[r];
-      const int first = robot == kComposite ? sr.offset : 0;
-      ranges_.emplace_back(first, sr.model->dof());
-      for (int j = 0; j < sr.model->dof(); ++j)
-        coordinates_.push_back({first + j, sr.model->joints[j].lower, sr.model->joints[j].upper});
-    }
     joints_.resize(size_);
     for (int r = 0; r < scene.robot_count(); ++r) {
       if (robot != kComposite && r != robot) continue;
       const auto& sr = scene.robots()[r];
       const int first = robot == kComposite ? sr.offset : 0;
       for (int j = 0; j < sr.model->dof(); ++j) joints_[first + j] = &sr.model->joints[j];
+      if (robot == kComposite && !moving.empty() && !moving[r]) continue;
+      ranges_.emplace_back(first, sr.model->dof());
+      for (int j = 0; j < sr.model->dof(); ++j)
+        coordinates_.push_back({first + j, sr.model->joints[j].lower, sr.model->joints[j].upper});
     }
   }
 
