@@ -76,7 +76,7 @@ MeshChecker::MeshChecker(const Scene& scene) : impl_(std::make_unique<Impl>()) {
       std::shared_ptr<fcl::CollisionGeometryd>& geometry = read[{&model, l}];
       if (!geometry) {
         const std::string path =
-            resolve_mesh_path(model.source, link.mesh, "link '" + link.name + "' <visual> mesh");
+            resolve_mesh_path(model.mesh_source, link.mesh, "link '" + link.name + "' <visual> mesh");
         const TriangleMesh mesh = read_mesh_file(path, link.mesh_scale, link.mesh_origin);
         auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
         bvh->beginModel(static_cast<int>(mesh.triangles.size()),

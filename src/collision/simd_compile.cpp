@@ -112,7 +112,13 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
   for (const auto& st : model.steps) {
     FkStepF f;
     f.parent = st.parent_frame;
+    f.joint = st.joint;
     f.prismatic = st.type == JointType::kPrismatic;
+    f.mimic = st.mimic;
+    f.multiplier = static_cast<float>(st.multiplier);
+    f.offset = static_cast<float>(st.offset);
+    f.multiplier_lanes = Vf(f.multiplier);
+    f.offset_lanes = Vf(f.offset);
     to_rows(st.fixed, f.m);
     for (int i = 0; i < 12; ++i) f.lanes[i] = Vf(f.m[i]);
     cr.steps.push_back(f);
@@ -186,8 +192,10 @@ CompiledRobot compile_robot(const Scene& scene, int r) {
   for (size_t j = 0; j < model.steps.size(); ++j) {
     const auto& st = model.steps[j];
     double travel = 0;
-    if (st.type == JointType::kPrismatic)
-      travel = std::max(std::abs(model.joints[j].lower), std::abs(model.joints[j].upper));
+    if (st.type == JointType::kPrismatic) {
+      const auto [lo, hi] = model.step_range(static_cast<int>(j));
+      travel = std::max(std::abs(lo), std::abs(hi));
+    }
     origin_bound[j + 1] = origin_bound[st.parent_frame] + st.fixed.translation().norm() + travel;
   }
   double reach = 0;

@@ -18,7 +18,7 @@ struct Frame {
 };
 
 // Forward kinematics of one robot, steps [from, to): frames from + 1 .. to, from those before.
-// q holds the robot's joints, one Vf per joint; frames needs dof + 1 entries.
+// q holds the robot's joints, one Vf per joint; frames needs steps + 1 entries.
 inline void compute_frames_between(const CompiledRobot& cr, const Vf* q, Frame* frames, size_t from,
                                    size_t to) {
   for (size_t j = from; j < to; ++j) {
@@ -32,10 +32,11 @@ inline void compute_frames_between(const CompiledRobot& cr, const Vf* q, Frame* 
         f.r[row * 3 + col] = fma(a, m[col], fma(b, m[4 + col], c * m[8 + col]));
       f.t[row] = fma(a, m[3], fma(b, m[7], fma(c, m[11], p.t[row])));
     }
+    const Vf v = st.mimic ? fma(st.multiplier_lanes, q[st.joint], st.offset_lanes) : q[st.joint];
     if (st.prismatic) {
-      for (int row = 0; row < 3; ++row) f.t[row] = fma(q[j], f.r[row * 3 + 2], f.t[row]);
+      for (int row = 0; row < 3; ++row) f.t[row] = fma(v, f.r[row * 3 + 2], f.t[row]);
     } else {
-      const simd::SinCos sc = simd::sincos(q[j]);
+      const simd::SinCos sc = simd::sincos(v);
       for (int row = 0; row < 3; ++row) {
         const Vf x = f.r[row * 3], y = f.r[row * 3 + 1];
         f.r[row * 3] = fma(sc.cos, x, sc.sin * y);

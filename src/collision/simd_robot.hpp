@@ -10,12 +10,17 @@
 
 namespace armada::collision {
 
-// frame[j+1] = frame[parent] * m * Rz(q_j) (or Tz(q_j)); m is row-major 3x4.
+// frame[s+1] = frame[parent] * m * Rz(v) (or Tz(v)); m is row-major 3x4. v is q[joint], or
+// for a mimic joint multiplier * q[joint] + offset (RobotModel's FkStep).
 struct FkStepF {
   int parent = 0;
+  int joint = 0;
   bool prismatic = false;
+  bool mimic = false;
+  float multiplier = 1, offset = 0;
   float m[12];
   Vf lanes[12];  // m broadcast, ready to use as operands
+  Vf multiplier_lanes, offset_lanes;
 };
 
 // A rigid collision body: a model link with spheres, or an attached object (its exact shape,

@@ -184,24 +184,27 @@ void SingleLayout::build(const CompiledRobot& cr) {
 }
 
 void single_frames(const CompiledRobot& cr, const float* q, std::vector<float>& frames) {
-  const int dof = cr.dof;
+  const int steps = static_cast<int>(cr.steps.size());
   alignas(64) float s[kLanes], c[kLanes], lanes[kLanes];
-  frames.resize(12 * (dof + 1));
+  frames.resize(12 * (steps + 1));
   float* f = frames.data();
   std::fill(f, f + 12, 0.0f);
   f[0] = f[5] = f[10] = 1.0f;
-  for (int j0 = 0; j0 < dof; j0 += kLanes) {
+  auto value = [&](const FkStepF& st) {
+    return st.mimic ? st.multiplier * q[st.joint] + st.offset : q[st.joint];
+  };
+  for (int j0 = 0; j0 < steps; j0 += kLanes) {
     // Sine and cosine of up to eight joints in one go.
-    for (int l = 0; l < kLanes; ++l) lanes[l] = j0 + l < dof ? q[j0 + l] : 0.0f;
+    for (int l = 0; l < kLanes; ++l) lanes[l] = j0 + l < steps ? value(cr.steps[j0 + l]) : 0.0f;
     const simd::SinCos sc = simd::sincos(Vf::load(lanes));
     sc.sin.store(s);
     sc.cos.store(c);
-    for (int j = j0; j < std::min(dof, j0 + kLanes); ++j) {
+    for (int j = j0; j < std::min(steps, j0 + kLanes); ++j) {
       const FkStepF& st = cr.steps[j];
       float* out = f + 12 * (j + 1);
       compose(f + 12 * st.parent, st.m, out);
       if (st.prismatic) {
-        for (int r = 0; r < 3; ++r) out[r * 4 + 3] += q[j] * out[r * 4 + 2];
+        for (int r = 0; r < 3; ++r) out[r * 4 + 3] += lanes[j - j0] * out[r * 4 + 2];
       } else {
         const float sn = s[j - j0], cs = c[j - j0];
         for (int r = 0; r < 3; ++r) {

@@ -8,7 +8,33 @@ namespace {
 
 double prismatic_travel(const RobotModel& model, int step) {
   if (model.steps[step].type != JointType::kPrismatic) return 0;
-  return std::max(std::abs(model.joints[step].lower), std::abs(model.joints[step].upper));
+  const auto [lo, hi] = model.step_range(step);
+  return std::max(std::abs(lo), std::abs(hi));
+}
+
+// The rate of one FK step (per unit of its own value).
+double step_sweep_rate(const RobotModel& model, int joint_step, int frame,
+                       const Eigen::Vector3d& centre, double radius) {
+  const int axis_frame = joint_step + 1;
+  const bool prismatic = model.steps[joint_step].type == JointType::kPrismatic;
+  // The frames from the body's up to the one just below the joint's (its child on the path).
+  double outer = centre.norm() + radius;  // bound on |point| in the current frame
+  int g = frame;
+  if (g == axis_frame) return prismatic ? 1 : std::hypot(centre.x(), centre.y()) + radius;
+  while (g > axis_frame) {
+    const int step = g - 1;
+    const int parent = model.steps[step].parent_frame;
+    const Eigen::Vector3d& t = model.steps[step].fixed.translation();
+    if (parent == axis_frame) {
+      if (prismatic) return 1;
+      // Rotating about the axis keeps a point's distance from it: of this offset only its part
+      // across the axis (the axis frame's z) counts.
+      return std::hypot(t.x(), t.y()) + prismatic_travel(model, step) + outer;
+    }
+    outer += t.norm() + prismatic_travel(model, step);
+    g = parent;
+  }
+  return 0;  // the joint is not on the body's chain
 }
 
 }  // namespace
@@ -29,28 +55,14 @@ double shape_extent(const Shape& s) {
 
 double sweep_rate(const RobotModel& model, int joint, int frame, const Eigen::Vector3d& centre,
                   double radius) {
-  const int axis_frame = joint + 1;
-  // The frames from the body's up to the one just below the joint's (its child on the path).
-  double outer = centre.norm() + radius;  // bound on |point| in the current frame
-  int g = frame;
-  if (g == axis_frame) {
-    if (model.steps[joint].type == JointType::kPrismatic) return 1;
-    return std::hypot(centre.x(), centre.y()) + radius;
-  }
-  while (g > axis_frame) {
-    const int step = g - 1;
-    const int parent = model.steps[step].parent_frame;
-    const Eigen::Vector3d& t = model.steps[step].fixed.translation();
-    if (parent == axis_frame) {
-      if (model.steps[joint].type == JointType::kPrismatic) return 1;
-      // Rotating about the axis keeps a point's distance from it: of this offset only its part
-      // across the axis (the axis frame's z) counts.
-      return std::hypot(t.x(), t.y()) + prismatic_travel(model, step) + outer;
-    }
-    outer += t.norm() + prismatic_travel(model, step);
-    g = parent;
-  }
-  return 0;  // the joint is not on the body's chain
+  // Every step the joint drives (its own, and mimic joints following it at multiplier m, whose
+  // values move m times as fast) adds its rate.
+  double rate = 0;
+  for (size_t s = 0; s < model.steps.size(); ++s)
+    if (model.steps[s].joint == joint)
+      rate += std::abs(model.steps[s].multiplier) *
+              step_sweep_rate(model, static_cast<int>(s), frame, centre, radius);
+  return rate;
 }
 
 std::vector<double> link_sweep_rates(const RobotModel& model, double padding) {

@@ -9,11 +9,20 @@
 namespace armada {
 namespace {
 
-// Joints whose motion moves frame `frame`: the chain from it to the base.
+// FK steps whose motion moves frame `frame`: the chain from it to the base.
 std::vector<int> chain_of(const RobotModel& model, int frame) {
+  std::vector<int> steps;
+  for (int f = frame; f > 0; f = model.steps[f - 1].parent_frame) steps.push_back(f - 1);
+  std::reverse(steps.begin(), steps.end());
+  return steps;
+}
+
+// The joints that drive those steps (a mimic step is driven by its master), each once.
+std::vector<int> joints_driving(const RobotModel& model, const std::vector<int>& steps) {
   std::vector<int> joints;
-  for (int f = frame; f > 0; f = model.steps[f - 1].parent_frame) joints.push_back(f - 1);
-  std::reverse(joints.begin(), joints.end());
+  for (int s : steps) joints.push_back(model.steps[s].joint);
+  std::sort(joints.begin(), joints.end());
+  joints.erase(std::unique(joints.begin(), joints.end()), joints.end());
   return joints;
 }
 
@@ -38,10 +47,12 @@ Residual residual(const Pose& at, const Pose& target, bool with_orientation) {
 double reach_bound(const RobotModel& model, int link) {
   const LinkInfo& l = model.links.at(static_cast<std::size_t>(link));
   double reach = l.frame_to_link.translation().norm();
-  for (int j : chain_of(model, l.frame)) {
-    reach += model.steps[j].fixed.translation().norm();
-    if (model.joints[j].type == JointType::kPrismatic)
-      reach += std::max(std::abs(model.joints[j].lower), std::abs(model.joints[j].upper));
+  for (int s : chain_of(model, l.frame)) {
+    reach += model.steps[s].fixed.translation().norm();
+    if (model.steps[s].type == JointType::kPrismatic) {
+      const auto [lo, hi] = model.step_range(s);
+      reach += std::max(std::abs(lo), std::abs(hi));
+    }
   }
   return reach;
 }
@@ -50,7 +61,8 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
                     const IkOptions& options,
                     const std::function<bool(const double* joints)>& accept) {
   const LinkInfo& l = model.links.at(static_cast<std::size_t>(link));
-  const std::vector<int> chain = chain_of(model, l.frame);
+  const std::vector<int> steps = chain_of(model, l.frame);
+  const std::vector<int> chain = joints_driving(model, steps);  // the Jacobian's columns
   const int n = static_cast<int>(chain.size());
   const int dof = model.dof();
   const bool with_orientation = options.orientation_tolerance < M_PI;
@@ -101,15 +113,20 @@ IkSolution solve_ik(const RobotModel& model, int link, const Pose& target, const
            (!with_orientation || r.orientation <= stop_orientation)) ||
           it == options.iterations)
         break;
-      for (int c = 0; c < n; ++c) {
-        const int j = chain[c];
-        const Eigen::Vector3d axis = frames[j + 1].linear().col(2);
-        if (model.joints[j].type == JointType::kRevolute) {
-          jacobian.block<3, 1>(0, c) = axis.cross(at.translation() - frames[j + 1].translation());
-          jacobian.block<3, 1>(3, c) = with_orientation ? axis : Eigen::Vector3d::Zero();
+      // Column of joint j: the sum over the steps it drives, a mimic step's scaled by its
+      // multiplier (d v_s / d q_j).
+      jacobian.setZero();
+      for (int s : steps) {
+        const FkStep& st = model.steps[s];
+        const int c = static_cast<int>(std::lower_bound(chain.begin(), chain.end(), st.joint) -
+                                       chain.begin());
+        const Eigen::Vector3d axis = frames[s + 1].linear().col(2);
+        if (st.type == JointType::kRevolute) {
+          jacobian.block<3, 1>(0, c) +=
+              st.multiplier * axis.cross(at.translation() - frames[s + 1].translation());
+          if (with_orientation) jacobian.block<3, 1>(3, c) += st.multiplier * axis;
         } else {
-          jacobian.block<3, 1>(0, c) = axis;
-          jacobian.block<3, 1>(3, c).setZero();
+          jacobian.block<3, 1>(0, c) += st.multiplier * axis;
         }
       }
       // Damped least squares: dq = J^T (J J^T + d^2 I)^-1 e. A joint at a limit that the step

@@ -80,12 +80,6 @@ struct Walker {
         add_link(**child, frame, parent_to_joint);
         continue;
       }
-      // A mimic joint moves with its master, not on its own: taking it as another degree of
-      // freedom would plan motions the robot cannot make.
-      if (joint->mimic)
-        throw Error(path, "joint '" + joint->name + "' <mimic>",
-                    "joints that follow another joint ('" + joint->mimic->joint_name +
-                        "') are not supported; make it fixed at one position");
       JointInfo j;
       j.name = joint->name;
       if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS)
@@ -95,6 +89,11 @@ struct Walker {
       else
         throw Error(path, "joint '" + joint->name + "' type",
                     "only revolute, continuous, prismatic and fixed joints are supported");
+      if (joint->mimic) {
+        // Its limits are its master's, mapped: a mimic joint is not a degree of freedom.
+        add_mimic_step(*joint, j.type, frame, parent_to_joint, **child);
+        continue;
+      }
       if (joint->type == urdf::Joint::CONTINUOUS) {
         j.lower = -M_PI;
         j.upper = M_PI;
@@ -108,25 +107,92 @@ struct Walker {
       if (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper)
         throw Error(path, "joint '" + joint->name + "' <limit>",
                     "lower and upper must be finite with lower <= upper");
-      Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-      if (!axis.allFinite() || axis.norm() < 1e-9)
-        throw Error(path, "joint '" + joint->name + "' <axis>", "must be a finite non-zero vector");
-      // Rotate the axis onto z: R_axis(q) = A Rz(q) A^T, with A folded into the neighbours.
-      const Eigen::Matrix3d a =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
-              .toRotationMatrix();
-      Pose to_z = Pose::Identity();
-      to_z.linear() = a;
       FkStep step;
-      step.parent_frame = frame;
-      step.fixed = parent_to_joint * to_z;
       step.type = j.type;
+      step.joint = static_cast<int>(model.joints.size());
       model.joints.push_back(j);
-      model.steps.push_back(step);
-      const int new_frame = static_cast<int>(model.steps.size());
-      add_link(**child, new_frame, to_z.inverse());
+      add_step(*joint, step, frame, parent_to_joint, **child);
     }
   }
+
+  // Rotates the joint's axis onto z (R_axis(v) = A Rz(v) A^T, A folded into the neighbours),
+  // appends the step and walks on into the child link.
+  void add_step(const urdf::Joint& joint, FkStep step, int frame, const Pose& parent_to_joint,
+                const urdf::Link& child) {
+    Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!axis.allFinite() || axis.norm() < 1e-9)
+      throw Error(path, "joint '" + joint.name + "' <axis>", "must be a finite non-zero vector");
+    const Eigen::Matrix3d a =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+            .toRotationMatrix();
+    Pose to_z = Pose::Identity();
+    to_z.linear() = a;
+    step.parent_frame = frame;
+    step.fixed = parent_to_joint * to_z;
+    step.name = joint.name;
+    model.steps.push_back(step);
+    const int new_frame = static_cast<int>(model.steps.size());
+    add_link(child, new_frame, to_z.inverse());
+  }
+
+  // A mimic joint's step, its driving joint resolved once the whole tree is read (the master
+  // may come later in the walk): see resolve_mimic_joints.
+  void add_mimic_step(const urdf::Joint& joint, JointType type, int frame,
+                      const Pose& parent_to_joint, const urdf::Link& child) {
+    const std::string field = "joint '" + joint.name + "' <mimic>";
+    if (!std::isfinite(joint.mimic->multiplier) || !std::isfinite(joint.mimic->offset) ||
+        std::abs(joint.mimic->multiplier) > 1e3 || std::abs(joint.mimic->offset) > 1e3)
+      throw Error(path, field, "multiplier and offset must be finite and at most 1e3");
+    FkStep step;
+    step.type = type;
+    step.joint = -1;
+    step.mimic = true;
+    step.multiplier = joint.mimic->multiplier;
+    step.offset = joint.mimic->offset;
+    mimics.push_back({model.steps.size(), joint.name, joint.mimic->joint_name,
+                      step.multiplier, step.offset});
+    add_step(joint, step, frame, parent_to_joint, child);
+  }
+
+  // Each mimic step driven by its master's joint; a master that mimics a third joint is
+  // followed through (v = m1 (m2 q + o2) + o1).
+  void resolve_mimic_joints() {
+    for (const PendingMimic& pending : mimics) {
+      FkStep& step = model.steps[pending.step];
+      const std::string field = "joint '" + pending.joint + "' <mimic>";
+      const PendingMimic* at = &pending;
+      for (size_t hops = 0;; ++hops) {
+        if (hops > mimics.size())
+          throw Error(path, field, "mimic joints follow each other in a cycle");
+        const std::string& name = at->master;
+        const auto own = std::find_if(model.joints.begin(), model.joints.end(),
+                                      [&](const JointInfo& j) { return j.name == name; });
+        if (own != model.joints.end()) {
+          if (own->continuous)
+            throw Error(path, field,
+                        "follows continuous joint '" + name +
+                            "': not supported (its turns by 2 pi would not be the same pose)");
+          step.joint = static_cast<int>(own - model.joints.begin());
+          break;
+        }
+        const auto next = std::find_if(mimics.begin(), mimics.end(),
+                                       [&](const PendingMimic& m) { return m.joint == name; });
+        if (next == mimics.end())
+          throw Error(path, field,
+                      "follows '" + name + "', which is not a revolute or prismatic joint");
+        step.offset += step.multiplier * next->offset;
+        step.multiplier *= next->multiplier;
+        at = &*next;
+      }
+    }
+  }
+
+  struct PendingMimic {
+    size_t step;
+    std::string joint, master;
+    double multiplier, offset;  // the URDF's own, before following a chain
+  };
+  std::vector<PendingMimic> mimics;
 };
 
 void apply_srdf(const std::string& path, RobotModel& model) {
@@ -260,7 +326,10 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
   auto model = std::make_shared<RobotModel>();
   model->name = urdf->getName();
   model->source = urdf_path;
-  Walker{urdf_path, *model}.add_link(*urdf->getRoot(), 0, Pose::Identity());
+  model->mesh_source = urdf_path;
+  Walker walker{urdf_path, *model, {}};
+  walker.add_link(*urdf->getRoot(), 0, Pose::Identity());
+  walker.resolve_mimic_joints();
   if (model->joints.empty()) throw Error(urdf_path, "joints", "the robot has no movable joint");
   if (model->sphere_count() == 0) throw Error(urdf_path, "<collision>", "the robot has no spheres");
   apply_srdf(srdf_path, *model);

@@ -31,6 +31,7 @@ void ConflictDetector::evaluate(CtNode& node) {
   for (int t = 0; t + 1 < length; ++t) {
     timeline_.composite(node.paths, t, a);
     timeline_.composite(node.paths, t + 1, b);
+    timeline_.unwrap_step(a, b);
     const int n = timeline_.samples(a, b);
     if (n == 0) continue;
     // The samples only for discrete checks: certified ones take the timestep's line.

@@ -72,9 +72,15 @@ class Timeline {
   const Roadmap& roadmap(int r) const { return roadmaps_[r]; }
   const std::vector<double>& start() const { return request_.start; }
 
-  // The composite configuration at timestep t.
+  // The composite configuration at timestep t, as its vertices hold it.
   void composite(const std::vector<std::vector<int>>& paths, int t, std::vector<double>& q) const;
-  // Every timestep's composite configuration.
+  // `to` (composite) moved by whole turns on continuous joints to within half a turn of `from`:
+  // the timestep from -> to then takes the shortest way round, as its roadmap edges were checked.
+  void unwrap_step(const std::vector<double>& from, std::vector<double>& to) const;
+  // Robot r's vertex `to` the same way, seen from its configuration `from` (dof(r) values).
+  void unwrap_robot(int r, const double* from, const double* to, double* out) const;
+  // Every timestep's composite configuration, each unwrapped toward the one before, so that the
+  // trajectory runs on through +-pi.
   std::vector<std::vector<double>> waypoints(const std::vector<std::vector<int>>& paths) const;
   // Samples of a timestep whose slowest robot moves an L1 distance `worst` (0 when none moves).
   int samples(double worst) const;
@@ -88,6 +94,7 @@ class Timeline {
   const PlanRequest& request_;
   const std::vector<Roadmap>& roadmaps_;
   std::vector<int> offset_, dof_;
+  std::vector<const std::vector<JointInfo>*> joints_;
 };
 
 enum class LowLevelStatus { kFound, kNoPath, kTimedOut };
@@ -124,6 +131,7 @@ class LowLevel {
   std::vector<std::vector<int>> hops_to_goal_;  // per robot and vertex; -1: cannot reach it
   std::vector<char> moving_;
   std::vector<std::unordered_map<std::uint64_t, char>> clear_;  // per robot: step key -> clear?
+  std::vector<double> qw_short_, ob_short_;  // allowed_edge's edge ends, the short way round
 };
 
 // Robot-robot conflicts of a node's paths, and solo ones (see Conflict).

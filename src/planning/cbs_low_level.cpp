@@ -66,14 +66,15 @@ bool LowLevel::clear_of_held(int r, int v, int w) {
   const Roadmap& map = timeline_.roadmap(r);
   std::vector<double> a(timeline_.start()), b(timeline_.start()), qs;
   std::copy(map.vertex(v), map.vertex(v) + timeline_.dof(r), a.begin() + timeline_.offset(r));
-  std::copy(map.vertex(w), map.vertex(w) + timeline_.dof(r), b.begin() + timeline_.offset(r));
+  timeline_.unwrap_robot(r, map.vertex(v), map.vertex(w), b.data() + timeline_.offset(r));
   ++stats_.state_checks;
   std::vector<char> hits;
   if (!checker_.discrete()) {
     hits = checker_.colliding_pairs_along(a.data(), b.data(), pairs);
   } else {
-    const int samples =
-        std::max(1, timeline_.samples(l1_distance(map.vertex(v), map.vertex(w), timeline_.dof(r))));
+    const int samples = std::max(
+        1, timeline_.samples(l1_distance(a.data() + timeline_.offset(r),
+                                         b.data() + timeline_.offset(r), timeline_.dof(r))));
     Timeline::interpolate(a, b, samples, qs);
     hits = checker_.colliding_pairs(qs.data(), static_cast<std::size_t>(samples), pairs);
   }
@@ -157,8 +158,11 @@ bool LowLevel::allowed_vertex(int r, int w, int t, const ByTime& at) {
 
 bool LowLevel::allowed_edge(int r, int v, int w, int t, const ByTime& at) {
   if (t >= static_cast<int>(at.size())) return true;
+  if (at[t].empty()) return true;
   const double* qv = timeline_.roadmap(r).vertex(v);
-  const double* qw = timeline_.roadmap(r).vertex(w);
+  qw_short_.resize(static_cast<std::size_t>(timeline_.dof(r)));
+  timeline_.unwrap_robot(r, qv, timeline_.roadmap(r).vertex(w), qw_short_.data());
+  const double* qw = qw_short_.data();  // the edge's motion, the short way round
   for (const Constraint* c : at[t]) {
     if (!c->edge) continue;
     if (!c->avoid) {
@@ -167,7 +171,9 @@ bool LowLevel::allowed_edge(int r, int v, int w, int t, const ByTime& at) {
     }
     const Roadmap& om = timeline_.roadmap(c->other);
     const double* oa = om.vertex(c->from);
-    const double* ob = om.vertex(c->to);
+    ob_short_.resize(static_cast<std::size_t>(timeline_.dof(c->other)));
+    timeline_.unwrap_robot(c->other, oa, om.vertex(c->to), ob_short_.data());
+    const double* ob = ob_short_.data();
     // The samples of the pair's own timestep, and those of the composite one it came from.
     const double worst = std::max(l1_distance(qv, qw, timeline_.dof(r)),
                                   l1_distance(oa, ob, timeline_.dof(c->other)));

@@ -10,7 +10,17 @@ Timeline::Timeline(const Scene& scene, const PlanRequest& request,
   for (const auto& r : scene.robots()) {
     offset_.push_back(r.offset);
     dof_.push_back(r.model->dof());
+    joints_.push_back(&r.model->joints);
   }
+}
+
+void Timeline::unwrap_step(const std::vector<double>& from, std::vector<double>& to) const {
+  for (int r = 0; r < robots(); ++r)
+    unwrap_robot(r, from.data() + offset_[r], to.data() + offset_[r], to.data() + offset_[r]);
+}
+
+void Timeline::unwrap_robot(int r, const double* from, const double* to, double* out) const {
+  unwrap_toward(*joints_[r], from, to, out);
 }
 
 void Timeline::composite(const std::vector<std::vector<int>>& paths, int t,
@@ -27,7 +37,10 @@ std::vector<std::vector<double>> Timeline::waypoints(
   int length = 0;
   for (const auto& p : paths) length = std::max(length, static_cast<int>(p.size()));
   std::vector<std::vector<double>> out(static_cast<std::size_t>(length));
-  for (int t = 0; t < length; ++t) composite(paths, t, out[t]);
+  for (int t = 0; t < length; ++t) {
+    composite(paths, t, out[t]);
+    if (t > 0) unwrap_step(out[t - 1], out[t]);
+  }
   return out;
 }
 

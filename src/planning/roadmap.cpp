@@ -27,13 +27,14 @@ void check_options(const RoadmapOptions& o) {
   if (o.max_neighbors < 0) throw Error("roadmap", "max_neighbors", "must be >= 0");
 }
 
-// Vertices within `radius` of q (excluding `self`), nearest first, ties by index.
-std::vector<std::pair<double, int>> within_radius(const Roadmap& rm, const double* q, int self,
-                                                  double radius) {
+// Vertices within `radius` of q (excluding `self`), nearest first, ties by index; the shortest
+// way round on continuous joints (an edge's motion, see roadmap.hpp).
+std::vector<std::pair<double, int>> within_radius(const Roadmap& rm, const RobotModel& model,
+                                                  const double* q, int self, double radius) {
   std::vector<std::pair<double, int>> out;
   for (int j = 0; j < rm.size(); ++j) {
     if (j == self) continue;
-    const double d = l1_distance(rm.vertex(j), q, rm.dof);
+    const double d = wrapped_l1_distance(model.joints, rm.vertex(j), q);
     if (d <= radius) out.emplace_back(d, j);
   }
   return out;
@@ -85,7 +86,7 @@ Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions
     return a < b;
   };
   for (int i = 0; i < count; ++i) {
-    auto near = within_radius(rm, rm.vertex(i), i, options.radius);
+    auto near = within_radius(rm, model, rm.vertex(i), i, options.radius);
     const std::size_t k = std::min<std::size_t>(near.size(), options.max_neighbors);
     std::partial_sort(near.begin(), near.begin() + k, near.end(), closer);
     for (std::size_t c = 0; c < k; ++c)
@@ -95,10 +96,12 @@ Roadmap build_roadmap(CollisionChecker& checker, int robot, const RoadmapOptions
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
 
   // Edges: kept when the motion is valid (checked from the lower index to the higher).
+  std::vector<double> toward(dof);
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     poll(static_cast<long long>(c));
     const auto [a, b] = candidates[c];
-    if (checker.robot_motion_valid(robot, rm.vertex(a), rm.vertex(b))) {
+    unwrap_toward(model.joints, rm.vertex(a), rm.vertex(b), toward.data());
+    if (checker.robot_motion_valid(robot, rm.vertex(a), toward.data())) {
       rm.adjacency[a].push_back(b);
       rm.adjacency[b].push_back(a);
     }
@@ -136,12 +139,14 @@ int connect_vertex(Roadmap& rm, CollisionChecker& checker, const double* q) {
     if (!std::isfinite(q[j]))
       throw Error("roadmap", "q[" + std::to_string(j) + "]", "is not finite");
   if (!checker.robot_valid(rm.robot, q)) return -1;
-  auto near = within_radius(rm, q, -1, rm.options.radius);
+  auto near = within_radius(rm, model, q, -1, rm.options.radius);
   std::sort(near.begin(), near.end());
   std::vector<int> neighbours;
+  std::vector<double> toward(rm.dof);
   for (const auto& [d, j] : near) {
     if (static_cast<int>(neighbours.size()) >= rm.options.max_neighbors) break;
-    if (checker.robot_motion_valid(rm.robot, q, rm.vertex(j))) neighbours.push_back(j);
+    unwrap_toward(model.joints, q, rm.vertex(j), toward.data());
+    if (checker.robot_motion_valid(rm.robot, q, toward.data())) neighbours.push_back(j);
   }
   if (neighbours.empty()) return -1;
   const int index = rm.size();

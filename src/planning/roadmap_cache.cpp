@@ -199,12 +199,16 @@ std::string roadmap_cache_key(CollisionChecker& checker, int robot, const Roadma
     w.i32(static_cast<int>(j.type));
     w.f64(j.lower);
     w.f64(j.upper);
+    w.i32(j.continuous ? 1 : 0);  // edges take the short way round on continuous joints
   }
   w.u64(m.steps.size());
   for (const auto& s : m.steps) {
     w.i32(s.parent_frame);
     w.pose(s.fixed);
     w.i32(static_cast<int>(s.type));
+    w.i32(s.joint);
+    w.f64(s.multiplier);
+    w.f64(s.offset);
   }
   w.u64(m.links.size());
   for (const auto& l : m.links) {

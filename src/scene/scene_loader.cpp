@@ -9,6 +9,7 @@
 #include <map>
 
 #include "armada/common/error.hpp"
+#include "armada/model/model_cache.hpp"
 #include "armada/scene/yaml_reader.hpp"
 
 namespace armada {
@@ -38,7 +39,9 @@ Scene load_scene(const std::string& name_or_path) {
                                 fs::path(config_dir()) / "robots" / model}) {
       const fs::path urdf = dir / (model + ".urdf");
       if (fs::is_regular_file(urdf))
-        return models[model] = load_robot_model(urdf.string(), (dir / (model + ".srdf")).string());
+        return models[model] =
+                   load_robot_model_spherizing(urdf.string(), (dir / (model + ".srdf")).string())
+                       .model;
     }
     rd.fail(field,
             "unknown robot model '" + model + "' (no robots/" + model + "/" + model + ".urdf)");

@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,7 +32,10 @@
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/simd/vector.hpp"
+#include "support/moving_fingers.hpp"
 #include "support/reference_checker.hpp"
+#include "support/scene_helpers.hpp"
+#include "support/toy_robot.hpp"
 
 namespace armada {
 namespace {
@@ -49,10 +53,21 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Poses for scenes made in a test rather than shipped (by scene name).
+std::map<std::string, std::vector<NamedPose>>& test_scene_poses() {
+  static std::map<std::string, std::vector<NamedPose>> poses;
+  return poses;
+}
+
+std::vector<NamedPose> poses_for(const Scene& scene) {
+  const auto it = test_scene_poses().find(scene.name());
+  return it != test_scene_poses().end() ? it->second : load_poses(scene.name(), scene);
+}
+
 class Sampler {
  public:
   Sampler(const Scene& scene, std::uint64_t seed)
-      : scene_(scene), poses_(load_poses(scene.name(), scene)), rng_(seed) {}
+      : scene_(scene), poses_(poses_for(scene)), rng_(seed) {}
 
   const std::vector<NamedPose>& poses() const { return poses_; }
 
@@ -867,6 +882,63 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheckModels,
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param;
                          });
+
+// Robots with mimic joints, whose FK steps outnumber their degrees of freedom: two Pandas whose
+// fingers move (the second through <mimic>) on panda_two's table, and two toy robots (a mimic
+// finger on a slide, a mimic master later in the tree, a mimic of a mimic) among obstacles.
+TEST(CrossCheckMimicJoints, PandasWithMovingFingers) {
+  armada_test::TempDir dir;
+  const auto model = load_robot_model(armada_test::write_panda_with_moving_fingers(dir),
+                                      dir.path() + "/panda_moving_fingers.srdf");
+  const Scene two = load_scene("panda_two");
+  std::vector<SceneRobot> robots;
+  for (const SceneRobot& r : two.robots())
+    robots.push_back({r.name, model, r.base, static_cast<int>(robots.size()) * model->dof()});
+  // panda_two's poses with the fingers closed, half and fully open in turn.
+  std::vector<NamedPose> poses;
+  for (const NamedPose& p : load_poses("panda_two", two)) {
+    NamedPose with_fingers{p.name, {}};
+    for (int r = 0; r < 2; ++r) {
+      with_fingers.config.insert(with_fingers.config.end(), p.config.begin() + 7 * r,
+                                 p.config.begin() + 7 * (r + 1));
+      with_fingers.config.push_back(0.02 * static_cast<double>((poses.size() + r) % 3));
+    }
+    poses.push_back(with_fingers);
+  }
+  test_scene_poses()["panda_two_fingers"] = poses;
+  check_all(Scene("panda_two_fingers", robots, two.obstacles(), {}), "panda_two_fingers",
+            budget_from_env({20000, 5000, 600, 100, 1000}));
+}
+
+TEST(CrossCheckMimicJoints, ToyRobots) {
+  armada_test::TempDir dir;
+  // Adjacent links overlap in the toy: their pairs are off, as an SRDF generator would leave them.
+  std::string srdf = "<robot name=\"toy\">";
+  for (const char* pair : {"base upper", "upper slider", "slider wrist", "wrist tip", "base side",
+                           "base twin", "twin twin_tip", "slider finger"}) {
+    const std::string p(pair);
+    const size_t space = p.find(' ');
+    srdf += "<disable_collisions link1=\"" + p.substr(0, space) + "\" link2=\"" +
+            p.substr(space + 1) + "\" reason=\"Adjacent\"/>";
+  }
+  const auto model = load_robot_model(dir.write("toy.urdf", armada_test::kToyUrdf),
+                                      dir.write("toy.srdf", srdf + "</robot>"));
+  Pose second = Pose::Identity();
+  second.translation() = Eigen::Vector3d(0.6, 0.05, 0);
+  const std::vector<SceneRobot> robots = {{"toy0", model, Pose::Identity(), 0},
+                                          {"toy1", model, second, model->dof()}};
+  const std::vector<Obstacle> obstacles = {
+      box_obstacle("box", {0.12, 0.1, 0.08}, {0.25, 0.0, 0.62}),
+      sphere_obstacle("ball", {-0.05, 0.2, 0.55}, 0.08),
+      sphere_obstacle("low", {-0.35, 0.25, 0.45}, 0.05)};
+  const Scene scene("toy_two", robots, obstacles, {});
+  std::mt19937_64 rng(5);
+  std::vector<NamedPose> poses;
+  for (int p = 0; p < 8; ++p) poses.push_back({"random_" + std::to_string(p), random_config(scene, rng)});
+  test_scene_poses()["toy_two"] = poses;
+  check_all(scene, "toy_two",
+            budget_from_env({20000, 5000, 600, 100, 1000}));
+}
 
 class CrossCheckEdited : public ::testing::TestWithParam<std::string> {};
 

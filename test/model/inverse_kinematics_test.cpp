@@ -11,6 +11,8 @@
 
 #include "armada/model/inverse_kinematics.hpp"
 #include "armada/model/robot_model.hpp"
+#include "support/moving_fingers.hpp"
+#include "support/toy_robot.hpp"
 
 namespace armada {
 namespace {
@@ -91,6 +93,41 @@ TEST(InverseKinematics, ReachesRandomReachablePosesOfEveryShippedRobot) {
       // Every pose is reachable by construction; numerical IK with restarts finds nearly all.
       EXPECT_GE(solved, kPoses - 1) << model->name << " " << model->links[tip].name;
     }
+}
+
+// Mimic joints: a joint's Jacobian column sums the steps it drives, each scaled by its
+// multiplier. The toy's twin_tip moves only with e_side, through two mimic steps (0.5 q - 0.1 and
+// -q + 0.5); its finger with a_shoulder, the slide and a mimic of the slide at -1.5; the Panda's
+// right finger with all eight joints, the last through <mimic>.
+TEST(InverseKinematics, ReachesLinksMovedByMimicJoints) {
+  armada_test::TempDir dir;
+  const auto toy = load_robot_model(dir.write("toy.urdf", armada_test::kToyUrdf),
+                                    dir.write("toy.srdf", armada_test::kToyEmptySrdf));
+  const auto panda = load_robot_model(armada_test::write_panda_with_moving_fingers(dir),
+                                      dir.path() + "/panda_moving_fingers.srdf");
+  for (const auto& [model, link_name] :
+       std::vector<std::pair<std::shared_ptr<const RobotModel>, std::string>>{
+           {toy, "twin_tip"}, {toy, "finger"}, {panda, "panda_rightfinger"}}) {
+    const int link = model->link_index(link_name);
+    ASSERT_GE(link, 0);
+    std::mt19937_64 rng(11);
+    int solved = 0;
+    const int kPoses = 30;
+    for (int i = 0; i < kPoses; ++i) {
+      const Pose target = link_pose(*model, link, random_joints(*model, rng));
+      IkOptions options;
+      options.seed = 200 + i;
+      const IkSolution s = solve_ik(*model, link, target, nullptr, options);
+      if (!s.found) continue;
+      ++solved;
+      const Pose reached = link_pose(*model, link, s.joints);
+      EXPECT_LE((reached.translation() - target.translation()).norm(), 1e-4) << link_name << i;
+      EXPECT_LE(angle_between(reached, target), 1e-3) << link_name << i;
+    }
+    std::printf("%s/%s: %d of %d poses solved\n", model->name.c_str(), link_name.c_str(), solved,
+                kPoses);
+    EXPECT_GE(solved, kPoses - 1) << link_name;
+  }
 }
 
 TEST(InverseKinematics, SeedFirstAndDeterministic) {

@@ -18,6 +18,7 @@
 #include "armada/common/error.hpp"
 #include "armada/model/robot_model.hpp"
 #include "support/temp_files.hpp"
+#include "support/moving_fingers.hpp"
 #include "support/toy_robot.hpp"
 
 namespace armada {
@@ -64,6 +65,15 @@ Pose urdf_pose(const urdf::Pose& p) {
   return out;
 }
 
+// A joint's value: its own, or for a <mimic> joint its master's (followed through) mapped.
+double reference_joint_value(const urdf::ModelInterface& m, const urdf::Joint& j,
+                             const std::map<std::string, double>& q) {
+  if (!j.mimic) return q.at(j.name);
+  const urdf::JointConstSharedPtr master = m.getJoint(j.mimic->joint_name);
+  if (!master) throw std::runtime_error("reference FK: unknown master of " + j.name);
+  return j.mimic->multiplier * reference_joint_value(m, *master, q) + j.mimic->offset;
+}
+
 Pose reference_link_pose(const urdf::ModelInterface& m, const std::string& link,
                          const std::map<std::string, double>& q) {
   Pose out = Pose::Identity();
@@ -75,10 +85,11 @@ Pose reference_link_pose(const urdf::ModelInterface& m, const std::string& link,
     switch (j->type) {
       case urdf::Joint::REVOLUTE:
       case urdf::Joint::CONTINUOUS:
-        motion.linear() = Eigen::AngleAxisd(q.at(j->name), axis).toRotationMatrix();
+        motion.linear() =
+            Eigen::AngleAxisd(reference_joint_value(m, *j, q), axis).toRotationMatrix();
         break;
       case urdf::Joint::PRISMATIC:
-        motion.translation() = q.at(j->name) * axis;
+        motion.translation() = reference_joint_value(m, *j, q) * axis;
         break;
       case urdf::Joint::FIXED:
         break;
@@ -355,10 +366,32 @@ TEST(ToyModel, JointKindsAxesAndBranches) {
   EXPECT_FALSE(joints.at("a_shoulder").continuous);
   EXPECT_FALSE(joints.at("b_slide").continuous);
   EXPECT_EQ(joints.at("e_side").type, JointType::kRevolute);
-  for (size_t j = 0; j < m->joints.size(); ++j) EXPECT_EQ(m->steps[j].type, m->joints[j].type);
-  EXPECT_EQ(m->links.size(), 6u);
-  EXPECT_EQ(m->sphere_count(), 7u);
-  EXPECT_EQ(m->self_pairs.size(), 15u);  // 6 sphere links, empty SRDF
+  // Seven moving joints, three of them mimic ones: seven FK steps for four degrees of freedom.
+  ASSERT_EQ(m->steps.size(), 7u);
+  std::map<std::string, FkStep> steps;
+  for (const auto& st : m->steps) steps[st.name] = st;
+  for (const auto& [name, joint] : joints) {
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(steps.at(name).mimic);
+    EXPECT_EQ(steps.at(name).type, joint.type);
+    EXPECT_EQ(m->joints[steps.at(name).joint].name, name);
+    EXPECT_EQ(steps.at(name).multiplier, 1.0);
+  }
+  auto driver = [&](const std::string& step) { return m->joints[steps.at(step).joint].name; };
+  EXPECT_TRUE(steps.at("f_finger").mimic);
+  EXPECT_EQ(steps.at("f_finger").type, JointType::kPrismatic);
+  EXPECT_EQ(driver("f_finger"), "b_slide");
+  EXPECT_DOUBLE_EQ(steps.at("f_finger").multiplier, -1.5);
+  EXPECT_DOUBLE_EQ(steps.at("f_finger").offset, 0.5);
+  EXPECT_EQ(driver("a0_twin"), "e_side");  // a master later in the tree
+  // A mimic of a mimic: -2 (0.5 q - 0.1) + 0.3 = -q + 0.5, driven by e_side.
+  EXPECT_EQ(driver("h_chain"), "e_side");
+  EXPECT_DOUBLE_EQ(steps.at("h_chain").multiplier, -1.0);
+  EXPECT_DOUBLE_EQ(steps.at("h_chain").offset, 0.5);
+  EXPECT_TRUE(m->has_mimic_joints());
+  EXPECT_EQ(m->links.size(), 9u);
+  EXPECT_EQ(m->sphere_count(), 10u);
+  EXPECT_EQ(m->self_pairs.size(), 36u);  // 9 sphere links, empty SRDF
   EXPECT_EQ(m->links[m->link_index("tip")].frame, m->links[m->link_index("wrist")].frame);
 
   std::mt19937 rng(7);
@@ -497,14 +530,85 @@ TEST_F(MalformedModel, PlanarJointNamesTheJoint) {
   EXPECT_TRUE(urdf_fails(edited, {"panda_joint5", "type"}));
 }
 
-// The shipped Panda's fingers are fixed; a moving finger that mimics the other is refused by
-// name rather than planned as a joint of its own.
-TEST_F(MalformedModel, MimicJointNamesTheJoint) {
+// A mimic joint whose master is not a moving joint, a cycle of mimic joints and a mimic of a
+// continuous joint are refused naming the mimic joint.
+TEST_F(MalformedModel, MimicOfAFixedJointNamesBoth) {
   const std::string edited = replace_once(
       urdf_text, "<joint name=\"panda_finger_joint2\" type=\"fixed\">",
       "<joint name=\"panda_finger_joint2\" type=\"prismatic\">"
       "<limit effort=\"20\" lower=\"0\" upper=\"0.04\" velocity=\"0.2\"></limit>");
   EXPECT_TRUE(urdf_fails(edited, {"panda_finger_joint2", "mimic", "panda_finger_joint1"}));
+}
+
+TEST_F(MalformedModel, MimicCycleNamesTheJoint) {
+  TempDir toy;
+  std::string edited = replace_once(kToyUrdf, "<mimic joint=\"e_side\" multiplier=\"0.5\"",
+                                    "<mimic joint=\"h_chain\" multiplier=\"0.5\"");
+  const std::string path = toy.write("toy.urdf", edited);
+  EXPECT_TRUE(throws_error_mentioning(
+      [&] { load_robot_model(path, toy.write("toy.srdf", kEmptySrdf)); }, {path, "cycle"}));
+}
+
+TEST_F(MalformedModel, MimicOfAContinuousJointNamesBoth) {
+  TempDir toy;
+  std::string edited = replace_once(kToyUrdf, "<mimic joint=\"b_slide\"",
+                                    "<mimic joint=\"c_wrist\"");
+  const std::string path = toy.write("toy.urdf", edited);
+  EXPECT_TRUE(throws_error_mentioning(
+      [&] { load_robot_model(path, toy.write("toy.srdf", kEmptySrdf)); },
+      {path, "f_finger", "mimic", "c_wrist", "continuous"}));
+}
+
+TEST_F(MalformedModel, MimicOfAnUnknownJointNamesBoth) {
+  TempDir toy;
+  std::string edited = replace_once(kToyUrdf, "<mimic joint=\"b_slide\"",
+                                    "<mimic joint=\"no_such_joint\"");
+  const std::string path = toy.write("toy.urdf", edited);
+  EXPECT_TRUE(throws_error_mentioning(
+      [&] { load_robot_model(path, toy.write("toy.srdf", kEmptySrdf)); },
+      {path, "f_finger", "no_such_joint"}));
+}
+
+TEST_F(MalformedModel, MimicWithAHugeMultiplierIsRefused) {
+  TempDir toy;
+  std::string edited = replace_once(kToyUrdf, "multiplier=\"-1.5\"", "multiplier=\"1e300\"");
+  const std::string path = toy.write("toy.urdf", edited);
+  EXPECT_TRUE(throws_error_mentioning(
+      [&] { load_robot_model(path, toy.write("toy.srdf", kEmptySrdf)); },
+      {path, "f_finger", "multiplier"}));
+}
+
+// Franka's own URDF moves both fingers, the second through <mimic>: one degree of freedom more,
+// and the right finger where the left one's value puts it.
+TEST(MimicJoints, PandaFingersFollowTheirMaster) {
+  TempDir dir;
+  const std::string urdf = armada_test::write_panda_with_moving_fingers(dir);
+  const auto m = load_robot_model(urdf, dir.path() + "/panda_moving_fingers.srdf");
+  ASSERT_EQ(m->dof(), 8);
+  EXPECT_EQ(m->joints[7].name, "panda_finger_joint1");
+  ASSERT_EQ(m->steps.size(), 9u);
+  const Pose hand0 = m->link_poses(std::vector<double>(8, 0.0).data())[m->link_index("panda_hand")];
+  std::vector<double> q(8, 0.0);
+  for (double open : {0.0, 0.01, 0.04}) {
+    q[7] = open;
+    const auto links = m->link_poses(q.data());
+    const Pose hand = links[m->link_index("panda_hand")];
+    const Eigen::Vector3d left =
+        hand.inverse() * links[m->link_index("panda_leftfinger")].translation();
+    const Eigen::Vector3d right =
+        hand.inverse() * links[m->link_index("panda_rightfinger")].translation();
+    EXPECT_TRUE(poses_near(hand, hand0, 1e-12));
+    EXPECT_NEAR(left.y(), 0.025 + open, 1e-12);
+    EXPECT_NEAR(right.y(), -0.025 - open, 1e-12);
+  }
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> qr;
+    for (const auto& j : m->joints)
+      qr.push_back(std::uniform_real_distribution<>(j.lower, j.upper)(rng));
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    expect_matches_reference(*m, urdf, qr);
+  }
 }
 
 TEST_F(MalformedModel, MissingLimitsNameTheJoint) {

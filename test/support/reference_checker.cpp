@@ -39,6 +39,7 @@ struct UrdfTree {
     Kind kind = Kind::kFixed;
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
     int q = -1;                            // index in the robot configuration
+    double multiplier = 1, offset = 0;     // value = multiplier q + offset (URDF <mimic>)
     std::vector<Eigen::Vector4d> spheres;  // centre in the link frame, radius
   };
   std::vector<Node> nodes;
@@ -85,8 +86,15 @@ UrdfTree build_tree(const RobotModel& model) {
       }
       if (node.kind != UrdfTree::Kind::kFixed) {
         node.axis = axis.normalized();
-        for (int j = 0; j < model.dof(); ++j)
-          if (model.joints[j].name == joint.name) node.q = j;
+        // A mimic joint's value follows its master's (through chains of them).
+        urdf::JointConstSharedPtr driver = child->parent_joint;
+        for (int hops = 0; driver && driver->mimic && hops < 100; ++hops) {
+          node.offset += node.multiplier * driver->mimic->offset;
+          node.multiplier *= driver->mimic->multiplier;
+          driver = urdf->getJoint(driver->mimic->joint_name);
+        }
+        for (int j = 0; driver && j < model.dof(); ++j)
+          if (model.joints[j].name == driver->name) node.q = j;
         if (node.q < 0) throw Error(model.source, joint.name, "reference: joint not in the model");
       }
       tree.nodes.push_back(node);
@@ -109,10 +117,11 @@ void tree_fk(const UrdfTree& tree, const Pose& base, const double* q, std::vecto
   for (std::size_t i = 1; i < tree.nodes.size(); ++i) {
     const auto& n = tree.nodes[i];
     Pose motion = Pose::Identity();
+    const double v = n.q < 0 ? 0 : n.multiplier * q[n.q] + n.offset;
     if (n.kind == UrdfTree::Kind::kRevolute)
-      motion.linear() = Eigen::AngleAxisd(q[n.q], n.axis).toRotationMatrix();
+      motion.linear() = Eigen::AngleAxisd(v, n.axis).toRotationMatrix();
     else if (n.kind == UrdfTree::Kind::kPrismatic)
-      motion.translation() = n.axis * q[n.q];
+      motion.translation() = n.axis * v;
     poses[i] = poses[n.parent] * n.origin * motion;
   }
 }

@@ -23,6 +23,33 @@ const char* const kToyUrdf = R"(<?xml version="1.0"?>
   <link name="side">
     <collision><origin xyz="0 0 0.2"/><geometry><sphere radius="0.025"/></geometry></collision>
   </link>
+  <link name="finger">
+    <collision><origin xyz="0.02 0 0.04"/><geometry><sphere radius="0.012"/></geometry></collision>
+  </link>
+  <link name="twin">
+    <collision><origin xyz="0 0.05 0.1"/><geometry><sphere radius="0.02"/></geometry></collision>
+  </link>
+  <link name="twin_tip">
+    <collision><origin xyz="0.03 0 0.06"/><geometry><sphere radius="0.015"/></geometry></collision>
+  </link>
+  <joint name="a0_twin" type="revolute">
+    <parent link="base"/><child link="twin"/>
+    <origin xyz="-0.2 0.1 0.3"/><axis xyz="0 0.6 0.8"/>
+    <limit lower="-3" upper="3" velocity="1" effort="1"/>
+    <mimic joint="e_side" multiplier="0.5" offset="-0.1"/>
+  </joint>
+  <joint name="h_chain" type="revolute">
+    <parent link="twin"/><child link="twin_tip"/>
+    <origin xyz="0 0.1 0.2" rpy="0.2 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="-3" upper="3" velocity="1" effort="1"/>
+    <mimic joint="a0_twin" multiplier="-2" offset="0.3"/>
+  </joint>
+  <joint name="f_finger" type="prismatic">
+    <parent link="slider"/><child link="finger"/>
+    <origin xyz="0 0.05 0.02" rpy="0 0 0.3"/><axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.5" velocity="1" effort="1"/>
+    <mimic joint="b_slide" multiplier="-1.5" offset="0.5"/>
+  </joint>
   <joint name="a_shoulder" type="revolute">
     <parent link="base"/><child link="upper"/>
     <origin xyz="0 0 0.5" rpy="0.3 -0.2 0.1"/><axis xyz="0 1 0"/>

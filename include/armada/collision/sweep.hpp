@@ -35,6 +35,7 @@ std::vector<double> link_sweep_rates(const RobotModel& model, double padding = 0
 
 // Distance bound of a point set from joint j's axis: the set is the ball (centre in FK frame
 // `frame`, radius) of the model; 0 when joint j does not move that frame, 1 when prismatic.
+// Mimic joints that follow j at multiplier m add m times their own rate.
 double sweep_rate(const RobotModel& model, int joint, int frame, const Eigen::Vector3d& centre,
                   double radius);
 

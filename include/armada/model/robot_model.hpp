@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "armada/common/pose.hpp"
@@ -31,19 +32,45 @@ inline double joint_difference(const JointInfo& joint, double from, double to) {
   return joint.continuous ? std::remainder(to - from, 2 * M_PI) : to - from;
 }
 
+// `to` moved by whole turns on its continuous joints to lie within half a turn of `from`, so
+// that the straight line from `from` takes the shortest way round (other joints: `to` as is).
+// Any value and that value +- 2 pi are the same pose, so `out` is the pose `to` names.
+inline void unwrap_toward(const std::vector<JointInfo>& joints, const double* from,
+                          const double* to, double* out) {
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    out[j] = joints[j].continuous ? from[j] + joint_difference(joints[j], from[j], to[j]) : to[j];
+}
+
+// The L1 distance the shortest way round.
+inline double wrapped_l1_distance(const std::vector<JointInfo>& joints, const double* a,
+                                  const double* b) {
+  double d = 0;
+  for (std::size_t j = 0; j < joints.size(); ++j) d += std::abs(joint_difference(joints[j], a[j], b[j]));
+  return d;
+}
+
 // Joint acceleration where a robot's config gives none (rad/s^2, m/s^2 for prismatic joints):
 // slow enough for any industrial arm's drives, so a missing file errs on the safe side.
 constexpr double kDefaultMaxAcceleration = 2.0;
 
-// Forward kinematics runs over "frames": frame 0 is the robot base, frame j+1 moves with joint j.
-// Each joint's axis is rotated onto the frame's z axis at load time, so every step is
-//   frame[j+1] = frame[parent] * fixed * Rz(q_j)    (revolute)
-//   frame[j+1] = frame[parent] * fixed * Tz(q_j)    (prismatic)
-// and fixed joints disappear into the constant transforms.
+// Forward kinematics runs over "frames": frame 0 is the robot base, frame s+1 moves with step
+// s, one step per moving URDF joint. Each joint's axis is rotated onto the frame's z axis at
+// load time, so every step is
+//   frame[s+1] = frame[parent] * fixed * Rz(v_s)    (revolute)
+//   frame[s+1] = frame[parent] * fixed * Tz(v_s)    (prismatic)
+// with v_s = multiplier * q[joint] + offset, and fixed joints disappear into the constant
+// transforms. A step of its own joint has multiplier 1 and offset 0; a URDF <mimic> joint (a
+// gripper's second finger) is a step driven by its master's configuration variable, so it is
+// not a degree of freedom: planning it on its own would plan motions the robot cannot make.
 struct FkStep {
   int parent_frame = 0;
   Pose fixed = Pose::Identity();
   JointType type = JointType::kRevolute;
+  int joint = 0;  // the configuration variable (index in RobotModel::joints) that drives it
+  double multiplier = 1, offset = 0;
+  bool mimic = false;  // a URDF <mimic> joint, following `joint`
+  std::string name;    // the URDF joint
+  double value(const double* q) const { return multiplier * q[joint] + offset; }
 };
 
 struct Sphere {
@@ -65,13 +92,21 @@ class RobotModel {
  public:
   std::string name;
   std::string source;  // file the model came from, for messages
-  std::vector<JointInfo> joints;
-  std::vector<FkStep> steps;  // one per joint, same order
+  // File the links' mesh names resolve from: the source, or for a model spherized on load the
+  // vendor's URDF (model_cache.hpp).
+  std::string mesh_source;
+  std::vector<JointInfo> joints;  // the degrees of freedom, in configuration order
+  // One per moving URDF joint in tree order, each naming the joint that drives it (FkStep).
+  // Without mimic joints, step j is joint j's own.
+  std::vector<FkStep> steps;
   std::vector<LinkInfo> links;
   // Pairs of sphere-carrying links checked for self-collision (SRDF-disabled pairs removed).
   std::vector<std::pair<int, int>> self_pairs;
 
   int dof() const { return static_cast<int>(joints.size()); }
+  bool has_mimic_joints() const;
+  // The range step s's value covers over its joint's limits (for bounds on prismatic travel).
+  std::pair<double, double> step_range(int s) const;
   int link_index(const std::string& link) const;  // -1 if unknown
   size_t sphere_count() const;
   // Double-precision FK of every link origin in the base frame (display, attachments, tests).

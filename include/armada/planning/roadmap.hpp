@@ -9,6 +9,11 @@
 // cap is on a vertex's own outgoing choice (as in the reference): a vertex chosen by many others
 // can end up with a total degree above `max_neighbors`.
 //
+// Continuous joints: vertices hold values in [-pi, pi] (or as given), and an edge's motion
+// takes the shortest way round: from v to unwrap_toward(v, w), w moved by whole turns to within
+// half a turn of v. Distances are measured the same way, and CBS-MP unwraps its waypoints so
+// that the trajectory runs on through +-pi as the checked motions did.
+//
 // Caching: load_or_build keys a roadmap on everything that changes it (the robot's compiled
 // model, its base, the obstacles enabled for it, its attachments, its self-collision link-pair
 // filters, the checker's type and resolution, the options) and stores it under one file per
