@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "armada/collision/motion.hpp"
+#include "armada/model/robot_model.hpp"
 
 namespace armada {
 namespace {
@@ -63,7 +64,35 @@ WorkingTrajectory::WorkingTrajectory(const Scene& scene, const Trajectory& traje
   q_.reserve(trajectory.points.size() * dof_);
   for (const auto& p : trajectory.points) q_.insert(q_.end(), p.begin(), p.end());
   scratch_.reserve(q_.size());
+  continuous_.assign(dof_, 0);
+  for (const SceneRobot& r : scene.robots())
+    for (int j = 0; j < r.model->dof(); ++j) continuous_[r.offset + j] = r.model->joints[j].continuous;
+  target_.resize(dof_);
+  turns_.resize(dof_);
   trim();
+}
+
+bool WorkingTrajectory::short_way(const double* a, const double* b, int first, int n) {
+  bool moved = false;
+  for (int j = 0; j < n; ++j) {
+    const int c = first + j;
+    target_[j] = continuous_[c] ? a[j] + std::remainder(b[j] - a[j], 2 * M_PI) : b[j];
+    turns_[j] = target_[j] - b[j];
+    // Whole turns only: a difference below half a turn leaves b exactly as it is.
+    if (std::abs(turns_[j]) < M_PI) {
+      target_[j] = b[j];
+      turns_[j] = 0;
+    }
+    moved |= turns_[j] != 0;
+  }
+  return moved;
+}
+
+void WorkingTrajectory::turn_samples(int from, int first_joint, int n) {
+  for (int k = from; k <= steps(); ++k) {
+    double* q = q_.data() + static_cast<std::size_t>(k) * dof_ + first_joint;
+    for (int j = 0; j < n; ++j) q[j] += turns_[j];
+  }
 }
 
 Trajectory WorkingTrajectory::to_trajectory() const {
@@ -100,7 +129,11 @@ void WorkingTrajectory::trim() {
 
 int makespan_lower_bound(const Scene& scene, const WorkingTrajectory& w) {
   if (w.steps() == 0) return 0;
-  return motion_state_count(scene, w.state(0), w.state(w.steps()), w.step_limit());
+  std::vector<double> goal(w.state(w.steps()), w.state(w.steps()) + w.dof());
+  for (const SceneRobot& r : scene.robots())
+    unwrap_toward(r.model->joints, w.state(0) + r.offset, goal.data() + r.offset,
+                  goal.data() + r.offset);
+  return motion_state_count(scene, w.state(0), goal.data(), w.step_limit());
 }
 
 bool try_composite(CollisionChecker& checker, WorkingTrajectory& w, int a, int b) {
@@ -108,6 +141,8 @@ bool try_composite(CollisionChecker& checker, WorkingTrajectory& w, int a, int b
   const Scene& scene = checker.scene();
   const int dof = w.dof();
   const double *qa = w.state(a), *qb = w.state(b);
+  const bool turned = w.short_way(qa, qb, 0, dof);
+  if (turned) qb = w.target().data();
   const int n = motion_state_count(scene, qa, qb, w.step_limit());
   if (n >= b - a) return false;
   auto& buf = w.scratch();
@@ -122,6 +157,7 @@ bool try_composite(CollisionChecker& checker, WorkingTrajectory& w, int a, int b
     return false;
   }
   w.replace(a + 1, b, buf.data(), n);
+  if (turned) w.turn_samples(a + n + 1, 0, dof);
   return true;
 }
 
@@ -132,6 +168,8 @@ bool try_prioritized(CollisionChecker& checker, WorkingTrajectory& w, int robot,
   const int dof = w.dof(), off = info.offset, rdof = info.model->dof();
   const int steps = w.steps();
   const double *ra = w.state(a) + off, *rb = w.state(b) + off;
+  const bool turned = w.short_way(ra, rb, off, rdof);
+  if (turned) rb = w.target().data();
   const int n = robot_motion_state_count(*info.model, ra, rb, w.step_limit());
   if (n >= b - a) return false;
   // Its own straight line against itself and the scene first: the likeliest failure, and cheap.
@@ -143,10 +181,12 @@ bool try_prioritized(CollisionChecker& checker, WorkingTrajectory& w, int robot,
   for (int t = a + 1; t <= steps; ++t) {
     double* q = &buf[(t - a - 1) * dof];
     std::copy(w.state(t), w.state(t) + dof, q);
-    if (t <= a + n)
+    if (t <= a + n) {
       lerp(ra, rb, static_cast<double>(t - a) / n, rdof, q + off);
-    else
+    } else {
       std::copy_n(w.state(std::min(t + saved, steps)) + off, rdof, q + off);
+      for (int j = 0; turned && j < rdof; ++j) q[off + j] += w.turns()[j];
+    }
   }
   if (!states_valid(checker, w, w.state(a), buf.data(), count, nullptr)) return false;
   w.replace(a + 1, steps, buf.data(), count);
@@ -159,6 +199,8 @@ bool try_path(CollisionChecker& checker, WorkingTrajectory& w, int robot, int a,
   const auto& info = checker.scene().robots()[robot];
   const int dof = w.dof(), off = info.offset, rdof = info.model->dof();
   const double *ra = w.state(a) + off, *rb = w.state(b) + off;
+  const bool turned = w.short_way(ra, rb, off, rdof);
+  if (turned) rb = w.target().data();
   double travelled = 0;
   for (int t = a; t < b; ++t)
     travelled += l1_distance(w.state(t) + off, w.state(t + 1) + off, rdof);
@@ -166,14 +208,18 @@ bool try_path(CollisionChecker& checker, WorkingTrajectory& w, int robot, int a,
   if (!robot_line_valid(checker, w, robot, ra, rb)) return false;
   const int count = b - a - 1;
   auto& buf = w.scratch();
-  buf.resize(static_cast<std::size_t>(count) * dof);
-  for (int t = a + 1; t < b; ++t) {
+  // The new states, then sample b as the turned line ends it (when it turned).
+  buf.resize(static_cast<std::size_t>(count + 1) * dof);
+  for (int t = a + 1; t <= b; ++t) {
     double* q = &buf[(t - a - 1) * dof];
     std::copy(w.state(t), w.state(t) + dof, q);
-    lerp(ra, rb, static_cast<double>(t - a) / (b - a), rdof, q + off);
+    if (t < b) lerp(ra, rb, static_cast<double>(t - a) / (b - a), rdof, q + off);
+    else std::copy_n(rb, rdof, q + off);
   }
-  if (!states_valid(checker, w, w.state(a), buf.data(), count, w.state(b))) return false;
+  const double* end = turned ? &buf[static_cast<std::size_t>(count) * dof] : w.state(b);
+  if (!states_valid(checker, w, w.state(a), buf.data(), count, end)) return false;
   w.replace(a + 1, b - 1, buf.data(), count);
+  if (turned) w.turn_samples(b, off, rdof);
   retime(checker, w);
   return true;
 }

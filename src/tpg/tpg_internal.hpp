@@ -28,9 +28,12 @@ struct Polylines {
 // went into an inner node and out of a later one becomes a direct edge between the two other
 // robots). Either way every path between nodes that remain survives. spliced_node says where a
 // node of robot i lands (an inner node: the end).
+// With `turns` (robot i's dof values, whole turns on continuous joints), the line ends at node
+// nj moved by them, and so do all of i's later nodes: the short way round (robot_model.hpp,
+// unwrap_toward), the same poses.
 enum class InnerEdges { kToEnd, kOutToStart };
 Tpg splice(const Tpg& g, int i, int ni, int nj, int steps,
-           InnerEdges policy = InnerEdges::kToEnd);
+           InnerEdges policy = InnerEdges::kToEnd, const std::vector<double>* turns = nullptr);
 inline int spliced_node(int node, int ni, int nj, int steps) {
   return node <= ni ? node : node >= nj ? node - (nj - ni - steps) : ni + steps;
 }

@@ -9,19 +9,24 @@
 namespace armada {
 namespace tpg {
 
-Tpg splice(const Tpg& g, int i, int ni, int nj, int steps, InnerEdges policy) {
+Tpg splice(const Tpg& g, int i, int ni, int nj, int steps, InnerEdges policy,
+           const std::vector<double>* turns) {
   Tpg out;
   out.dt = g.dt;
   out.nodes = g.nodes;
   const auto& old = g.nodes[i];
   std::vector<std::vector<double>> robot(old.begin(), old.begin() + ni + 1);
+  std::vector<std::vector<double>> tail(old.begin() + nj, old.end());
+  if (turns)
+    for (auto& q : tail)
+      for (std::size_t j = 0; j < q.size(); ++j) q[j] += (*turns)[j];
   for (int s = 1; s < steps; ++s) {
     std::vector<double> q(old[ni].size());
     const double t = static_cast<double>(s) / steps;
-    for (std::size_t j = 0; j < q.size(); ++j) q[j] = old[ni][j] + t * (old[nj][j] - old[ni][j]);
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] = old[ni][j] + t * (tail[0][j] - old[ni][j]);
     robot.push_back(std::move(q));
   }
-  robot.insert(robot.end(), old.begin() + nj, old.end());
+  robot.insert(robot.end(), tail.begin(), tail.end());
   out.nodes[i] = std::move(robot);
   const auto inner = [&](int node) { return node > ni && node < nj; };
   for (TpgEdge e : g.edges) {
@@ -62,6 +67,7 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
   stats.makespan_before = makespan;
   std::mt19937_64 rng(options.seed);
   const double step_length = options.max_velocity * graph.dt;
+  std::vector<double> qb, turns;
   while (!(stop && *stop) && elapsed() < options.time_budget &&
          (options.max_attempts == 0 || stats.attempts < options.max_attempts)) {
     std::vector<int> movable;
@@ -76,13 +82,27 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
     if (ni > nj) std::swap(ni, nj);
     if (nj - ni < 2) continue;
     const auto& qa = graph.nodes[i][ni];
-    const auto& qb = graph.nodes[i][nj];
+    // The short way round on continuous joints: to node nj moved by whole turns.
+    qb.resize(qa.size());
+    turns.resize(qa.size());
+    unwrap_toward(checker.scene().robots()[i].model->joints, qa.data(), graph.nodes[i][nj].data(),
+                  qb.data());
+    bool turned = false;
+    for (std::size_t j = 0; j < qb.size(); ++j) {
+      turns[j] = qb[j] - graph.nodes[i][nj][j];
+      if (std::abs(turns[j]) < M_PI) {  // less than a whole turn: rounding, not a turn
+        qb[j] = graph.nodes[i][nj][j];
+        turns[j] = 0;
+      }
+      turned |= turns[j] != 0;
+    }
     const int steps = std::max(
         1, static_cast<int>(std::ceil(tpg::l1_distance(qa, qb) / step_length - 1e-9)));
     if (steps >= nj - ni) continue;
     ++stats.checks;
     if (!checker.robot_motion_valid(i, qa.data(), qb.data())) continue;
-    Tpg candidate = tpg::splice(graph, i, ni, nj, steps);
+    Tpg candidate =
+        tpg::splice(graph, i, ni, nj, steps, tpg::InnerEdges::kToEnd, turned ? &turns : nullptr);
     if (!tpg_acyclic(candidate)) continue;
     const TpgReach reach(candidate);
     const int end = ni + steps;

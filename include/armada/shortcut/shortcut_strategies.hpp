@@ -32,6 +32,17 @@ class WorkingTrajectory {
   // Drops trailing samples equal to the goal, so that the last sample is where the makespan ends.
   void trim();
   std::vector<double>& scratch() { return scratch_; }
+
+  // Continuous joints: a shortcut from state a toward state b takes the shortest way round, to
+  // b moved by whole turns (robot_model.hpp, unwrap_toward), and the samples after it move by
+  // the same turns so that the trajectory stays continuous (they are the same poses).
+  // short_way writes b's joints [first, first + n) so moved into target() and the turns into
+  // turns(); false when nothing moved (no continuous joint, or already within half a turn).
+  bool short_way(const double* a, const double* b, int first, int n);
+  const std::vector<double>& target() const { return target_; }
+  const std::vector<double>& turns() const { return turns_; }
+  // Adds turns() to joints [first_joint, first_joint + n) of samples from..steps().
+  void turn_samples(int from, int first_joint, int n);
   // States handed to the checker so far: the cost of attempts in a unit that does not depend on
   // the backend or the machine's load, so that a seed fixes the strategy choices.
   std::uint64_t checked_states() const { return checked_; }
@@ -40,7 +51,8 @@ class WorkingTrajectory {
  private:
   int dof_;
   double dt_, step_limit_;
-  std::vector<double> q_, scratch_;
+  std::vector<double> q_, scratch_, target_, turns_;
+  std::vector<char> continuous_;  // per composite joint
   std::uint64_t checked_ = 0;
 };
 
@@ -62,7 +74,7 @@ bool try_path(CollisionChecker& checker, WorkingTrajectory& w, int robot, int a,
 // where no robot was at the limit. Applied when it removes a step and its samples are valid.
 bool retime(CollisionChecker& checker, WorkingTrajectory& w);
 
-// Fewest steps any trajectory from the first to the last sample can take.
+// Fewest steps any trajectory from the first to the last sample can take (the short way round).
 int makespan_lower_bound(const Scene& scene, const WorkingTrajectory& w);
 
 }  // namespace armada

@@ -1,7 +1,9 @@
 #pragma once
 // Anytime shortcutting of a synchronized composite trajectory (Dynamic Thompson Shortcutting and
 // its single strategies). The checker is a parameter, so the same code runs on the SIMD checker
-// or on the FCL baseline. The makespan never increases, start and goal never change, and every
+// or on the FCL baseline. The makespan never increases, start and goal never change (but for
+// whole turns of continuous joints: the same pose, when a shortcut takes the short way round
+// where the input wound the long way), and every
 // accepted change is collision-checked: new states against the scene and the other robots at the
 // same times, and the motions between consecutive states.
 #include <array>
