@@ -567,7 +567,7 @@ class Kernel final : public collision::SimdKernel {
     for (int r = 0; r < n(); ++r)
       if (single_robot_collides(r, q + robots[r].offset)) return true;
     for (int r = 0; r < n(); ++r)
-      collision::single_to_world(robots[r], single_base[r], single_world[r]);
+      collision::single_to_world(robots[r], layouts[r], single_base[r], single_world[r]);
     for (int a = 0; a < n(); ++a)
       for (int b = a + 1; b < n(); ++b)
         if (scene.robot_pair_enabled(a, b) &&

@@ -240,7 +240,8 @@ void single_place(const CompiledRobot& cr, const SingleLayout& layout,
   }
 }
 
-void single_to_world(const CompiledRobot& cr, const SingleBuffer& in, SingleBuffer& out) {
+void single_to_world(const CompiledRobot& cr, const SingleLayout& layout, const SingleBuffer& in,
+                     SingleBuffer& out) {
   const float* m = cr.base;
   auto transform = [&](const std::vector<float>& x, const std::vector<float>& y,
                        const std::vector<float>& z, std::vector<float>& ox, std::vector<float>& oy,
@@ -255,6 +256,7 @@ void single_to_world(const CompiledRobot& cr, const SingleBuffer& in, SingleBuff
   transform(in.x, in.y, in.z, out.x, out.y, out.z);
   transform(in.bx, in.by, in.bz, out.bx, out.by, out.bz);
   for (size_t e = 0; e < cr.exact.size(); ++e) compose(m, &in.shapes[12 * e], &out.shapes[12 * e]);
+  out.box = bounds_box(layout, out, layout.all_parts.begin(), layout.all_parts.end());
 }
 
 bool single_self_collides(const CompiledRobot& cr, const SingleLayout& layout,
@@ -352,10 +354,10 @@ bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
 bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
                           const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
                           const std::vector<std::uint64_t>& partners) {
-  // Each robot's box over its part bounds; parts outside the other's box meet nothing of it.
-  auto box_of = [](const SingleLayout& l, const SingleBuffer& buf) {
-    return bounds_box(l, buf, l.all_parts.begin(), l.all_parts.end());
-  };
+  // Each robot's box over its part bounds (single_to_world's); parts outside the other's box
+  // meet nothing of it, and two boxes apart end the test.
+  for (int i = 0; i < 3; ++i)
+    if (a.box.lo[i] > b.box.hi[i] || b.box.lo[i] > a.box.hi[i]) return false;
   auto near_mask = [](const CompiledRobot& cr, const SingleLayout& l, const SingleBuffer& buf,
                       const Aabb& box) {
     std::uint64_t bits = 0;
@@ -370,9 +372,9 @@ bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const
     }
     return bits;
   };
-  const std::uint64_t near_a = near_mask(ra, la, a, box_of(lb, b));
+  const std::uint64_t near_a = near_mask(ra, la, a, b.box);
   if (!near_a) return false;
-  const std::uint64_t near_b = near_mask(rb, lb, b, box_of(la, a));
+  const std::uint64_t near_b = near_mask(rb, lb, b, a.box);
   return parts_collide(ra, la, a, rb, lb, b, partners, near_a, near_b);
 }
 

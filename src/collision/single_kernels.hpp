@@ -16,6 +16,9 @@ struct SingleBuffer {
   std::vector<float> x, y, z;     // spheres
   std::vector<float> bx, by, bz;  // part bounds
   std::vector<float> shapes;      // exact shapes: 12 floats (row-major 3x4 pose) each
+  // The box around every part bound; set by single_to_world (world frame), which every
+  // robot-robot pair of the configuration then shares.
+  Aabb box{};
   void resize(size_t spheres, size_t parts, size_t exact) {
     for (auto* v : {&x, &y, &z}) v->assign(spheres + simd::kLanes, kFar);
     for (auto* v : {&bx, &by, &bz}) v->assign(parts + simd::kLanes, kFar);
@@ -39,13 +42,16 @@ void single_frames(const CompiledRobot& cr, const float* q, std::vector<float>& 
 // Sphere centres, bounds and exact shapes in the base frame.
 void single_place(const CompiledRobot& cr, const SingleLayout& layout,
                   const std::vector<float>& frames, SingleBuffer& out);
-void single_to_world(const CompiledRobot& cr, const SingleBuffer& in, SingleBuffer& out);
+// Also sets out.box (needs `layout` for the bound radii).
+void single_to_world(const CompiledRobot& cr, const SingleLayout& layout, const SingleBuffer& in,
+                     SingleBuffer& out);
 
 bool single_self_collides(const CompiledRobot& cr, const SingleLayout& layout,
                           const SingleBuffer& b);
 bool single_env_collides(const CompiledRobot& cr, const SingleLayout& layout,
                          const SingleBuffer& b);
-// partners[i]: parts of robot b checked against part i of robot a.
+// partners[i]: parts of robot b checked against part i of robot a. a and b come from
+// single_to_world (their boxes are read).
 bool single_pair_collides(const CompiledRobot& ra, const SingleLayout& la, const SingleBuffer& a,
                           const CompiledRobot& rb, const SingleLayout& lb, const SingleBuffer& b,
                           const std::vector<std::uint64_t>& partners);
