@@ -888,12 +888,8 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenes, CrossCheckModels,
 // finger on a slide, a mimic master later in the tree, a mimic of a mimic) among obstacles.
 TEST(CrossCheckMimicJoints, PandasWithMovingFingers) {
   armada_test::TempDir dir;
-  const auto model = load_robot_model(armada_test::write_panda_with_moving_fingers(dir),
-                                      dir.path() + "/panda_moving_fingers.srdf");
+  const Scene scene = armada_test::panda_two_with_moving_fingers(dir);
   const Scene two = load_scene("panda_two");
-  std::vector<SceneRobot> robots;
-  for (const SceneRobot& r : two.robots())
-    robots.push_back({r.name, model, r.base, static_cast<int>(robots.size()) * model->dof()});
   // panda_two's poses with the fingers closed, half and fully open in turn.
   std::vector<NamedPose> poses;
   for (const NamedPose& p : load_poses("panda_two", two)) {
@@ -906,8 +902,7 @@ TEST(CrossCheckMimicJoints, PandasWithMovingFingers) {
     poses.push_back(with_fingers);
   }
   test_scene_poses()["panda_two_fingers"] = poses;
-  check_all(Scene("panda_two_fingers", robots, two.obstacles(), {}), "panda_two_fingers",
-            budget_from_env({20000, 5000, 600, 100, 1000}));
+  check_all(scene, "panda_two_fingers", budget_from_env({20000, 5000, 600, 100, 1000}));
 }
 
 TEST(CrossCheckMimicJoints, ToyRobots) {

@@ -18,16 +18,6 @@
 namespace armada {
 namespace {
 
-Scene panda_two_with_fingers(const armada_test::TempDir& dir) {
-  const auto model = load_robot_model(armada_test::write_panda_with_moving_fingers(dir),
-                                      dir.path() + "/panda_moving_fingers.srdf");
-  const Scene two = load_scene("panda_two");
-  std::vector<SceneRobot> robots;
-  for (const SceneRobot& r : two.robots())
-    robots.push_back({r.name, model, r.base, static_cast<int>(robots.size()) * model->dof()});
-  return Scene("panda_two_fingers", robots, two.obstacles(), {});
-}
-
 // panda_two's pose `name` with both hands `open` (m).
 std::vector<double> pose_with_fingers(const Scene& two, const std::string& name, double open) {
   const Scene shipped = load_scene("panda_two");
@@ -47,7 +37,7 @@ std::vector<double> pose_with_fingers(const Scene& two, const std::string& name,
 
 TEST(MimicJoints, RrtConnectAndCbsMpPlanTheFingers) {
   const armada_test::TempDir dir, cache;
-  const Scene scene = panda_two_with_fingers(dir);
+  const Scene scene = armada_test::panda_two_with_moving_fingers(dir);
   ASSERT_EQ(scene.dof(), 16);
   SimdChecker simd(scene);
   FclChecker fcl(scene);

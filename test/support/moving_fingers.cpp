@@ -1,5 +1,7 @@
 #include "support/moving_fingers.hpp"
 
+#include "armada/scene/scene_loader.hpp"
+
 namespace armada_test {
 
 std::string write_panda_with_moving_fingers(const TempDir& dir) {
@@ -17,6 +19,16 @@ std::string write_panda_with_moving_fingers(const TempDir& dir) {
   urdf = replace_once(urdf, "xyz=\"0 -0.065 0.0584\"", "xyz=\"0 -0.025 0.0584\"");
   dir.write("panda_moving_fingers.srdf", read_text("config/robots/panda_vamp/panda_vamp.srdf"));
   return dir.write("panda_moving_fingers.urdf", urdf);
+}
+
+armada::Scene panda_two_with_moving_fingers(const TempDir& dir) {
+  const auto model = armada::load_robot_model(write_panda_with_moving_fingers(dir),
+                                              dir.path() + "/panda_moving_fingers.srdf");
+  const armada::Scene two = armada::load_scene("panda_two");
+  std::vector<armada::SceneRobot> robots;
+  for (const armada::SceneRobot& r : two.robots())
+    robots.push_back({r.name, model, r.base, static_cast<int>(robots.size()) * model->dof()});
+  return armada::Scene("panda_two_fingers", robots, two.obstacles(), {});
 }
 
 }  // namespace armada_test
