@@ -184,6 +184,8 @@ struct Walker {
         step.multiplier *= next->multiplier;
         at = &*next;
       }
+      if (std::abs(step.multiplier) > 1e3 || std::abs(step.offset) > 1e3)
+        throw Error(path, field, "multiplier and offset through its chain must be at most 1e3");
     }
   }
 
