@@ -158,7 +158,10 @@ ShortcutOutcome shortcut_trajectory(CollisionChecker& checker, const Trajectory&
       break;
     }
     const double elapsed = seconds_since(t0);
-    if (elapsed >= options.time_budget) break;
+    if (options.max_iterations > 0 ? result.iterations >= options.max_iterations
+                                   : elapsed >= options.time_budget)
+      break;
+    ++result.iterations;
     if (progress && elapsed >= next_feedback) {
       now.time = elapsed;
       progress(now);

@@ -40,7 +40,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 class StepPlanner {
  public:
   StepPlanner(CollisionChecker& checker, const Task& task, const AssemblyOptions& options, int step,
-              int robot, double& shortcut_seconds)
+              int robot, AssemblyPlan& plan)
       : checker_(checker),
         task_(task),
         options_(options),
@@ -50,7 +50,7 @@ class StepPlanner {
         part_(task.parts[step_.part].name),
         offset_(checker.scene().robots()[robot].offset),
         dof_(checker.scene().robots()[robot].model->dof()),
-        shortcut_seconds_(shortcut_seconds) {}
+        plan_(plan) {}
 
   [[noreturn]] void fail(const std::string& what) const {
     throw Error(field_, "",
@@ -196,14 +196,20 @@ class StepPlanner {
     const PlanOutcome plan = rrt.plan(checker_, request);
     if (plan.status != PlanStatus::kSuccess) fail(std::string(what) + ": " + plan.message);
     Trajectory t = plan.trajectory;
-    if (options_.shortcut_time > 0 && t.points.size() > 2) {
+    const std::size_t index = plan_.shortcut_iterations.size();
+    const bool work_equal = index < options_.shortcut_iterations.size();
+    if (work_equal && options_.shortcut_iterations[index] == 0 && t.points.size() > 2) {
+      plan_.shortcut_iterations.push_back(0);  // the other run did none here either
+    } else if ((options_.shortcut_time > 0 || work_equal) && t.points.size() > 2) {
       ShortcutOptions s;
       s.time_budget = options_.shortcut_time;
       s.max_velocity = options_.max_velocity;
       s.seed = seed;
+      if (work_equal) s.max_iterations = options_.shortcut_iterations[index];
       const auto started = std::chrono::steady_clock::now();
       const ShortcutOutcome out = shortcut_trajectory(checker_, t, s);
-      shortcut_seconds_ += seconds_since(started);
+      plan_.shortcut_time += seconds_since(started);
+      plan_.shortcut_iterations.push_back(out.iterations);
       if (out.status == ShortcutStatus::kInvalidInput) fail("shortcut: " + out.message);
       t = out.trajectory;
     }
@@ -225,17 +231,17 @@ class StepPlanner {
   int robot_;
   std::string field_, part_;
   int offset_, dof_;
-  double& shortcut_seconds_;  // the plan's time in single-arm shortcutting, accumulated
+  AssemblyPlan& plan_;  // its shortcut_time and shortcut_iterations accumulate
 };
 
 // One step by arm r, in the mode `scene` holds; `where` has every part's pose and is updated.
 StepPlan plan_step(CollisionChecker& checker, const Task& task, const AssemblyOptions& options,
                    int i, int r, std::vector<Pose>& where, std::uint64_t& seed,
-                   double& shortcut_seconds) {
+                   AssemblyPlan& out) {
   Scene& scene = checker.scene();
   const TaskStep& s = task.steps[i];
   const std::string& part = task.parts[s.part].name;
-  StepPlanner plan(checker, task, options, i, r, shortcut_seconds);
+  StepPlanner plan(checker, task, options, i, r, out);
   const std::vector<double> home = plan.arm(task.home);
   StepPlan sp;
   sp.step = i;
@@ -323,7 +329,7 @@ AssemblyPlan plan_assembly(CollisionChecker& checker, const Task& task,
         const std::vector<Pose> where_before = where;
         try {
           out.steps.push_back(
-              plan_step(checker, task, options, i, r, where, seed, out.shortcut_time));
+              plan_step(checker, task, options, i, r, where, seed, out));
           out.assignment[i] = r;
           out.motions += 3;
           planned = true;

@@ -137,6 +137,28 @@ TEST_F(ShortcutTest, SameSeedMakesTheSameChangesOnEitherBackend) {
   }
 }
 
+// max_iterations: exactly that many iterations whatever the time budget, and on either backend
+// the same trajectory (bench assembly --work-equal rests on this).
+TEST_F(ShortcutTest, MaxIterationsFixesTheWorkOnEitherBackend) {
+  ShortcutOptions options;
+  options.seed = 4;
+  options.time_budget = 0;  // would stop at once; the iterations decide instead
+  options.max_iterations = 40;
+  const ShortcutOutcome a = shortcut_trajectory(simd, initial, options);
+  const ShortcutOutcome b = shortcut_trajectory(fcl, initial, options);
+  ASSERT_EQ(a.status, ShortcutStatus::kSuccess);
+  ASSERT_EQ(b.status, ShortcutStatus::kSuccess);
+  EXPECT_EQ(a.iterations, 40u);
+  EXPECT_EQ(b.iterations, 40u);
+  EXPECT_LT(a.trajectory.makespan(), initial.makespan());
+  ASSERT_EQ(a.trajectory.points.size(), b.trajectory.points.size());
+  for (std::size_t k = 0; k < a.trajectory.points.size(); ++k)
+    for (std::size_t j = 0; j < a.trajectory.points[k].size(); ++j)
+      EXPECT_NEAR(a.trajectory.points[k][j], b.trajectory.points[k][j], 1e-12) << k;
+  options.max_iterations = 0;  // the budget again: none
+  EXPECT_EQ(shortcut_trajectory(simd, initial, options).iterations, 0u);
+}
+
 TEST_F(ShortcutTest, StopFlagEndsAHugeBudgetWithTheBestSoFar) {
   // The flag is set from the progress callback once a change shortened the trajectory (a
   // callback at every iteration): set while shortcutting runs, whatever the machine's speed.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "armada/baseline/fcl_checker.hpp"
 #include "armada/collision/simd_checker.hpp"
 #include "armada/scene/scene_loader.hpp"
 #include "armada/task/assembly_plan.hpp"
@@ -158,6 +159,27 @@ TEST(Assembly, ShortcutTimeIsPartOfThePlanningTime) {
   const AssemblyPlan without = plan_assembly(checker, task, assignment, none);
   EXPECT_EQ(without.shortcut_time, 0.0);
   EXPECT_GT(without.planning_time, 0.0);
+}
+
+// Work-equal planning (bench assembly --work-equal): given another plan's DTS iterations, each
+// motion runs exactly those, whatever the time; on the same backend and seed that reproduces the
+// other plan's motions exactly, and on FCL the same iterations are made.
+TEST(Assembly, WorkEqualShortcuttingRepeatsTheIterations) {
+  const Scene scene = load_scene("panda_two");
+  const Task task = first_two_cliff_steps(scene);
+  SimdChecker checker(scene);
+  const auto assignment = assign_steps(checker, task);
+  const AssemblyPlan timed = plan_assembly(checker, task, assignment, AssemblyOptions{});
+  ASSERT_FALSE(timed.shortcut_iterations.empty());
+  AssemblyOptions same;
+  same.shortcut_iterations = timed.shortcut_iterations;
+  same.shortcut_time = 1e-9;  // ignored: the iterations decide
+  const AssemblyPlan again = plan_assembly(checker, task, assignment, same);
+  EXPECT_EQ(again.shortcut_iterations, timed.shortcut_iterations);
+  EXPECT_EQ(again.synchronous.points, timed.synchronous.points);
+  FclChecker fcl(scene);
+  const AssemblyPlan on_fcl = plan_assembly(fcl, task, assignment, same);
+  EXPECT_EQ(on_fcl.shortcut_iterations, timed.shortcut_iterations);
 }
 
 TEST(Assembly, CliffPlannedInItsModes) {

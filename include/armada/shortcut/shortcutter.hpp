@@ -35,6 +35,10 @@ struct ShortcutOptions {
   std::uint64_t seed = 1;
   double max_velocity = 1.0;       // rad/s, every joint; with the trajectory's dt, the step limit
   double feedback_interval = 0.1;  // seconds between progress callbacks
+  // 0: no limit. Otherwise the loop ends after this many iterations (random draws of a strategy
+  // and two samples), whatever the time: a fixed amount of work, so that two backends given the
+  // same trajectory, seed and iterations make the same attempts (benchmarks, "work-equal").
+  std::uint64_t max_iterations = 0;
 };
 
 // One point of the progress log.
@@ -54,6 +58,7 @@ struct ShortcutOutcome {
   Trajectory trajectory;  // the input when it was rejected; otherwise the best found
   // A point at the start, one after every accepted change and one at the end.
   std::vector<ShortcutProgress> log;
+  std::uint64_t iterations = 0;  // of the loop (see ShortcutOptions::max_iterations)
 };
 
 using ShortcutCallback = std::function<void(const ShortcutProgress&)>;

@@ -18,6 +18,10 @@ namespace armada {
 struct AssemblyOptions {
   double motion_time = 5.0;    // seconds of RRT-Connect for each free motion
   double shortcut_time = 0.1;  // seconds of DTS shortcutting for each free motion
+  // Work-equal runs (benchmarks): when given, the k-th shortcut motion of the plan runs exactly
+  // shortcut_iterations[k] DTS iterations instead of shortcut_time (another backend's
+  // AssemblyPlan::shortcut_iterations); motions beyond the list keep shortcut_time.
+  std::vector<std::uint64_t> shortcut_iterations;
   std::uint64_t seed = 1;
   double dt = 0.1;
   double max_velocity = 1.0;
@@ -61,6 +65,9 @@ struct AssemblyPlan {
   // motion, less where a motion reaches its straight line sooner): a budget, the same on every
   // backend, so it is reported apart from the planning that does a fixed amount of work.
   double shortcut_time = 0;
+  // DTS iterations of each shortcut motion, in planning order (a step planned with one arm and
+  // then another counts both attempts' motions).
+  std::vector<std::uint64_t> shortcut_iterations;
   int motions = 0;  // planned free motions
 };
 
