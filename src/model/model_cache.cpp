@@ -36,9 +36,13 @@ std::string read_bytes(const std::string& path, const std::string& what) {
 // FNV-1a, 64 bits: stable across platforms and runs (std::hash is neither promised).
 struct Hash {
   std::uint64_t h = 1469598103934665603ull;
+  // The length first, so that two fields cannot run into each other.
   void add(const std::string& bytes) {
-    for (const char c : std::to_string(bytes.size()) + ":" + bytes)
-      h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    mix(std::to_string(bytes.size()) + ":");
+    mix(bytes);
+  }
+  void mix(const std::string& bytes) {
+    for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   }
   std::string hex() const {
     char out[17];
