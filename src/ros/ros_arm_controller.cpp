@@ -52,6 +52,7 @@ bool RosArmController::send(const armada::TimedSegment& segment, std::string& er
   }
   armada::FollowJointTrajectoryGoal goal;
   goal.trajectory.joint_names = joints_;
+  goal.skill = segment.skill;  // the controller paces a skill itself
   for (std::size_t k = 0; k < segment.size(); ++k) {
     trajectory_msgs::JointTrajectoryPoint p;
     p.positions.assign(segment.position(k), segment.position(k) + segment.dof);

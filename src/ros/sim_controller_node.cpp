@@ -118,7 +118,10 @@ class SimControllerNode {
     int code = Result::INVALID_GOAL;
     std::string error;
     try {
-      const armada::TimedSegment s = segment_of(goal->trajectory, code);
+      armada::TimedSegment s = segment_of(goal->trajectory, code);
+      if (goal->skill.size() > 100)
+        throw armada::Error("follow_joint_trajectory", "skill", "longer than 100 characters");
+      s.skill = goal->skill;  // paced by the skill factor of the delay model
       if (controller_->send(s, error)) return;
       code = Result::INVALID_GOAL;
     } catch (const armada::Error& e) {

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest of planning and execution end to end on ROS simulated time (launch/execution.launch
-with sim_time, faster than real time): armada_planner plans from the arms' current states
+with sim_time, faster than real time): a simulated controller paces a goal marked as a skill by
+its skill factor; armada_planner plans from the arms' current states
 (start_from_current) with build_tpg, armada_executor runs the graph on two armada_sim_controllers
 under seeded delays, and the chain goes on from where the arms stopped. Bad graphs are refused
 with their codes; a cancel, a controller fault and a contact each stop every arm; the arms show in
@@ -179,6 +180,42 @@ class ExecutionTest(Asserts, unittest.TestCase):
         self.assertFalse(res.success)
         self.assertIn('drift', res.message)
         self.assert_still(run)
+
+    def test_1b_sim_controller_paces_skills(self):
+        # A goal marked as a skill takes the controller's skill factor (here exactly 3) times its
+        # reference time, an unmarked one its own: counted in controller ticks, one feedback a
+        # tick while the goal runs.
+        client = actionlib.ActionClient('/panda0/follow_joint_trajectory',
+                                        FollowJointTrajectoryAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(10.0)))
+        delays = rospy.ServiceProxy('/panda0/set_delays', SetDelays)
+        res = delays(delays='skill=3:3', seed=1)
+        self.assertTrue(res.success, res.message)
+        names = ['panda_joint%d' % (j + 1) for j in range(7)]
+
+        def goal(a, b, skill):
+            return FollowJointTrajectoryGoal(trajectory=JointTrajectory(
+                joint_names=names, points=[
+                    JointTrajectoryPoint(positions=a, time_from_start=rospy.Duration(0)),
+                    JointTrajectoryPoint(positions=b, time_from_start=rospy.Duration(0.5))]),
+                skill=skill)
+        try:
+            here = self.current()[:7]
+            there = here[:6] + [here[6] + 0.1]
+            ticks = {}
+            for skill, a, b in (('', here, there), ('press', there, here)):
+                run = Run(client, goal(a, b, skill)).wait(60.0)
+                self.assertEqual(run.state, OK, run.result and run.result.error_string)
+                ticks[skill] = len(run.feedback)
+            self.assertGreater(ticks[''], 20, ticks)
+            self.assertGreater(ticks['press'], 2 * ticks[''], ticks)
+            run = Run(client, goal(here, here, 'x' * 101)).wait(10.0)
+            self.assertEqual(run.state, ABORTED)
+            self.assertEqual(run.result.error_code, FollowJointTrajectoryResult.INVALID_GOAL)
+            self.assertIn('skill', run.result.error_string)
+        finally:
+            res = delays(delays='none', seed=1)
+            self.assertTrue(res.success, res.message)
 
     def test_2_plans_from_current_and_executes_under_delays(self):
         for goal_pose, delays in (('twist_left', 'mild'), ('twist_right', 'heavy')):
