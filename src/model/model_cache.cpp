@@ -15,6 +15,7 @@
 #include "armada/common/error.hpp"
 #include "armada/model/solid.hpp"
 #include "armada/model/urdf_spherize.hpp"
+#include "urdf_collisions.hpp"
 
 namespace armada {
 namespace {
@@ -124,16 +125,9 @@ bool urdf_has_only_spheres(const std::string& urdf_path) {
     return true;  // load_robot_model reports it
   }
   if (!parse(text, doc)) return true;
-  const auto* robot = doc.FirstChildElement("robot");
-  for (const auto* link = robot->FirstChildElement("link"); link;
-       link = link->NextSiblingElement("link"))
-    for (const auto* c = link->FirstChildElement("collision"); c;
-         c = c->NextSiblingElement("collision")) {
-      const auto* g = c->FirstChildElement("geometry");
-      const auto* shape = g ? g->FirstChildElement() : nullptr;
-      if (shape && std::string(shape->Name()) != "sphere") return false;
-    }
-  return true;
+  // A collision without a shape is for load_robot_model to refuse.
+  const auto other = model_internal::first_non_sphere_collision(*doc.FirstChildElement("robot"));
+  return !other.link || !other.shape;
 }
 
 LoadedModel load_robot_model_spherizing(const std::string& urdf_path, const std::string& srdf_path,

@@ -12,6 +12,7 @@
 
 #include "armada/common/error.hpp"
 #include "armada/model/robot_model.hpp"
+#include "urdf_collisions.hpp"
 
 namespace armada {
 namespace {
@@ -302,17 +303,10 @@ std::shared_ptr<const RobotModel> load_robot_model(const std::string& urdf_path,
     const char* n = e->Attribute("name");
     return std::string(n ? n : "(unnamed)");
   };
-  for (const auto* link = robot->FirstChildElement("link"); link;
-       link = link->NextSiblingElement("link"))
-    for (const auto* c = link->FirstChildElement("collision"); c;
-         c = c->NextSiblingElement("collision")) {
-      const auto* g = c->FirstChildElement("geometry");
-      const auto* shape = g ? g->FirstChildElement() : nullptr;
-      if (!shape || std::string(shape->Name()) != "sphere")
-        throw Error(urdf_path, "link '" + name_of(link) + "' <collision>",
-                    "only sphere collision geometry is supported (armada spherize makes spheres "
-                    "from meshes and shapes)");
-    }
+  if (const auto other = model_internal::first_non_sphere_collision(*robot); other.link)
+    throw Error(urdf_path, "link '" + name_of(other.link) + "' <collision>",
+                "only sphere collision geometry is supported (armada spherize makes spheres "
+                "from meshes and shapes)");
   for (const auto* joint = robot->FirstChildElement("joint"); joint;
        joint = joint->NextSiblingElement("joint")) {
     const char* type = joint->Attribute("type");

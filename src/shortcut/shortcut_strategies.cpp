@@ -64,28 +64,15 @@ WorkingTrajectory::WorkingTrajectory(const Scene& scene, const Trajectory& traje
   q_.reserve(trajectory.points.size() * dof_);
   for (const auto& p : trajectory.points) q_.insert(q_.end(), p.begin(), p.end());
   scratch_.reserve(q_.size());
-  continuous_.assign(dof_, 0);
   for (const SceneRobot& r : scene.robots())
-    for (int j = 0; j < r.model->dof(); ++j) continuous_[r.offset + j] = r.model->joints[j].continuous;
+    joints_.insert(joints_.end(), r.model->joints.begin(), r.model->joints.end());
   target_.resize(dof_);
   turns_.resize(dof_);
   trim();
 }
 
 bool WorkingTrajectory::short_way(const double* a, const double* b, int first, int n) {
-  bool moved = false;
-  for (int j = 0; j < n; ++j) {
-    const int c = first + j;
-    target_[j] = continuous_[c] ? a[j] + std::remainder(b[j] - a[j], 2 * M_PI) : b[j];
-    turns_[j] = target_[j] - b[j];
-    // Whole turns only: a difference below half a turn leaves b exactly as it is.
-    if (std::abs(turns_[j]) < M_PI) {
-      target_[j] = b[j];
-      turns_[j] = 0;
-    }
-    moved |= turns_[j] != 0;
-  }
-  return moved;
+  return turns_toward(joints_.data() + first, n, a, b, target_.data(), turns_.data());
 }
 
 void WorkingTrajectory::turn_samples(int from, int first_joint, int n) {

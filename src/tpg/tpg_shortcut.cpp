@@ -85,17 +85,9 @@ TpgShortcutStats shortcut_tpg(CollisionChecker& checker, Tpg& graph,
     // The short way round on continuous joints: to node nj moved by whole turns.
     qb.resize(qa.size());
     turns.resize(qa.size());
-    unwrap_toward(checker.scene().robots()[i].model->joints, qa.data(), graph.nodes[i][nj].data(),
-                  qb.data());
-    bool turned = false;
-    for (std::size_t j = 0; j < qb.size(); ++j) {
-      turns[j] = qb[j] - graph.nodes[i][nj][j];
-      if (std::abs(turns[j]) < M_PI) {  // less than a whole turn: rounding, not a turn
-        qb[j] = graph.nodes[i][nj][j];
-        turns[j] = 0;
-      }
-      turned |= turns[j] != 0;
-    }
+    const bool turned =
+        turns_toward(checker.scene().robots()[i].model->joints.data(), static_cast<int>(qa.size()),
+                     qa.data(), graph.nodes[i][nj].data(), qb.data(), turns.data());
     const int steps = std::max(
         1, static_cast<int>(std::ceil(tpg::l1_distance(qa, qb) / step_length - 1e-9)));
     if (steps >= nj - ni) continue;

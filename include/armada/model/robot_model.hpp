@@ -41,6 +41,24 @@ inline void unwrap_toward(const std::vector<JointInfo>& joints, const double* fr
     out[j] = joints[j].continuous ? from[j] + joint_difference(joints[j], from[j], to[j]) : to[j];
 }
 
+// The same for the n joints from `joints`, telling the whole turns apart: out[j] is to[j] moved by
+// turns[j] (whole turns on continuous joints, exactly 0 where the short way is the direct one,
+// so that `out` then equals `to` bit for bit). False when no joint turned.
+inline bool turns_toward(const JointInfo* joints, int n, const double* from, const double* to,
+                         double* out, double* turns) {
+  bool turned = false;
+  for (int j = 0; j < n; ++j) {
+    out[j] = joints[j].continuous ? from[j] + joint_difference(joints[j], from[j], to[j]) : to[j];
+    turns[j] = out[j] - to[j];
+    if (std::abs(turns[j]) < M_PI) {  // less than half a turn apart: rounding, not a turn
+      out[j] = to[j];
+      turns[j] = 0;
+    }
+    turned |= turns[j] != 0;
+  }
+  return turned;
+}
+
 // The L1 distance the shortest way round.
 inline double wrapped_l1_distance(const std::vector<JointInfo>& joints, const double* a,
                                   const double* b) {

@@ -52,7 +52,7 @@ class WorkingTrajectory {
   int dof_;
   double dt_, step_limit_;
   std::vector<double> q_, scratch_, target_, turns_;
-  std::vector<char> continuous_;  // per composite joint
+  std::vector<JointInfo> joints_;  // every robot's, in composite order
   std::uint64_t checked_ = 0;
 };
 
